@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.25)
+project(hexpen VERSION 0.1.0 LANGUAGES C CXX)
+
+# hexpen: decompose a CAD solid into hex-meshable pieces by drawing on it.
+# Layers (dependency direction is top to bottom, never back up):
+#   input     tablet devices and recordings -> PenSample, Stroke   (no geometry)
+#   gestures  2D strokes -> Gesture or Primitive2D                 (no CAD)
+#   core      the solid: model, medial object, cuts, journal, mesh (OpenCASCADE, CGAL, Eigen)
+#   render    GLFW/OpenGL viewer and offscreen snapshots           (may use all three)
+#   app       the `hexpen` executable: argument parsing and wiring only
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(HEXPEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HEXPEN_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(HEXPEN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings for our own code only; third-party headers come in as SYSTEM.
+set(HEXPEN_WARNINGS -Wall -Wextra)
+
+# --- Dependencies: Debian bookworm packages only (scripts/packages.txt lists them) ---
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBEVDEV REQUIRED IMPORTED_TARGET libevdev)
+pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
+pkg_check_modules(LIBWACOM REQUIRED IMPORTED_TARGET libwacom)
+pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED CONFIG)
+find_package(OpenCASCADE REQUIRED CONFIG)
+find_package(glfw3 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json REQUIRED CONFIG)
+find_package(Threads REQUIRED)
+
+# OpenCASCADE's config gives bare target names; collect the ones core links in one place.
+add_library(hexpen_occt INTERFACE)
+target_include_directories(hexpen_occt SYSTEM INTERFACE ${OpenCASCADE_INCLUDE_DIR})
+target_link_libraries(hexpen_occt INTERFACE
+  TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO
+  TKShHealing TKBool TKOffset TKMesh TKXSBase TKSTEP TKSTEPBase TKIGES)
+
+add_subdirectory(input)
+add_subdirectory(gestures)
+add_subdirectory(core)
+add_subdirectory(render)
+add_subdirectory(app)
+
+enable_testing()
+find_package(GTest REQUIRED CONFIG)
+add_subdirectory(tests)
+if(HEXPEN_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+  add_subdirectory(bench)
+endif()

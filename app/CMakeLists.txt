@@ -1,0 +1,10 @@
+# app: the `hexpen` executable. Parses arguments and wires the layers; no logic of its own.
+add_executable(hexpen
+  main.cpp
+  demo_command.cpp
+)
+target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}")
+target_compile_options(hexpen PRIVATE ${HEXPEN_WARNINGS})
+target_link_libraries(hexpen PRIVATE
+  hexpen_input hexpen_gestures hexpen_core hexpen_render
+  CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -1,0 +1,88 @@
+// `hexpen demo`: the main job on the bundled default model. For now it builds the two-hole
+// block, writes it as STEP, reads it back to check the file, renders a picture and prints the
+// summary; later issues extend it to a pen session replayed all the way to a hex mesh.
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli.hpp"
+#include "core/step_io.hpp"
+#include "core/two_hole_block.hpp"
+#include "render/render_error.hpp"
+#include "render/snapshot.hpp"
+
+namespace hexpen::app {
+namespace {
+
+struct DemoOptions {
+  std::string out_dir = "out/demo";
+  bool json = false;
+  bool picture = true;
+};
+
+nlohmann::json summary_json(const core::ModelSummary& s) {
+  return {{"volumes", s.volumes}, {"surfaces", s.surfaces}, {"curves", s.curves},
+          {"vertices", s.vertices}, {"volume", s.volume},   {"area", s.area},
+          {"bbox", s.bbox}};
+}
+
+void run_demo(const DemoOptions& opt) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(opt.out_dir, ec);
+  if (ec) throw UserError(opt.out_dir + ": cannot create directory: " + ec.message());
+
+  core::Model model = core::make_two_hole_block();
+  const std::string step_path = (fs::path(opt.out_dir) / "two_hole_block.step").string();
+  core::write_step(model, step_path);
+  core::ModelSummary written = model.summary();
+  core::ModelSummary reread = core::read_step(step_path).summary();
+
+  std::string png_path, picture_note;
+  if (opt.picture) {
+    try {
+      png_path = (fs::path(opt.out_dir) / "two_hole_block.png").string();
+      render::write_png(render::snapshot(model), png_path);
+    } catch (const render::RenderError& e) {
+      png_path.clear();
+      picture_note = e.what();
+    }
+  }
+
+  if (opt.json) {
+    nlohmann::json j = {{"model", "two-hole block 100 x 60 x 40 mm"},
+                        {"step", step_path},
+                        {"summary", summary_json(written)},
+                        {"step_reread", summary_json(reread)},
+                        {"png", png_path}};
+    if (!picture_note.empty()) j["png_skipped"] = picture_note;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "hexpen demo: two-hole block 100 x 60 x 40 mm, holes along z and y\n"
+            << "  volumes " << written.volumes << ", surfaces " << written.surfaces << ", curves "
+            << written.curves << ", vertices " << written.vertices << "\n"
+            << "  volume " << written.volume << " mm^3, area " << written.area << " mm^2\n"
+            << "  bbox (" << written.bbox[0] << ", " << written.bbox[1] << ", " << written.bbox[2]
+            << ") - (" << written.bbox[3] << ", " << written.bbox[4] << ", " << written.bbox[5]
+            << ")\n"
+            << "  wrote " << step_path << " (read back: " << reread.volumes << " volume, "
+            << reread.surfaces << " surfaces, volume " << reread.volume << " mm^3)\n";
+  if (!png_path.empty()) std::cout << "  wrote " << png_path << "\n";
+  if (!picture_note.empty()) std::cout << "  picture skipped: " << picture_note << "\n";
+}
+
+}  // namespace
+
+void add_demo_command(CLI::App& app) {
+  auto opt = std::make_shared<DemoOptions>();
+  CLI::App* cmd = app.add_subcommand("demo", "Run the main job on the bundled default model");
+  cmd->add_option("--out", opt->out_dir, "Directory for the files the demo writes")
+      ->capture_default_str();
+  cmd->add_flag("--json", opt->json, "Print the summary as JSON");
+  cmd->add_flag("!--no-picture", opt->picture, "Do not render the PNG picture");
+  cmd->callback([opt] { run_demo(*opt); });
+}
+
+}  // namespace hexpen::app

@@ -1,0 +1,50 @@
+#include "core/tessellate.hpp"
+
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Tool.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopExp.hxx>
+#include <TopLoc_Location.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Face.hxx>
+
+#include "core/model_impl.hpp"
+
+namespace hexpen::core {
+
+TriangleMesh tessellate(const Model& model, double deflection) {
+  TriangleMesh mesh;
+  if (model.empty()) return mesh;
+  const TopoDS_Shape& shape = model.impl().shape;
+  BRepMesh_IncrementalMesh mesher(shape, deflection, /*isRelative=*/false, /*angle=*/0.3);
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(shape, TopAbs_FACE, faces);
+  for (int f = 1; f <= faces.Extent(); ++f) {
+    const TopoDS_Face& face = TopoDS::Face(faces(f));
+    TopLoc_Location loc;
+    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull()) continue;
+    if (!tri->HasNormals()) tri->ComputeNormals();
+    const gp_Trsf& trsf = loc.Transformation();
+    const bool reversed = face.Orientation() == TopAbs_REVERSED;
+    const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+    for (int i = 1; i <= tri->NbNodes(); ++i) {
+      gp_Pnt p = tri->Node(i).Transformed(trsf);
+      gp_Dir n = tri->Normal(i).Transformed(trsf);
+      if (reversed) n.Reverse();
+      mesh.positions.push_back({float(p.X()), float(p.Y()), float(p.Z())});
+      mesh.normals.push_back({float(n.X()), float(n.Y()), float(n.Z())});
+    }
+    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+      int a, b, c;
+      tri->Triangle(t).Get(a, b, c);
+      if (reversed) std::swap(b, c);
+      mesh.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
+      mesh.triangle_surface.push_back(f);
+    }
+  }
+  return mesh;
+}
+
+}  // namespace hexpen::core

@@ -1,0 +1,16 @@
+#pragma once
+// A triangulated view of the model's surfaces, for drawing and picking. Plain data, no OCCT.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace hexpen::core {
+
+struct TriangleMesh {
+  std::vector<std::array<float, 3>> positions;
+  std::vector<std::array<float, 3>> normals;     // per vertex, pointing out of the solid
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<int> triangle_surface;             // 1-based surface index of each triangle
+};
+
+}  // namespace hexpen::core

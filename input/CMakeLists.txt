@@ -1,0 +1,9 @@
+# input: tablet devices and recorded event streams -> PenSample. Knows nothing of geometry.
+add_library(hexpen_input
+  pen_sample.cpp
+  evemu_reader.cpp
+  evdev_pen_decoder.cpp
+)
+target_include_directories(hexpen_input PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(hexpen_input PRIVATE ${HEXPEN_WARNINGS})
+target_link_libraries(hexpen_input PRIVATE PkgConfig::LIBEVDEV)

@@ -1,0 +1,45 @@
+#include "render/gl_context.hpp"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+namespace hexpen::render {
+namespace {
+
+std::string last_glfw_error() {
+  const char* text = nullptr;
+  glfwGetError(&text);
+  return text ? text : "unknown GLFW error";
+}
+
+}  // namespace
+
+GlContext::GlContext(int width, int height, bool visible, const std::string& title) {
+  if (!glfwInit())
+    throw RenderError("cannot start GLFW (no display? run under xvfb-run): " + last_glfw_error());
+  glfwDefaultWindowHints();
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+  window_ = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window_) {
+    std::string why = last_glfw_error();
+    glfwTerminate();
+    throw RenderError("cannot create an OpenGL 3.3 core window: " + why);
+  }
+  glfwMakeContextCurrent(window_);
+}
+
+GlContext::~GlContext() {
+  glfwDestroyWindow(window_);
+  glfwTerminate();
+}
+
+std::string GlContext::renderer_name() const {
+  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  return name ? name : "";
+}
+
+}  // namespace hexpen::render

@@ -1,0 +1,26 @@
+#pragma once
+// An OpenGL 3.3 core context from GLFW. Hidden for offscreen work (snapshots, tests under
+// xvfb-run with Mesa's llvmpipe), visible for the viewer.
+#include <string>
+
+#include "render/render_error.hpp"
+
+struct GLFWwindow;
+
+namespace hexpen::render {
+
+class GlContext {
+ public:
+  GlContext(int width, int height, bool visible, const std::string& title = "hexpen");
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  GLFWwindow* window() const { return window_; }
+  std::string renderer_name() const;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+ private:
+  GLFWwindow* window_ = nullptr;
+};
+
+}  // namespace hexpen::render

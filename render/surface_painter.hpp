@@ -1,0 +1,32 @@
+#pragma once
+// Draws the model's triangulated surfaces, each surface in its own colour, lit from the eye.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "core/triangle_mesh.hpp"
+#include "render/camera.hpp"
+
+namespace hexpen::render {
+
+class ShaderProgram;
+
+// The colour of surface `id` (1-based): a fixed palette so a surface keeps its colour.
+std::array<float, 3> surface_colour(int id);
+
+class SurfacePainter {
+ public:
+  explicit SurfacePainter(const core::TriangleMesh& mesh);  // needs a current GL context
+  ~SurfacePainter();
+  SurfacePainter(const SurfacePainter&) = delete;
+  SurfacePainter& operator=(const SurfacePainter&) = delete;
+
+  void draw(const Camera& camera) const;
+
+ private:
+  std::unique_ptr<ShaderProgram> program_;
+  unsigned vao_ = 0, vbo_ = 0;
+  int vertex_count_ = 0;
+};
+
+}  // namespace hexpen::render

@@ -1,0 +1,5 @@
+set_property(DIRECTORY APPEND PROPERTY LABELS core)
+hexpen_test(test_core
+  SOURCES two_hole_block_test.cpp step_io_test.cpp tessellate_test.cpp
+  LIBS hexpen_core Eigen3::Eigen
+  LABEL sanitize)

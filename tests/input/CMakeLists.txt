@@ -1,0 +1,5 @@
+set_property(DIRECTORY APPEND PROPERTY LABELS input)
+hexpen_test(test_input
+  SOURCES evemu_reader_test.cpp evdev_pen_decoder_test.cpp
+  LIBS hexpen_input
+  LABEL sanitize)
