@@ -55,7 +55,7 @@ add_library(hexpen_occt INTERFACE)
 target_include_directories(hexpen_occt SYSTEM INTERFACE ${OpenCASCADE_INCLUDE_DIR})
 target_link_libraries(hexpen_occt INTERFACE
   TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim TKBO
-  TKShHealing TKBool TKOffset TKMesh TKXSBase TKSTEP TKSTEPBase TKIGES)
+  TKShHealing TKBool TKOffset TKMesh TKXSBase TKSTEP TKSTEPBase TKIGES TKXDESTEP)
 
 add_subdirectory(input)
 add_subdirectory(gestures)

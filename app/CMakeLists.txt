@@ -2,6 +2,7 @@
 add_executable(hexpen
   main.cpp
   demo_command.cpp
+  run_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}")
 target_compile_options(hexpen PRIVATE ${HEXPEN_WARNINGS})

@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli.hpp"
-#include "core/step_io.hpp"
+#include "core/cad_io.hpp"
 #include "core/two_hole_block.hpp"
 #include "render/render_error.hpp"
 #include "render/snapshot.hpp"
@@ -35,9 +35,9 @@ void run_demo(const DemoOptions& opt) {
 
   core::Model model = core::make_two_hole_block();
   const std::string step_path = (fs::path(opt.out_dir) / "two_hole_block.step").string();
-  core::write_step(model, step_path);
+  core::export_step(model, step_path);
   core::ModelSummary written = model.summary();
-  core::ModelSummary reread = core::read_step(step_path).summary();
+  core::ModelSummary reread = core::import_cad(step_path).summary();
 
   std::string png_path, picture_note;
   if (opt.picture) {

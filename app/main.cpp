@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/cli.hpp"
+#include "core/command.hpp"
 #include "core/model.hpp"
 #include "gestures/stroke_dataset.hpp"
 #include "input/evdev_recording.hpp"
@@ -19,6 +20,7 @@ bool is_user_error(const std::exception& e) {
          dynamic_cast<const hexpen::input::RecordingError*>(&e) ||
          dynamic_cast<const hexpen::gestures::DatasetError*>(&e) ||
          dynamic_cast<const hexpen::core::ModelError*>(&e) ||
+         dynamic_cast<const hexpen::core::CommandError*>(&e) ||
          dynamic_cast<const hexpen::render::RenderError*>(&e);
 }
 
@@ -29,6 +31,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("hexpen ") + HEXPEN_VERSION);
   app.require_subcommand(1);
   hexpen::app::add_demo_command(app);
+  hexpen::app::add_run_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,10 +1,12 @@
 #pragma once
-// The solid being decomposed. OpenCASCADE stays behind the pimpl so this header is cheap to
-// include; code inside core/ that needs the shape includes "core/model_impl.hpp".
+// The solid being decomposed: a set of volumes with stable integer IDs for volumes, surfaces,
+// curves and vertices (Cubit's vocabulary). OpenCASCADE stays behind the pimpl so this header
+// is cheap to include; code inside core/ that needs the shapes includes "core/model_impl.hpp".
 #include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace hexpen::core {
 
@@ -16,9 +18,26 @@ class ModelError : public std::runtime_error {
 
 struct ModelSummary {
   int volumes = 0, surfaces = 0, curves = 0, vertices = 0;
-  double volume = 0;                  // mm^3, sum over solids
-  double area = 0;                    // mm^2, sum over faces
+  double volume = 0;                  // mm^3, sum over volumes
+  double area = 0;                    // mm^2, sum over distinct surfaces
+  // How far `volume` can move without any material being lost: each surface may sit anywhere
+  // within its OpenCASCADE tolerance, so the sum of tolerance x area over the surfaces.
+  double volume_tolerance = 0;
   std::array<double, 6> bbox{};       // xmin ymin zmin xmax ymax zmax
+};
+
+struct VolumeInfo {
+  int id = 0;
+  double volume = 0;
+  int surfaces = 0;
+  std::array<double, 3> centroid{};
+};
+
+// How the volumes' surfaces are shared: a surface bounding two volumes is merged (one mesh).
+struct TopologyReport {
+  int shared_surfaces = 0;    // bound exactly two volumes
+  int free_surfaces = 0;      // bound exactly one volume
+  int nonmanifold_surfaces = 0;  // bound three or more
 };
 
 class Model {
@@ -28,11 +47,20 @@ class Model {
   Model();
   explicit Model(std::unique_ptr<Impl> impl);
   ~Model();
+  Model(const Model&);             // cheap: OpenCASCADE shapes are shared, never mutated
+  Model& operator=(const Model&);
   Model(Model&&) noexcept;
   Model& operator=(Model&&) noexcept;
 
   bool empty() const;
   ModelSummary summary() const;
+  std::vector<VolumeInfo> volumes() const;  // by increasing id
+  std::vector<int> volume_ids() const;
+  TopologyReport topology() const;
+  // Pairs of free surfaces of different volumes that lie on each other without being one
+  // surface: the mesh would not be conformal there. Imprint and merge remove them. Costs a
+  // distance query per pair of nearby surfaces.
+  int unmerged_overlaps() const;
 
   Impl& impl() { return *impl_; }
   const Impl& impl() const { return *impl_; }

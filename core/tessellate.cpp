@@ -16,7 +16,7 @@ namespace hexpen::core {
 TriangleMesh tessellate(const Model& model, double deflection) {
   TriangleMesh mesh;
   if (model.empty()) return mesh;
-  const TopoDS_Shape& shape = model.impl().shape;
+  const TopoDS_Compound shape = model.impl().compound();
   BRepMesh_IncrementalMesh mesher(shape, deflection, /*isRelative=*/false, /*angle=*/0.3);
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
@@ -41,7 +41,7 @@ TriangleMesh tessellate(const Model& model, double deflection) {
       tri->Triangle(t).Get(a, b, c);
       if (reversed) std::swap(b, c);
       mesh.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
-      mesh.triangle_surface.push_back(f);
+      mesh.triangle_surface.push_back(model.impl().ids.id(EntityKind::Surface, face));
     }
   }
   return mesh;

@@ -10,7 +10,7 @@ struct TriangleMesh {
   std::vector<std::array<float, 3>> positions;
   std::vector<std::array<float, 3>> normals;     // per vertex, pointing out of the solid
   std::vector<std::array<std::uint32_t, 3>> triangles;
-  std::vector<int> triangle_surface;             // 1-based surface index of each triangle
+  std::vector<int> triangle_surface;             // surface ID of each triangle
 };
 
 }  // namespace hexpen::core

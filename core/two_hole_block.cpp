@@ -23,9 +23,7 @@ Model make_two_hole_block(const TwoHoleBlock& p) {
   if (!first.IsDone()) throw ModelError("two-hole block: cutting the z hole failed");
   BRepAlgoAPI_Cut second(first.Shape(), y_hole);
   if (!second.IsDone()) throw ModelError("two-hole block: cutting the y hole failed");
-  auto impl = std::make_unique<Model::Impl>();
-  impl->shape = second.Shape();
-  return Model(std::move(impl));
+  return model_from_shape(second.Shape());
 }
 
 }  // namespace hexpen::core

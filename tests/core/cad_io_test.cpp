@@ -1,4 +1,4 @@
-#include "core/step_io.hpp"
+#include "core/cad_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,12 +17,12 @@ std::string temp_path(const std::string& name) {
       .string();
 }
 
-TEST(StepIo, RoundTripsTheTwoHoleBlock) {
+TEST(CadIo, RoundTripsTheTwoHoleBlock) {
   Model model = make_two_hole_block();
   const auto path = temp_path("block.step");
-  write_step(model, path);
+  export_step(model, path);
   auto before = model.summary();
-  auto after = read_step(path).summary();
+  auto after = import_cad(path).summary();
   EXPECT_EQ(after.volumes, before.volumes);
   EXPECT_EQ(after.surfaces, before.surfaces);
   EXPECT_EQ(after.curves, before.curves);
@@ -30,21 +30,21 @@ TEST(StepIo, RoundTripsTheTwoHoleBlock) {
   std::filesystem::remove(path);
 }
 
-TEST(StepIo, NamesTheFileItCannotRead) {
+TEST(CadIo, NamesTheFileItCannotRead) {
   try {
-    read_step("/nonexistent/part.step");
+    import_cad("/nonexistent/part.step");
     FAIL();
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/part.step"), std::string::npos);
   }
   const auto junk = temp_path("junk.step");
   std::ofstream(junk) << "ISO-10303-21;\nthis is not STEP\n";
-  EXPECT_THROW(read_step(junk), ModelError);
+  EXPECT_THROW(import_cad(junk), ModelError);
   std::filesystem::remove(junk);
 }
 
-TEST(StepIo, RefusesToWriteAnEmptyModel) {
-  EXPECT_THROW(write_step(Model(), temp_path("empty.step")), ModelError);
+TEST(CadIo, RefusesToWriteAnEmptyModel) {
+  EXPECT_THROW(export_step(Model(), temp_path("empty.step")), ModelError);
 }
 
 }  // namespace

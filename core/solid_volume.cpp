@@ -1,0 +1,76 @@
+#include "core/solid_volume.hpp"
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GProp_GProps.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+
+#include <cmath>
+
+namespace hexpen::core {
+namespace {
+
+struct MeshVolume {
+  double volume = 0;
+  double curved_area = 0;  // of the faces that are not planes: only they have chordal error
+  gp_XYZ moment{0, 0, 0};  // first moment, for the centroid
+  bool complete = true;
+};
+
+// Divergence theorem over a triangulation of a copy (the solid's own faces stay untouched).
+MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
+  TopoDS_Shape copy = BRepBuilderAPI_Copy(solid, /*copyGeom=*/false).Shape();
+  BRepMesh_IncrementalMesh mesher(copy, deflection, /*isRelative=*/false, /*angle=*/0.2);
+  MeshVolume m;
+  for (TopExp_Explorer ex(copy, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face& face = TopoDS::Face(ex.Current());
+    TopLoc_Location loc;
+    Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull()) {
+      m.complete = false;
+      continue;
+    }
+    const bool reversed = face.Orientation() == TopAbs_REVERSED;
+    const bool planar = BRepAdaptor_Surface(face, /*restriction=*/false).GetType() == GeomAbs_Plane;
+    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+      int a, b, c;
+      tri->Triangle(t).Get(a, b, c);
+      if (reversed) std::swap(b, c);
+      gp_XYZ A = tri->Node(a).Transformed(loc).XYZ(), B = tri->Node(b).Transformed(loc).XYZ(),
+             C = tri->Node(c).Transformed(loc).XYZ();
+      double v = A.Dot(B.Crossed(C)) / 6;
+      m.volume += v;
+      m.moment += (A + B + C) * (v / 4);  // the tetrahedron with the origin has centroid (A+B+C)/4
+      if (!planar) m.curved_area += (B - A).Crossed(C - A).Modulus() / 2;
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
+SolidMeasure measure_solid(const TopoDS_Shape& solid) {
+  GProp_GProps props;
+  BRepGProp::VolumeProperties(solid, props, /*OnlyClosed=*/true);
+  SolidMeasure exact{props.Mass(), props.CentreOfMass(), false};
+
+  Bnd_Box box;
+  BRepBndLib::Add(solid, box);
+  if (box.IsVoid()) return exact;
+  const double deflection = 3e-4 * std::sqrt(box.SquareExtent());
+  MeshVolume mesh = triangulated_volume(solid, deflection);
+  if (!mesh.complete || mesh.volume <= 0) return exact;
+  // Chords cut inside curved faces by at most `deflection` (on average 2/3 of it), so the
+  // triangulation's volume is within deflection x curved area of the truth.
+  if (std::abs(exact.volume - mesh.volume) <= deflection * mesh.curved_area) return exact;
+  return {mesh.volume, gp_Pnt(mesh.moment / mesh.volume), true};
+}
+
+}  // namespace hexpen::core
