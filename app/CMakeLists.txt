@@ -4,7 +4,8 @@ add_executable(hexpen
   demo_command.cpp
   run_command.cpp
 )
-target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
+  HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(hexpen PRIVATE ${HEXPEN_WARNINGS})
 target_link_libraries(hexpen PRIVATE
   hexpen_input hexpen_gestures hexpen_core hexpen_render

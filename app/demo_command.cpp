@@ -1,6 +1,7 @@
-// `hexpen demo`: the main job on the bundled default model. For now it builds the two-hole
-// block, writes it as STEP, reads it back to check the file, renders a picture and prints the
-// summary; later issues extend it to a pen session replayed all the way to a hex mesh.
+// `hexpen demo`: the main job on the bundled default model. It builds the two-hole block, writes
+// it as STEP, runs the bundled decomposition journal on it through a Session (which records its
+// own journal), renders a picture and prints the summary; later issues extend it to a pen session
+// replayed all the way to a hex mesh.
 #include <filesystem>
 #include <iostream>
 
@@ -8,6 +9,7 @@
 
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
+#include "core/session.hpp"
 #include "core/two_hole_block.hpp"
 #include "render/render_error.hpp"
 #include "render/snapshot.hpp"
@@ -17,6 +19,7 @@ namespace {
 
 struct DemoOptions {
   std::string out_dir = "out/demo";
+  std::string journal = HEXPEN_DATA_DIR "/demo/cut_between_holes.jou";
   bool json = false;
   bool picture = true;
 };
@@ -39,11 +42,19 @@ void run_demo(const DemoOptions& opt) {
   core::ModelSummary written = model.summary();
   core::ModelSummary reread = core::import_cad(step_path).summary();
 
+  // The decomposition, as a user's session would record it.
+  const std::string session_journal = (fs::path(opt.out_dir) / "session.jou").string();
+  fs::remove(session_journal, ec);
+  core::Session session(session_journal, opt.out_dir);
+  const std::vector<core::CommandOutcome> outcomes = core::run_journal(session, opt.journal);
+  const core::Model& decomposed = session.model();
+  const core::TopologyReport topo = decomposed.topology();
+
   std::string png_path, picture_note;
   if (opt.picture) {
     try {
-      png_path = (fs::path(opt.out_dir) / "two_hole_block.png").string();
-      render::write_png(render::snapshot(model), png_path);
+      png_path = (fs::path(opt.out_dir) / "two_hole_block_decomposed.png").string();
+      render::write_png(render::snapshot(decomposed), png_path);
     } catch (const render::RenderError& e) {
       png_path.clear();
       picture_note = e.what();
@@ -55,7 +66,15 @@ void run_demo(const DemoOptions& opt) {
                         {"step", step_path},
                         {"summary", summary_json(written)},
                         {"step_reread", summary_json(reread)},
+                        {"journal", session_journal},
+                        {"decomposed", summary_json(decomposed.summary())},
+                        {"shared_surfaces", topo.shared_surfaces},
+                        {"free_surfaces", topo.free_surfaces},
                         {"png", png_path}};
+    nlohmann::json volumes = nlohmann::json::array();
+    for (const auto& v : decomposed.volumes())
+      volumes.push_back({{"id", v.id}, {"volume", v.volume}, {"faces", v.surfaces}});
+    j["volumes"] = volumes;
     if (!picture_note.empty()) j["png_skipped"] = picture_note;
     std::cout << j.dump(2) << "\n";
     return;
@@ -68,7 +87,13 @@ void run_demo(const DemoOptions& opt) {
             << ") - (" << written.bbox[3] << ", " << written.bbox[4] << ", " << written.bbox[5]
             << ")\n"
             << "  wrote " << step_path << " (read back: " << reread.volumes << " volume, "
-            << reread.surfaces << " surfaces, volume " << reread.volume << " mm^3)\n";
+            << reread.surfaces << " surfaces, volume " << reread.volume << " mm^3)\n"
+            << "  decomposition (" << opt.journal << "):\n";
+  for (const auto& o : outcomes) std::cout << "    " << o.text << "  -> " << o.message << "\n";
+  for (const auto& v : decomposed.volumes())
+    std::cout << "  volume " << v.id << ": " << v.volume << " mm^3, " << v.surfaces << " surfaces\n";
+  std::cout << "  " << topo.shared_surfaces << " shared surface(s), " << topo.free_surfaces
+            << " free; journal " << session_journal << "\n";
   if (!png_path.empty()) std::cout << "  wrote " << png_path << "\n";
   if (!picture_note.empty()) std::cout << "  picture skipped: " << picture_note << "\n";
 }
@@ -79,6 +104,8 @@ void add_demo_command(CLI::App& app) {
   auto opt = std::make_shared<DemoOptions>();
   CLI::App* cmd = app.add_subcommand("demo", "Run the main job on the bundled default model");
   cmd->add_option("--out", opt->out_dir, "Directory for the files the demo writes")
+      ->capture_default_str();
+  cmd->add_option("--journal", opt->journal, "Decomposition journal to run on the block")
       ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print the summary as JSON");
   cmd->add_flag("!--no-picture", opt->picture, "Do not render the PNG picture");

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_hexpen.hpp"
@@ -43,6 +44,40 @@ TEST(Cli, DemoWritesTheBlockAsStepAndPrintsItsSummary) {
   EXPECT_EQ(j["step_reread"]["surfaces"], 8);
   EXPECT_NEAR(j["step_reread"]["volume"].get<double>(), j["summary"]["volume"].get<double>(), 1e-3);
   EXPECT_TRUE(std::filesystem::exists(dir / "two_hole_block.step"));
+  // The bundled journal cuts it into two halves that share the cut face.
+  ASSERT_EQ(j["volumes"].size(), 2u);
+  EXPECT_EQ(j["shared_surfaces"], 1);
+  EXPECT_NEAR(j["decomposed"]["volume"].get<double>(), j["summary"]["volume"].get<double>(), 1e-3);
+  EXPECT_TRUE(std::filesystem::exists(dir / "two_hole_block_decomposed.step"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "session.jou"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RunExecutesAJournalAndPrintsJson) {
+  auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_run";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "cut.jou") << "brick x 10\nwebcut volume 1 with plane zplane offset 2\n";
+  auto r = run_hexpen("run --json '" + (dir / "cut.jou").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["volumes"].size(), 2u);
+  EXPECT_EQ(j["volumes"][0]["id"], 1);
+  EXPECT_EQ(j["volumes"][0]["faces"], 6);
+  EXPECT_NEAR(j["total_volume"].get<double>(), 1000, 1e-6);
+  EXPECT_EQ(j["shared_faces"], 1);
+  EXPECT_EQ(j["free_faces"], 10);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, RunNamesTheJournalLineAtFaultAndExitsWithOne) {
+  auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_run_bad";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "bad.jou") << "brick x 10\nwebcut volume 4 with plane xplane\n";
+  auto r = run_hexpen("run '" + (dir / "bad.jou").string() + "'", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("bad.jou:2: 'webcut volume 4 with plane xplane': volume 4 does not exist"),
+            std::string::npos)
+      << r.out;
   std::filesystem::remove_all(dir);
 }
 
