@@ -19,6 +19,8 @@ endif()
 
 option(HEXPEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXPEN_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+set(HEXPEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Third-party test data; tests and benchmarks that need it skip when it is absent")
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

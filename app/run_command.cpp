@@ -28,6 +28,7 @@ nlohmann::json model_json(const core::Model& model, double seconds) {
   auto topo = model.topology();
   return {{"volumes", volumes},
           {"total_volume", total},
+          {"bbox", model.summary().bbox},
           {"shared_faces", topo.shared_surfaces},
           {"free_faces", topo.free_surfaces},
           {"nonmanifold_faces", topo.nonmanifold_surfaces},

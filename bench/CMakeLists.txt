@@ -2,3 +2,8 @@
 add_executable(bench_input bench_input.cpp)
 target_compile_options(bench_input PRIVATE ${HEXPEN_WARNINGS})
 target_link_libraries(bench_input PRIVATE hexpen_input benchmark::benchmark_main)
+
+add_executable(bench_core bench_core.cpp)
+target_compile_options(bench_core PRIVATE ${HEXPEN_WARNINGS})
+target_compile_definitions(bench_core PRIVATE HEXPEN_SHARED_DATA="${HEXPEN_SHARED_DATA}")
+target_link_libraries(bench_core PRIVATE hexpen_core hexpen_occt benchmark::benchmark_main)

@@ -3,7 +3,6 @@
 #include <BRepBndLib.hxx>
 #include <BRepGProp.hxx>
 #include <BRep_Builder.hxx>
-#include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GProp_GProps.hxx>
 #include <TopAbs_ShapeEnum.hxx>
@@ -11,7 +10,6 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
-#include <TopoDS.hxx>
 
 #include <algorithm>
 #include <set>
@@ -28,9 +26,10 @@ TopoDS_Compound Model::Impl::compound() const {
   return c;
 }
 
-const SolidMeasure& Model::Impl::measure(const TopoDS_Shape& solid) const {
-  if (const SolidMeasure* known = measures->Seek(solid)) return *known;
-  return *measures->Bound(solid, measure_solid(solid));
+const SolidMeasure& Model::Impl::measure(const TopoDS_Shape& solid, bool verified) const {
+  if (const SolidMeasure* known = measures->Seek(solid))
+    if (known->verified || !verified) return *known;
+  return *measures->Bound(solid, measure_solid(solid, verified));
 }
 
 const Model::Impl::Volume* Model::Impl::find_volume(int id) const {
@@ -107,19 +106,30 @@ ModelSummary Model::summary() const {
   s.surfaces = count(shape, TopAbs_FACE);
   s.curves = count(shape, TopAbs_EDGE);
   s.vertices = count(shape, TopAbs_VERTEX);
-  for (const auto& v : impl_->volumes) s.volume += impl_->measure(v.solid).volume;
+  s.volume = total_volume();
   TopTools_IndexedMapOfShape faces;  // each shared face once
   TopExp::MapShapes(shape, TopAbs_FACE, faces);
   for (int i = 1; i <= faces.Extent(); ++i) {
     GProp_GProps props;
     BRepGProp::SurfaceProperties(faces(i), props);
     s.area += props.Mass();
-    s.volume_tolerance += props.Mass() * BRep_Tool::Tolerance(TopoDS::Face(faces(i)));
   }
   Bnd_Box box;
   BRepBndLib::AddOptimal(shape, box, /*useTriangulation=*/false);
   if (!box.IsVoid()) box.Get(s.bbox[0], s.bbox[1], s.bbox[2], s.bbox[3], s.bbox[4], s.bbox[5]);
   return s;
+}
+
+double Model::total_volume(bool verified) const {
+  double v = 0;
+  for (const auto& volume : impl_->volumes) v += impl_->measure(volume.solid, verified).volume;
+  return v;
+}
+
+double Model::volume_tolerance() const {
+  double t = 0;
+  for (const auto& volume : impl_->volumes) t += impl_->measure(volume.solid, true).tolerance_volume;
+  return t;
 }
 
 std::vector<VolumeInfo> Model::volumes() const {

@@ -20,9 +20,6 @@ struct ModelSummary {
   int volumes = 0, surfaces = 0, curves = 0, vertices = 0;
   double volume = 0;                  // mm^3, sum over volumes
   double area = 0;                    // mm^2, sum over distinct surfaces
-  // How far `volume` can move without any material being lost: each surface may sit anywhere
-  // within its OpenCASCADE tolerance, so the sum of tolerance x area over the surfaces.
-  double volume_tolerance = 0;
   std::array<double, 6> bbox{};       // xmin ymin zmin xmax ymax zmax
 };
 
@@ -54,6 +51,12 @@ class Model {
 
   bool empty() const;
   ModelSummary summary() const;
+  // mm^3; cheap once measured (measures are cached per solid). `verified` cross-checks
+  // OpenCASCADE's integral against a triangulation (slower; see core/solid_volume.hpp).
+  double total_volume(bool verified = false) const;
+  // How far total_volume() can move without any material being lost: each surface may lie
+  // anywhere within its OpenCASCADE tolerance, so the sum of tolerance x area.
+  double volume_tolerance() const;
   std::vector<VolumeInfo> volumes() const;  // by increasing id
   std::vector<int> volume_ids() const;
   TopologyReport topology() const;

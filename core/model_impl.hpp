@@ -28,7 +28,8 @@ struct Model::Impl {
   // change, and the cache's keys keep them alive, so an entry cannot go stale.
   std::shared_ptr<NCollection_DataMap<TopoDS_Shape, SolidMeasure, TopTools_ShapeMapHasher>> measures =
       std::make_shared<NCollection_DataMap<TopoDS_Shape, SolidMeasure, TopTools_ShapeMapHasher>>();
-  const SolidMeasure& measure(const TopoDS_Shape& solid) const;
+  // The solid's measure, from the cache; `verified` asks for the triangulation cross-check.
+  const SolidMeasure& measure(const TopoDS_Shape& solid, bool verified = false) const;
 
   // All volumes as one compound; shared faces stay one shape.
   TopoDS_Compound compound() const;

@@ -20,6 +20,7 @@ namespace {
 struct MeshVolume {
   double volume = 0;
   double curved_area = 0;  // of the faces that are not planes: only they have chordal error
+  double tolerance_volume = 0;
   gp_XYZ moment{0, 0, 0};  // first moment, for the centroid
   bool complete = true;
 };
@@ -39,6 +40,7 @@ MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
     }
     const bool reversed = face.Orientation() == TopAbs_REVERSED;
     const bool planar = BRepAdaptor_Surface(face, /*restriction=*/false).GetType() == GeomAbs_Plane;
+    const double face_tolerance = BRep_Tool::Tolerance(face);
     for (int t = 1; t <= tri->NbTriangles(); ++t) {
       int a, b, c;
       tri->Triangle(t).Get(a, b, c);
@@ -48,7 +50,9 @@ MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
       double v = A.Dot(B.Crossed(C)) / 6;
       m.volume += v;
       m.moment += (A + B + C) * (v / 4);  // the tetrahedron with the origin has centroid (A+B+C)/4
-      if (!planar) m.curved_area += (B - A).Crossed(C - A).Modulus() / 2;
+      const double area = (B - A).Crossed(C - A).Modulus() / 2;
+      if (!planar) m.curved_area += area;
+      m.tolerance_volume += face_tolerance * area;
     }
   }
   return m;
@@ -56,21 +60,24 @@ MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
 
 }  // namespace
 
-SolidMeasure measure_solid(const TopoDS_Shape& solid) {
+SolidMeasure measure_solid(const TopoDS_Shape& solid, bool verify) {
   GProp_GProps props;
   BRepGProp::VolumeProperties(solid, props, /*OnlyClosed=*/true);
-  SolidMeasure exact{props.Mass(), props.CentreOfMass(), false};
+  SolidMeasure exact{props.Mass(), props.CentreOfMass()};
+  if (!verify) return exact;
+  exact.verified = true;
 
   Bnd_Box box;
   BRepBndLib::Add(solid, box);
   if (box.IsVoid()) return exact;
-  const double deflection = 3e-4 * std::sqrt(box.SquareExtent());
+  const double deflection = 5e-4 * std::sqrt(box.SquareExtent());
   MeshVolume mesh = triangulated_volume(solid, deflection);
   if (!mesh.complete || mesh.volume <= 0) return exact;
+  exact.tolerance_volume = mesh.tolerance_volume;
   // Chords cut inside curved faces by at most `deflection` (on average 2/3 of it), so the
   // triangulation's volume is within deflection x curved area of the truth.
   if (std::abs(exact.volume - mesh.volume) <= deflection * mesh.curved_area) return exact;
-  return {mesh.volume, gp_Pnt(mesh.moment / mesh.volume), true};
+  return {mesh.volume, gp_Pnt(mesh.moment / mesh.volume), true, true, mesh.tolerance_volume};
 }
 
 }  // namespace hexpen::core

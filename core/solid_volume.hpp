@@ -2,9 +2,11 @@
 // Private to core/: the volume and centroid of one solid, robust to OpenCASCADE 7.6's surface
 // integration, which misintegrates some trimmed periodic faces that splitting produces (seen on
 // ../shared's mal_tige.brep cut at y = 27.04: one piece +1.7 %, its triangulation agreeing with
-// the uncut part to 2e-5). The integral is cross-checked against a coarse triangulation's and
-// the triangulation's figure wins when they disagree beyond its chordal error. OCCT's own
-// integral is kept otherwise: on B-spline faces it is good to about 1e-7..1e-4 relative.
+// the uncut part to 2e-5). A verified measure cross-checks the integral against a triangulation's
+// and the triangulation's figure wins when they disagree beyond its chordal error; OCCT's own
+// integral is kept otherwise (on B-spline faces it is good to about 1e-7..1e-4 relative).
+// Triangulating costs more than the cut itself, so callers verify only when the fast figure
+// looks wrong (volume_check.cpp).
 #include <TopoDS_Shape.hxx>
 #include <gp_Pnt.hxx>
 
@@ -13,9 +15,13 @@ namespace hexpen::core {
 struct SolidMeasure {
   double volume = 0;
   gp_Pnt centroid;
-  bool from_triangulation = false;  // the exact integral failed its cross-check
+  bool verified = false;            // cross-checked against a triangulation
+  bool from_triangulation = false;  // the integral failed its cross-check
+  // How far `volume` may move with no material lost: each face may lie anywhere within its
+  // OpenCASCADE tolerance, so the sum of tolerance x area over the faces (verified only).
+  double tolerance_volume = 0;
 };
 
-SolidMeasure measure_solid(const TopoDS_Shape& solid);
+SolidMeasure measure_solid(const TopoDS_Shape& solid, bool verify);
 
 }  // namespace hexpen::core

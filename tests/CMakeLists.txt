@@ -6,8 +6,6 @@
 # Tests that read ../shared/data skip with a message when it is absent.
 include(GoogleTest)
 
-set(HEXPEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "The third-party test data; tests that need it skip when it is absent")
 
 function(hexpen_test name)
   cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})

@@ -35,7 +35,7 @@ TEST_P(CadPart, CutThroughItsCentreImprintedAndMergedKeepsItsVolume) {
   std::snprintf(figure, sizeof figure, "%.3g", change / before.volume);
   RecordProperty("relative_volume_change", figure);
   // Within the measuring precision of OpenCASCADE's volume integration (volume_check.hpp).
-  EXPECT_LE(change, std::max(1e-3 * before.volume, after.volume_tolerance)) << GetParam();
+  EXPECT_LE(change, std::max(1e-3 * before.volume, s.model().volume_tolerance())) << GetParam();
   EXPECT_GT(after.volumes, before.volumes);
   EXPECT_GE(topo.shared_surfaces, 1);
   EXPECT_EQ(topo.nonmanifold_surfaces, 0);
