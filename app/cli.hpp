@@ -15,5 +15,6 @@ class UserError : public std::runtime_error {
 
 void add_demo_command(CLI::App& app);
 void add_run_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
 
 }  // namespace hexpen::app

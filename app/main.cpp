@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   hexpen::app::add_demo_command(app);
   hexpen::app::add_run_command(app);
+  hexpen::app::add_replay_command(app);
 
   try {
     app.parse(argc, argv);

@@ -1,6 +1,7 @@
 # Benchmarks (Google Benchmark). Speed targets are checked here, never in unit tests.
 add_executable(bench_input bench_input.cpp)
 target_compile_options(bench_input PRIVATE ${HEXPEN_WARNINGS})
+target_include_directories(bench_input PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_input PRIVATE hexpen_input benchmark::benchmark_main)
 
 add_executable(bench_core bench_core.cpp)

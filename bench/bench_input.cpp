@@ -1,5 +1,5 @@
-// Decode throughput of the evdev path: the goal is >= 5 M events/s on one core, negligible
-// against a tablet's 200-250 Hz report rate. Run: build/bench/bench_input
+// Decode throughput: the goals are >= 5 M evdev events/s and >= 1 M HID reports/s on one core,
+// negligible against a tablet's 200-250 Hz report rate. Run: build/bench/bench_input
 #include <benchmark/benchmark.h>
 #include <linux/input-event-codes.h>
 
@@ -8,6 +8,8 @@
 
 #include "input/evdev_pen_decoder.hpp"
 #include "input/evemu_reader.hpp"
+#include "input/hid_pen_decoder.hpp"
+#include "tests/input/pen_descriptor.hpp"
 
 namespace {
 
@@ -73,5 +75,21 @@ void BM_EvemuParse(benchmark::State& state) {
       benchmark::Counter(double(events), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_EvemuParse);
+
+void BM_HidPenDecode(benchmark::State& state) {
+  HidPenDecoder decoder(parse_hid_descriptor(hexpen::test::pen_descriptor(), "bench"));
+  std::vector<std::vector<std::uint8_t>> reports;
+  for (int f = 0; f < 1000; ++f)
+    reports.push_back(hexpen::test::pen_report(0x21, 5000 + f, 4000 - f, f * 4, f - 500, 500 - f));
+  for (auto _ : state) {
+    double sum = 0;
+    for (const auto& r : reports)
+      if (auto s = decoder.decode(r, 0)) sum += s->x_mm;
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["reports/s"] =
+      benchmark::Counter(double(reports.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_HidPenDecode);
 
 }  // namespace

@@ -3,6 +3,11 @@ add_library(hexpen_input
   pen_sample.cpp
   evemu_reader.cpp
   evdev_pen_decoder.cpp
+  hid_recording.cpp
+  hid_descriptor.cpp
+  hid_pen_decoder.cpp
+  stroke.cpp
+  replay_summary.cpp
 )
 target_include_directories(hexpen_input PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(hexpen_input PRIVATE ${HEXPEN_WARNINGS})

@@ -81,5 +81,32 @@ TEST(Cli, RunNamesTheJournalLineAtFaultAndExitsWithOne) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, ReplaySummarisesARecordingAsJson) {
+  auto r = run_hexpen("replay '" + std::string(HEXPEN_SOURCE_DIR) + "/tests/input/fixtures/pen_two_strokes.evemu'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "evemu");
+  ASSERT_EQ(j["devices"].size(), 1u);
+  const auto& d = j["devices"][0];
+  EXPECT_EQ(d["vid_pid"], "056a:0315");
+  EXPECT_EQ(d["events"], 30);
+  EXPECT_EQ(d["proximity_in"], 1);
+  EXPECT_EQ(d["strokes"], 2);
+  EXPECT_EQ(d["pressure_frames"], 3);
+  EXPECT_EQ(d["max_pressure_raw"], 8191);
+  EXPECT_EQ(d["tools"], nlohmann::json::array({"pen"}));
+  EXPECT_EQ(d["tilt"], true);
+  EXPECT_TRUE(j.contains("seconds"));
+}
+
+TEST(Cli, ReplayOfAMalformedRecordingNamesTheLine) {
+  auto path = std::filesystem::temp_directory_path() / "hexpen_bad.evemu";
+  std::ofstream(path) << "# EVEMU 1.3\nN: pen\nE: 0.000000 0003 0000 10\nE: 0.1 0003\n";
+  auto r = run_hexpen("replay '" + path.string() + "'", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("hexpen_bad.evemu:4:"), std::string::npos) << r.out;
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace hexpen::test

@@ -1,0 +1,147 @@
+#include "input/replay_summary.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <linux/input-event-codes.h>
+#include <memory>
+#include <stdexcept>
+
+#include "input/evdev_pen_decoder.hpp"
+#include "input/evemu_reader.hpp"
+#include "input/hid_descriptor.hpp"
+#include "input/hid_pen_decoder.hpp"
+#include "input/hid_recording.hpp"
+
+namespace hexpen::input {
+
+void DeviceReplaySummary::count(const PenSample& s, std::int64_t raw_pressure, bool keep) {
+  ++frames;
+  if (s.in_proximity && !was_in_proximity_) ++proximity_in;
+  was_in_proximity_ = s.in_proximity;
+  if (s.in_proximity && s.pressure > 0) ++pressure_frames;
+  if (s.in_proximity) {
+    max_pressure_raw = std::max<std::int64_t>(max_pressure_raw, raw_pressure);
+    tools.insert(std::string(tool_name(s.tool)));
+  }
+  if (keep) samples.push_back(s);
+  if (auto done = strokes_builder_.feed(s)) {
+    ++strokes;
+    if (keep) stroke_list.push_back(std::move(*done));
+  }
+}
+
+void DeviceReplaySummary::end_of_stream(bool keep) {
+  if (auto done = strokes_builder_.finish()) {
+    ++strokes;
+    if (keep) stroke_list.push_back(std::move(*done));
+  }
+}
+
+RecordingFormat parse_recording_format(const std::string& name) {
+  if (name == "auto") return RecordingFormat::Auto;
+  if (name == "evemu") return RecordingFormat::Evemu;
+  if (name == "libinput-record") return RecordingFormat::LibinputRecord;
+  if (name == "evtest") return RecordingFormat::Evtest;
+  if (name == "hid-recorder") return RecordingFormat::HidRecorder;
+  throw std::invalid_argument("unknown recording format '" + name + "'");
+}
+
+namespace {
+
+RecordingFormat sniff(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# EVEMU", 0) == 0) return RecordingFormat::Evemu;
+    // "E: sec.usec type code value" (evemu) against "E: sec.usec len bytes..." (hid-recorder).
+    if (line.rfind("E: ", 0) == 0) {
+      auto hash = line.find('#');
+      std::string body = line.substr(0, hash);
+      while (!body.empty() && body.back() == ' ') body.pop_back();
+      return std::count(body.begin(), body.end(), ' ') == 4 ? RecordingFormat::Evemu
+                                                             : RecordingFormat::HidRecorder;
+    }
+    if (line.rfind("version:", 0) == 0 || line.rfind("devices:", 0) == 0) return RecordingFormat::LibinputRecord;
+    if (line.rfind("Input driver version", 0) == 0 || line.rfind("Event: time", 0) == 0)
+      return RecordingFormat::Evtest;
+    if (line.rfind("R: ", 0) == 0 || line.rfind("D: ", 0) == 0) return RecordingFormat::HidRecorder;
+    if (line.rfind("A: ", 0) == 0 || line.rfind("B: ", 0) == 0) return RecordingFormat::Evemu;
+  }
+  throw RecordingError(path + ": cannot tell the recording's format (use --format)");
+}
+
+DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
+  DeviceReplaySummary d;
+  d.name = rec.device.name;
+  d.vendor = rec.device.vendor;
+  d.product = rec.device.product;
+  d.tilt = rec.device.has_abs(ABS_TILT_X) || rec.device.has_abs(ABS_TILT_Y);
+  for (const auto& e : rec.events)
+    if (e.type == EV_ABS && (e.code == ABS_TILT_X || e.code == ABS_TILT_Y)) d.tilt = true;
+  EvdevPenDecoder decoder(rec.device);
+  std::int32_t pressure = 0;
+  for (const auto& e : rec.events) {
+    ++d.events;
+    if (e.type == EV_ABS && e.code == ABS_PRESSURE) pressure = e.value;
+    if (auto s = decoder.feed(e)) d.count(*s, pressure, keep);
+  }
+  d.frames = decoder.frames();
+  d.end_of_stream(keep);
+  return d;
+}
+
+std::vector<DeviceReplaySummary> replay_hid(const HidRecording& rec, const std::string& path, bool keep) {
+  std::vector<DeviceReplaySummary> out(rec.devices.size());
+  std::vector<std::unique_ptr<HidPenDecoder>> decoders;
+  for (std::size_t i = 0; i < rec.devices.size(); ++i) {
+    const auto& dev = rec.devices[i];
+    out[i].name = dev.name;
+    out[i].vendor = dev.vendor;
+    out[i].product = dev.product;
+    auto descriptor = parse_hid_descriptor(dev.report_descriptor, path + " device " + std::to_string(dev.index));
+    decoders.push_back(std::make_unique<HidPenDecoder>(descriptor));
+    out[i].tilt = decoders.back()->has_tilt();
+    out[i].decoded = decoders.back()->has_pen();
+  }
+  std::vector<std::uint64_t> pen_frames(rec.devices.size(), 0);
+  for (const auto& r : rec.reports) {
+    auto& d = out[r.device];
+    ++d.events;
+    if (auto s = decoders[r.device]->decode(r.bytes, r.time_us)) {
+      d.count(*s, decoders[r.device]->last_raw_pressure(), keep);
+      ++pen_frames[r.device];
+    }
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].end_of_stream(keep);
+    out[i].frames = pen_frames[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+ReplayResult replay_recording(const std::string& path, RecordingFormat format, bool keep) {
+  if (format == RecordingFormat::Auto) format = sniff(path);
+  ReplayResult result;
+  switch (format) {
+    case RecordingFormat::Evemu:
+      result.format = "evemu";
+      result.devices.push_back(replay_evdev(read_evemu_file(path), keep));
+      break;
+    case RecordingFormat::HidRecorder:
+      result.format = "hid-recorder";
+      result.devices = replay_hid(read_hid_recording_file(path), path, keep);
+      break;
+    case RecordingFormat::LibinputRecord:
+    case RecordingFormat::Evtest:
+      throw RecordingError(path + ": libinput-record and evtest recordings are not readable yet");
+    case RecordingFormat::Auto:
+      break;
+  }
+  return result;
+}
+
+}  // namespace hexpen::input
