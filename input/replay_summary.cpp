@@ -10,6 +10,7 @@
 
 #include "input/evdev_pen_decoder.hpp"
 #include "input/evemu_reader.hpp"
+#include "input/evtest_reader.hpp"
 #include "input/hid_descriptor.hpp"
 #include "input/hid_pen_decoder.hpp"
 #include "input/hid_recording.hpp"
@@ -20,7 +21,8 @@ void DeviceReplaySummary::count(const PenSample& s, std::int64_t raw_pressure, b
   ++frames;
   if (s.in_proximity && !was_in_proximity_) ++proximity_in;
   was_in_proximity_ = s.in_proximity;
-  if (s.in_proximity && s.pressure > 0) ++pressure_frames;
+  // Raw, not normalised: excerpts without axis ranges still count.
+  if (s.in_proximity && raw_pressure > 0) ++pressure_frames;
   if (s.in_proximity) {
     max_pressure_raw = std::max<std::int64_t>(max_pressure_raw, raw_pressure);
     tools.insert(std::string(tool_name(s.tool)));
@@ -64,7 +66,8 @@ RecordingFormat sniff(const std::string& path) {
                                                              : RecordingFormat::HidRecorder;
     }
     if (line.rfind("version:", 0) == 0 || line.rfind("devices:", 0) == 0) return RecordingFormat::LibinputRecord;
-    if (line.rfind("Input driver version", 0) == 0 || line.rfind("Event: time", 0) == 0)
+    if (line.rfind("Input driver version", 0) == 0 || line.rfind("Event: time", 0) == 0 ||
+        line.rfind("Input device ID:", 0) == 0)
       return RecordingFormat::Evtest;
     if (line.rfind("R: ", 0) == 0 || line.rfind("D: ", 0) == 0) return RecordingFormat::HidRecorder;
     if (line.rfind("A: ", 0) == 0 || line.rfind("B: ", 0) == 0) return RecordingFormat::Evemu;
@@ -135,9 +138,12 @@ ReplayResult replay_recording(const std::string& path, RecordingFormat format, b
       result.format = "hid-recorder";
       result.devices = replay_hid(read_hid_recording_file(path), path, keep);
       break;
-    case RecordingFormat::LibinputRecord:
     case RecordingFormat::Evtest:
-      throw RecordingError(path + ": libinput-record and evtest recordings are not readable yet");
+      result.format = "evtest";
+      result.devices.push_back(replay_evdev(read_evtest_file(path), keep));
+      break;
+    case RecordingFormat::LibinputRecord:
+      throw RecordingError(path + ": libinput-record recordings are not readable yet");
     case RecordingFormat::Auto:
       break;
   }
