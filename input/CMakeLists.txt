@@ -7,6 +7,7 @@ add_library(hexpen_input
   hid_recording.cpp
   hid_descriptor.cpp
   hid_pen_decoder.cpp
+  wacom_intuos_decoder.cpp
   stroke.cpp
   replay_summary.cpp
 )

@@ -14,6 +14,7 @@
 #include "input/hid_descriptor.hpp"
 #include "input/hid_pen_decoder.hpp"
 #include "input/hid_recording.hpp"
+#include "input/wacom_intuos_decoder.hpp"
 
 namespace hexpen::input {
 
@@ -51,6 +52,8 @@ RecordingFormat parse_recording_format(const std::string& name) {
 }
 
 namespace {
+
+constexpr std::uint16_t kWacomVendor = 0x056a;
 
 RecordingFormat sniff(const std::string& path) {
   std::ifstream in(path);
@@ -97,23 +100,45 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
 
 std::vector<DeviceReplaySummary> replay_hid(const HidRecording& rec, const std::string& path, bool keep) {
   std::vector<DeviceReplaySummary> out(rec.devices.size());
-  std::vector<std::unique_ptr<HidPenDecoder>> decoders;
+  // Per device: the generic decoder when the descriptor describes a pen, else the Wacom
+  // vendor protocol when the product speaks one.
+  std::vector<std::unique_ptr<HidPenDecoder>> generic(rec.devices.size());
+  std::vector<std::unique_ptr<WacomIntuosDecoder>> intuos(rec.devices.size());
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     const auto& dev = rec.devices[i];
     out[i].name = dev.name;
     out[i].vendor = dev.vendor;
     out[i].product = dev.product;
     auto descriptor = parse_hid_descriptor(dev.report_descriptor, path + " device " + std::to_string(dev.index));
-    decoders.push_back(std::make_unique<HidPenDecoder>(descriptor));
-    out[i].tilt = decoders.back()->has_tilt();
-    out[i].decoded = decoders.back()->has_pen();
+    generic[i] = std::make_unique<HidPenDecoder>(descriptor);
+    if (generic[i]->has_pen()) {
+      out[i].tilt = generic[i]->has_tilt();
+      continue;
+    }
+    generic[i].reset();
+    const WacomIntuosModel* model = dev.vendor == kWacomVendor ? find_wacom_intuos_model(dev.product) : nullptr;
+    if (model) {
+      intuos[i] = std::make_unique<WacomIntuosDecoder>(*model);
+      out[i].tilt = true;
+    } else {
+      out[i].decoded = false;
+    }
   }
   std::vector<std::uint64_t> pen_frames(rec.devices.size(), 0);
   for (const auto& r : rec.reports) {
     auto& d = out[r.device];
     ++d.events;
-    if (auto s = decoders[r.device]->decode(r.bytes, r.time_us)) {
-      d.count(*s, decoders[r.device]->last_raw_pressure(), keep);
+    std::optional<PenSample> s;
+    std::int32_t raw = 0;
+    if (generic[r.device]) {
+      s = generic[r.device]->decode(r.bytes, r.time_us);
+      raw = generic[r.device]->last_raw_pressure();
+    } else if (intuos[r.device]) {
+      s = intuos[r.device]->decode(r.bytes, r.time_us);
+      raw = intuos[r.device]->last_raw_pressure();
+    }
+    if (s) {
+      d.count(*s, raw, keep);
       ++pen_frames[r.device];
     }
   }
