@@ -78,7 +78,8 @@ void run(const ReplayOptions& opt) {
                        {"max_pressure_raw", d.max_pressure_raw},
                        {"tools", d.tools},
                        {"tilt", d.tilt},
-                       {"decoded", d.decoded}});
+                       {"decoded", d.decoded},
+                       {"protocol", d.protocol}});
   if (!opt.samples_out.empty()) write_samples(r, opt.samples_out);
   if (!opt.strokes_out.empty()) write_strokes(r, opt.strokes_out);
   std::cout << nlohmann::json{{"format", r.format}, {"devices", devices}, {"seconds", seconds}}.dump(2)

@@ -7,7 +7,12 @@ add_library(hexpen_input
   hid_recording.cpp
   hid_descriptor.cpp
   hid_pen_decoder.cpp
+  wacom_models.cpp
   wacom_intuos_decoder.cpp
+  wacom_graphire_decoder.cpp
+  wacom_bpt_decoder.cpp
+  wacom_dtu_decoder.cpp
+  pen_report_decoder.cpp
   stroke.cpp
   replay_summary.cpp
 )

@@ -16,11 +16,11 @@
 #include <span>
 
 #include "input/hid_descriptor.hpp"
-#include "input/pen_sample.hpp"
+#include "input/pen_report_decoder.hpp"
 
 namespace hexpen::input {
 
-class HidPenDecoder {
+class HidPenDecoder : public PenReportDecoder {
  public:
   explicit HidPenDecoder(const HidDescriptor& descriptor);
   // Holds pointers into its own copy of the descriptor: not copyable or movable.
@@ -28,14 +28,15 @@ class HidPenDecoder {
   HidPenDecoder& operator=(const HidPenDecoder&) = delete;
 
   bool has_pen() const { return !pens_.empty(); }
-  bool has_tilt() const;
+  bool has_tilt() const override;
   bool has_pressure() const;
+  const char* protocol() const override { return "hid-generic"; }
 
   // A sample for a pen report while the pen is in proximity, and one (in_proximity false) for
   // the report that takes it out; nothing for other reports.
-  std::optional<PenSample> decode(std::span<const std::uint8_t> report, std::int64_t time_us);
+  std::optional<PenSample> decode(std::span<const std::uint8_t> report, std::int64_t time_us) override;
   // The raw pressure of the last pen report decoded.
-  std::int32_t last_raw_pressure() const { return last_raw_pressure_; }
+  std::int32_t last_raw_pressure() const override { return last_raw_pressure_; }
 
  private:
   struct Axis {

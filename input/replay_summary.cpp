@@ -11,10 +11,8 @@
 #include "input/evdev_pen_decoder.hpp"
 #include "input/evemu_reader.hpp"
 #include "input/evtest_reader.hpp"
-#include "input/hid_descriptor.hpp"
-#include "input/hid_pen_decoder.hpp"
 #include "input/hid_recording.hpp"
-#include "input/wacom_intuos_decoder.hpp"
+#include "input/pen_report_decoder.hpp"
 
 namespace hexpen::input {
 
@@ -53,8 +51,6 @@ RecordingFormat parse_recording_format(const std::string& name) {
 
 namespace {
 
-constexpr std::uint16_t kWacomVendor = 0x056a;
-
 RecordingFormat sniff(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
@@ -81,6 +77,7 @@ RecordingFormat sniff(const std::string& path) {
 DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
   DeviceReplaySummary d;
   d.name = rec.device.name;
+  d.protocol = "evdev";
   d.vendor = rec.device.vendor;
   d.product = rec.device.product;
   d.tilt = rec.device.has_abs(ABS_TILT_X) || rec.device.has_abs(ABS_TILT_Y);
@@ -100,45 +97,25 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
 
 std::vector<DeviceReplaySummary> replay_hid(const HidRecording& rec, const std::string& path, bool keep) {
   std::vector<DeviceReplaySummary> out(rec.devices.size());
-  // Per device: the generic decoder when the descriptor describes a pen, else the Wacom
-  // vendor protocol when the product speaks one.
-  std::vector<std::unique_ptr<HidPenDecoder>> generic(rec.devices.size());
-  std::vector<std::unique_ptr<WacomIntuosDecoder>> intuos(rec.devices.size());
+  std::vector<std::unique_ptr<PenReportDecoder>> decoders(rec.devices.size());
   for (std::size_t i = 0; i < rec.devices.size(); ++i) {
     const auto& dev = rec.devices[i];
     out[i].name = dev.name;
     out[i].vendor = dev.vendor;
     out[i].product = dev.product;
-    auto descriptor = parse_hid_descriptor(dev.report_descriptor, path + " device " + std::to_string(dev.index));
-    generic[i] = std::make_unique<HidPenDecoder>(descriptor);
-    if (generic[i]->has_pen()) {
-      out[i].tilt = generic[i]->has_tilt();
-      continue;
-    }
-    generic[i].reset();
-    const WacomIntuosModel* model = dev.vendor == kWacomVendor ? find_wacom_intuos_model(dev.product) : nullptr;
-    if (model) {
-      intuos[i] = std::make_unique<WacomIntuosDecoder>(*model);
-      out[i].tilt = true;
-    } else {
-      out[i].decoded = false;
-    }
+    decoders[i] = make_pen_report_decoder(dev.vendor, dev.product, dev.report_descriptor,
+                                          path + " device " + std::to_string(dev.index));
+    out[i].decoded = decoders[i] != nullptr;
+    out[i].tilt = decoders[i] && decoders[i]->has_tilt();
+    if (decoders[i]) out[i].protocol = decoders[i]->protocol();
   }
   std::vector<std::uint64_t> pen_frames(rec.devices.size(), 0);
   for (const auto& r : rec.reports) {
     auto& d = out[r.device];
     ++d.events;
-    std::optional<PenSample> s;
-    std::int32_t raw = 0;
-    if (generic[r.device]) {
-      s = generic[r.device]->decode(r.bytes, r.time_us);
-      raw = generic[r.device]->last_raw_pressure();
-    } else if (intuos[r.device]) {
-      s = intuos[r.device]->decode(r.bytes, r.time_us);
-      raw = intuos[r.device]->last_raw_pressure();
-    }
-    if (s) {
-      d.count(*s, raw, keep);
+    if (!decoders[r.device]) continue;
+    if (auto s = decoders[r.device]->decode(r.bytes, r.time_us)) {
+      d.count(*s, decoders[r.device]->last_raw_pressure(), keep);
       ++pen_frames[r.device];
     }
   }

@@ -23,6 +23,7 @@ struct DeviceReplaySummary {
   std::set<std::string> tools;
   bool tilt = false;                  // the device reports tilt
   bool decoded = true;                // false: no decoder knows this device's reports
+  std::string protocol;               // the decoder that read it: "evdev", "hid-generic", ...
   std::vector<PenSample> samples;     // kept when asked for
   std::vector<Stroke> stroke_list;
 

@@ -5,43 +5,9 @@
 namespace hexpen::input {
 namespace {
 
-// Products of the captures in ../shared/data/tablet and their siblings; ranges from the
-// Linux driver's device table.
-constexpr WacomIntuosModel kModels[] = {
-    {0x0041, "Intuos2 4x5", false, false, 1023, 100},
-    {0x0042, "Intuos2 6x8", false, false, 1023, 100},
-    {0x00B0, "Intuos3 4x5", true, false, 1023, 200},
-    {0x00B1, "Intuos3 6x8", true, false, 1023, 200},
-    {0x00B2, "Intuos3 9x12", true, false, 1023, 200},
-    {0x00B8, "Intuos4 4x6", true, false, 2047, 200},
-    {0x00B9, "Intuos4 6x9", true, false, 2047, 200},
-    {0x00BA, "Intuos4 8x13", true, false, 2047, 200},
-    {0x00BC, "Intuos4 WL", true, false, 2047, 200},
-    {0x0026, "Intuos5 touch S", true, false, 2047, 200},
-    {0x0027, "Intuos5 touch M", true, false, 2047, 200},
-    {0x0028, "Intuos5 touch L", true, false, 2047, 200},
-    {0x0314, "Intuos Pro S", true, false, 2047, 200},
-    {0x0315, "Intuos Pro M", true, false, 2047, 200},
-    {0x0317, "Intuos Pro L", true, false, 2047, 200},
-    {0x003F, "Cintiq 21UX", true, true, 1023, 200},
-    {0x00CC, "Cintiq 21UX2", true, false, 2047, 200},
-    {0x00C6, "Cintiq 12WX", true, false, 1023, 200},
-    {0x00FA, "Cintiq 22HD", true, false, 2047, 200},
-    {0x005B, "Cintiq 22HDT", true, false, 2047, 200},
-    {0x00F4, "Cintiq 24HD", true, false, 2047, 200},
-    {0x00F8, "Cintiq 24HD touch", true, false, 2047, 200},
-    {0x0057, "DTK2241", true, false, 2047, 200},
-};
-
 constexpr std::uint8_t kPenReport = 2, kCintiqReport = 16;
 
 }  // namespace
-
-const WacomIntuosModel* find_wacom_intuos_model(std::uint16_t product) {
-  for (const auto& m : kModels)
-    if (m.product == product) return &m;
-  return nullptr;
-}
 
 Tool wacom_intuos_tool(std::uint32_t id) {
   switch (id) {
@@ -86,7 +52,7 @@ std::optional<PenSample> WacomIntuosDecoder::decode(std::span<const std::uint8_t
     return s;  // the proximity-out sample
   }
   if (!tool_id_) return std::nullopt;  // data before the enter packet
-  if (model_.cintiq && !(status & 0x40)) return std::nullopt;
+  if (model_.needs_ready_bit && !(status & 0x40)) return std::nullopt;
 
   std::uint32_t x = (std::uint32_t(d[2]) << 8) | d[3];
   std::uint32_t y = (std::uint32_t(d[4]) << 8) | d[5];

@@ -13,33 +13,23 @@
 #include <cstdint>
 #include <optional>
 #include <span>
-#include <string_view>
 
-#include "input/pen_sample.hpp"
+#include "input/pen_report_decoder.hpp"
+#include "input/wacom_models.hpp"
 
 namespace hexpen::input {
 
-struct WacomIntuosModel {
-  std::uint16_t product;
-  std::string_view name;
-  bool intuos3_or_later;  // 17-bit coordinates, 6-bit distance
-  bool cintiq;            // data packets count only with the ready bit (0x40) set
-  int pressure_max;       // 1023 or 2047
-  int units_per_mm;       // 100 (Intuos 1/2) or 200
-};
-
-// The model of a Wacom product ID that speaks this protocol, or null.
-const WacomIntuosModel* find_wacom_intuos_model(std::uint16_t product);
-
-class WacomIntuosDecoder {
+class WacomIntuosDecoder : public PenReportDecoder {
  public:
-  explicit WacomIntuosDecoder(const WacomIntuosModel& model) : model_(model) {}
+  explicit WacomIntuosDecoder(const WacomModel& model) : model_(model) {}
 
-  std::optional<PenSample> decode(std::span<const std::uint8_t> report, std::int64_t time_us);
-  std::int32_t last_raw_pressure() const { return last_raw_pressure_; }
+  std::optional<PenSample> decode(std::span<const std::uint8_t> report, std::int64_t time_us) override;
+  std::int32_t last_raw_pressure() const override { return last_raw_pressure_; }
+  bool has_tilt() const override { return true; }
+  const char* protocol() const override { return "wacom-intuos"; }
 
  private:
-  WacomIntuosModel model_;
+  WacomModel model_;
   std::uint32_t tool_id_ = 0;  // 0: no tool in proximity
   std::uint32_t serial_ = 0;
   Tool tool_ = Tool::None;

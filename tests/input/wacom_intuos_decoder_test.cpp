@@ -35,7 +35,7 @@ Report pen_packet(std::uint32_t x, std::uint32_t y, std::uint32_t pressure, int 
   return r;
 }
 
-const WacomIntuosModel& intuos5() { return *find_wacom_intuos_model(0x0027); }
+const WacomModel& intuos5() { return *find_wacom_model(0x0027); }
 
 TEST(WacomIntuosDecoder, DecodesAPenFromEnterToExit) {
   WacomIntuosDecoder d(intuos5());
@@ -66,7 +66,7 @@ TEST(WacomIntuosDecoder, KnowsErasersAndAirbrushesByToolId) {
   EXPECT_EQ(wacom_intuos_tool(0x902), Tool::Airbrush);
   EXPECT_EQ(wacom_intuos_tool(0x806), Tool::Mouse);
   EXPECT_EQ(wacom_intuos_tool(0x12345), Tool::Pen);  // unknown tools are pens, as in the driver
-  EXPECT_EQ(find_wacom_intuos_model(0x0013), nullptr);  // Graphire3 speaks another protocol
+  EXPECT_EQ(find_wacom_model(0x0013)->protocol, WacomProtocol::Graphire);  // not this one
 }
 
 TEST(WacomIntuosDecoder, IgnoresShortAndForeignReports) {
