@@ -4,6 +4,7 @@ add_executable(hexpen
   demo_command.cpp
   run_command.cpp
   replay_command.cpp
+  devices_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
   HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -16,5 +16,6 @@ class UserError : public std::runtime_error {
 void add_demo_command(CLI::App& app);
 void add_run_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
+void add_device_commands(CLI::App& app);
 
 }  // namespace hexpen::app

@@ -15,7 +15,12 @@ add_library(hexpen_input
   pen_report_decoder.cpp
   stroke.cpp
   replay_summary.cpp
+  tablet_detection.cpp
+  libwacom_info.cpp
+  evemu_writer.cpp
+  evdev_device.cpp
+  device_enumeration.cpp
 )
 target_include_directories(hexpen_input PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(hexpen_input PRIVATE ${HEXPEN_WARNINGS})
-target_link_libraries(hexpen_input PRIVATE PkgConfig::LIBEVDEV)
+target_link_libraries(hexpen_input PRIVATE PkgConfig::LIBEVDEV PkgConfig::LIBUDEV PkgConfig::HIDAPI PkgConfig::LIBWACOM)

@@ -108,5 +108,19 @@ TEST(Cli, ReplayOfAMalformedRecordingNamesTheLine) {
   std::filesystem::remove(path);
 }
 
+TEST(Cli, DevicesListsTabletsOrSaysThereAreNone) {
+  auto r = run_hexpen("devices");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(r.out.find("no tablets found") != std::string::npos ||
+              r.out.find("evdev ") != std::string::npos || r.out.find("hidraw ") != std::string::npos)
+      << r.out;
+}
+
+TEST(Cli, RecordNamesTheDeviceItCannotOpen) {
+  auto r = run_hexpen("record --device /dev/input/hexpen-none --out /tmp/hexpen-none.evemu", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("/dev/input/hexpen-none"), std::string::npos) << r.out;
+}
+
 }  // namespace
 }  // namespace hexpen::test
