@@ -49,10 +49,10 @@ double EvdevPenDecoder::normalised(std::uint16_t code, int value) const {
   return std::clamp(t, 0.0, 1.0);
 }
 
-PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) const {
+PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) {
   PenSample s;
   s.time_us = time_us;
-  for (const auto& tk : kToolKeys)
+  for (const auto& tk : kToolKeys)  // kPenAndEraser: the eraser comes first
     if (key_[tk.code]) {
       s.tool = tk.tool;
       break;
@@ -60,18 +60,45 @@ PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) const {
   s.in_proximity = s.tool != Tool::None;
   s.x_mm = to_mm(ABS_X, abs_[ABS_X]);
   s.y_mm = to_mm(ABS_Y, abs_[ABS_Y]);
-  s.pressure = normalised(ABS_PRESSURE, abs_[ABS_PRESSURE]);
+  const bool has_pressure = device_.has_abs(ABS_PRESSURE);
+  const int raw = abs_[ABS_PRESSURE];
+  if (has_pressure && s.in_proximity) {
+    const AbsInfo& p = device_.abs.at(ABS_PRESSURE);
+    const double range = std::max(1, p.maximum - p.minimum);
+    // kWornPenOffset: at proximity-in the pen's resting pressure is its zero; it only falls.
+    const int above_min = raw - p.minimum;
+    if (!was_in_proximity_) pressure_offset_ = above_min < 0.2 * range ? std::max(0, above_min) : 0;
+    else if (above_min < pressure_offset_) pressure_offset_ = std::max(0, above_min);
+    const double t = (above_min - pressure_offset_) / (range - pressure_offset_);
+    s.pressure = std::clamp(t, 0.0, 1.0);
+    // kContactFromPressure, with hysteresis.
+    if (!contact_ && s.pressure > 0.02) contact_ = true;
+    else if (contact_ && s.pressure < 0.01) contact_ = false;
+  } else {
+    s.pressure = 0;
+  }
   s.tilt_x_deg = to_degrees(ABS_TILT_X, abs_[ABS_TILT_X]);
   s.tilt_y_deg = to_degrees(ABS_TILT_Y, abs_[ABS_TILT_Y]);
   s.distance = abs_[ABS_DISTANCE];
   s.serial = serial_;
-  // Devices without BTN_TOUCH signal contact only through pressure.
-  s.contact = device_.has_key(BTN_TOUCH) ? key_[BTN_TOUCH] : s.pressure > 0;
+  s.contact = has_pressure ? contact_ : key_[BTN_TOUCH];
   if (s.contact) s.buttons |= kTip;
   if (key_[BTN_STYLUS]) s.buttons |= kBarrel1;
   if (key_[BTN_STYLUS2]) s.buttons |= kBarrel2;
   if (key_[BTN_STYLUS3]) s.buttons |= kBarrel3;
-  if (!s.in_proximity) s.contact = false, s.buttons = 0;
+  if (!s.in_proximity) s.contact = false, contact_ = false, s.buttons = 0;
+  return s;
+}
+
+std::optional<PenSample> EvdevPenDecoder::expire(std::int64_t now_us) {
+  if (sends_proximity_out_ || !was_in_proximity_ || expired_) return std::nullopt;
+  if (now_us - last_frame_us_ <= kProximityTimeoutUs) return std::nullopt;
+  expired_ = true;
+  was_in_proximity_ = false;
+  contact_ = false;
+  PenSample s;
+  s.time_us = last_frame_us_ + kProximityTimeoutUs;
+  s.serial = serial_;
   return s;
 }
 
@@ -90,6 +117,8 @@ std::optional<PenSample> EvdevPenDecoder::feed(const EvdevEvent& ev) {
     if (!frame_has_events_) return std::nullopt;
     frame_has_events_ = false;
     ++frames_;
+    last_frame_us_ = ev.time_us;
+    expired_ = false;  // a frame after a timeout brings the tool back into proximity
     PenSample s = make_sample(ev.time_us);
     bool report = s.in_proximity || was_in_proximity_;
     was_in_proximity_ = s.in_proximity;
@@ -99,7 +128,11 @@ std::optional<PenSample> EvdevPenDecoder::feed(const EvdevEvent& ev) {
   if (dropping_) return std::nullopt;
   frame_has_events_ = true;
   if (ev.type == EV_ABS && ev.code < abs_.size()) abs_[ev.code] = ev.value;
-  else if (ev.type == EV_KEY && ev.code < key_.size()) key_[ev.code] = ev.value != 0;
+  else if (ev.type == EV_KEY && ev.code < key_.size()) {
+    if (ev.value == 0 && key_[ev.code] && ev.code >= BTN_TOOL_PEN && ev.code <= BTN_TOOL_LENS)
+      sends_proximity_out_ = true;  // kMissingProximityOut does not apply to this device
+    key_[ev.code] = ev.value != 0;
+  }
   else if (ev.type == EV_MSC && ev.code == MSC_SERIAL) serial_ = static_cast<std::uint32_t>(ev.value);
   return std::nullopt;
 }

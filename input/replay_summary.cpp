@@ -87,6 +87,7 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
   std::int32_t pressure = 0;
   for (const auto& e : rec.events) {
     ++d.events;
+    if (auto out = decoder.expire(e.time_us)) d.count(*out, 0, keep);  // kMissingProximityOut
     if (e.type == EV_ABS && e.code == ABS_PRESSURE) pressure = e.value;
     if (auto s = decoder.feed(e)) d.count(*s, pressure, keep);
   }

@@ -89,6 +89,78 @@ TEST(EvdevPenDecoder, TakesContactFromPressureWithoutBtnTouch) {
   EXPECT_EQ(s->buttons, kTip);
 }
 
+// A pen with 0..1000 pressure and BTN_TOUCH, fed frame by frame.
+struct PenDriver {
+  EvdevDevice dev = [] {
+    EvdevDevice d;
+    d.abs[ABS_X] = {0, 10000, 0, 0, 100};
+    d.abs[ABS_Y] = {0, 10000, 0, 0, 100};
+    d.abs[ABS_PRESSURE] = {0, 1000, 0, 0, 0};
+    d.keys = {BTN_TOOL_PEN, BTN_TOOL_RUBBER, BTN_TOUCH};
+    return d;
+  }();
+  EvdevPenDecoder decoder{dev};
+  std::int64_t t = 0;
+
+  std::optional<PenSample> frame(std::initializer_list<EvdevEvent> events) {
+    t += 5000;
+    for (auto e : events) {
+      e.time_us = t;
+      decoder.feed(e);
+    }
+    return decoder.feed({t, EV_SYN, SYN_REPORT, 0});
+  }
+};
+
+TEST(EvdevPenDecoder, QuirkContactFromPressureHasHysteresisAndIgnoresBtnTouch) {
+  PenDriver pen;
+  pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}});
+  // BTN_TOUCH early, pressure still 1 %: not yet in contact.
+  EXPECT_FALSE(pen.frame({{0, EV_KEY, BTN_TOUCH, 1}, {0, EV_ABS, ABS_PRESSURE, 10}})->contact);
+  EXPECT_TRUE(pen.frame({{0, EV_ABS, ABS_PRESSURE, 30}})->contact);   // above 2 %
+  EXPECT_TRUE(pen.frame({{0, EV_ABS, ABS_PRESSURE, 15}})->contact);   // between: stays down
+  EXPECT_FALSE(pen.frame({{0, EV_ABS, ABS_PRESSURE, 5}})->contact);   // below 1 %: up
+  EXPECT_FALSE(pen.frame({{0, EV_ABS, ABS_PRESSURE, 15}})->contact);  // between: stays up
+}
+
+TEST(EvdevPenDecoder, QuirkWornPenOffsetBecomesThePensZero) {
+  PenDriver pen;
+  // A worn pen rests at 80 (8 %): that is its zero, not a touch.
+  auto in = pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}, {0, EV_ABS, ABS_PRESSURE, 80}});
+  EXPECT_DOUBLE_EQ(in->pressure, 0);
+  EXPECT_FALSE(in->contact);
+  auto press = pen.frame({{0, EV_ABS, ABS_PRESSURE, 540}});
+  EXPECT_NEAR(press->pressure, 460.0 / 920.0, 1e-12);
+  EXPECT_TRUE(press->contact);
+  // A resting pressure above 20 % of the range is a press, not wear.
+  PenDriver pressed;
+  auto hard = pressed.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}, {0, EV_ABS, ABS_PRESSURE, 500}});
+  EXPECT_DOUBLE_EQ(hard->pressure, 0.5);
+}
+
+TEST(EvdevPenDecoder, QuirkMissingProximityOutEndsProximityAfterATimeout) {
+  PenDriver pen;
+  pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}, {0, EV_ABS, ABS_PRESSURE, 500}});
+  EXPECT_FALSE(pen.decoder.expire(pen.t + 10000));
+  auto out = pen.decoder.expire(pen.t + 60000);
+  ASSERT_TRUE(out);
+  EXPECT_FALSE(out->in_proximity);
+  EXPECT_FALSE(pen.decoder.expire(pen.t + 90000));  // once
+  pen.t += 60000;
+  auto back = pen.frame({{0, EV_ABS, ABS_X, 5}});  // events again: back in proximity
+  EXPECT_TRUE(back->in_proximity);
+  // A device that releases its tool key itself never times out.
+  pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 0}});
+  pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}});
+  EXPECT_FALSE(pen.decoder.expire(pen.t + 1000000));
+}
+
+TEST(EvdevPenDecoder, QuirkPenAndEraserTogetherIsTheEraser) {
+  PenDriver pen;
+  auto s = pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}, {0, EV_KEY, BTN_TOOL_RUBBER, 1}});
+  EXPECT_EQ(s->tool, Tool::Eraser);
+}
+
 TEST(EvdevPenDecoder, DecodesTheCintiqExcerptAsAHoveringPen) {
   const auto path = test::shared_data(
       "tablet/linuxwacom-wiki-archive/Wacom_Cintiq_24HD_touch_Pen_056a_00f8.evemu.excerpt");
