@@ -3,6 +3,7 @@ add_library(hexpen_input
   pen_sample.cpp
   evemu_reader.cpp
   evtest_reader.cpp
+  libinput_record_reader.cpp
   evdev_pen_decoder.cpp
   hid_recording.cpp
   hid_descriptor.cpp

@@ -11,6 +11,7 @@
 #include "input/evdev_pen_decoder.hpp"
 #include "input/evemu_reader.hpp"
 #include "input/evtest_reader.hpp"
+#include "input/libinput_record_reader.hpp"
 #include "input/hid_recording.hpp"
 #include "input/pen_report_decoder.hpp"
 
@@ -146,7 +147,9 @@ ReplayResult replay_recording(const std::string& path, RecordingFormat format, b
       result.devices.push_back(replay_evdev(read_evtest_file(path), keep));
       break;
     case RecordingFormat::LibinputRecord:
-      throw RecordingError(path + ": libinput-record recordings are not readable yet");
+      result.format = "libinput-record";
+      for (const auto& rec : read_libinput_record_file(path)) result.devices.push_back(replay_evdev(rec, keep));
+      break;
     case RecordingFormat::Auto:
       break;
   }
