@@ -15,6 +15,8 @@ add_library(hexpen_input
   wacom_dtu_decoder.cpp
   pen_report_decoder.cpp
   stroke.cpp
+  stroke_smoothing.cpp
+  tablet_mapping.cpp
   replay_summary.cpp
   tablet_detection.cpp
   libwacom_info.cpp
