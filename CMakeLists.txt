@@ -52,6 +52,15 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
+# One library per layer: sources, the repository root as include path, our warnings.
+function(hexpen_library name)
+  cmake_parse_arguments(L "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  add_library(${name} ${L_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_options(${name} PRIVATE ${HEXPEN_WARNINGS})
+  target_link_libraries(${name} PUBLIC ${L_PUBLIC} PRIVATE ${L_PRIVATE})
+endfunction()
+
 # OpenCASCADE's config gives bare target names; collect the ones core links in one place.
 add_library(hexpen_occt INTERFACE)
 target_include_directories(hexpen_occt SYSTEM INTERFACE ${OpenCASCADE_INCLUDE_DIR})

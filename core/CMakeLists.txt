@@ -1,6 +1,7 @@
 # core: the solid and everything done to it (B-rep, medial object, cuts, journal, mesh).
 # OpenCASCADE and CGAL stay inside core's .cpp files and private *_impl.hpp headers.
-add_library(hexpen_core
+hexpen_library(hexpen_core
+  SOURCES
   model.cpp
   entity_ids.cpp
   unmerged_overlaps.cpp
@@ -13,7 +14,5 @@ add_library(hexpen_core
   imprint_merge.cpp
   command.cpp
   session.cpp
+  PRIVATE hexpen_occt
 )
-target_include_directories(hexpen_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(hexpen_core PRIVATE ${HEXPEN_WARNINGS})
-target_link_libraries(hexpen_core PRIVATE hexpen_occt)

@@ -1,6 +1,8 @@
 # input: tablet devices and recorded event streams -> PenSample. Knows nothing of geometry.
-add_library(hexpen_input
+hexpen_library(hexpen_input
+  SOURCES
   pen_sample.cpp
+  recording_file.cpp
   evemu_reader.cpp
   evtest_reader.cpp
   libinput_record_reader.cpp
@@ -23,7 +25,5 @@ add_library(hexpen_input
   evemu_writer.cpp
   evdev_device.cpp
   device_enumeration.cpp
+  PRIVATE PkgConfig::LIBEVDEV PkgConfig::LIBUDEV PkgConfig::HIDAPI PkgConfig::LIBWACOM
 )
-target_include_directories(hexpen_input PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_options(hexpen_input PRIVATE ${HEXPEN_WARNINGS})
-target_link_libraries(hexpen_input PRIVATE PkgConfig::LIBEVDEV PkgConfig::LIBUDEV PkgConfig::HIDAPI PkgConfig::LIBWACOM)

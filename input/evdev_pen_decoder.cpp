@@ -82,10 +82,7 @@ PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) {
   s.distance = abs_[ABS_DISTANCE];
   s.serial = serial_;
   s.contact = has_pressure ? contact_ : key_[BTN_TOUCH];
-  if (s.contact) s.buttons |= kTip;
-  if (key_[BTN_STYLUS]) s.buttons |= kBarrel1;
-  if (key_[BTN_STYLUS2]) s.buttons |= kBarrel2;
-  if (key_[BTN_STYLUS3]) s.buttons |= kBarrel3;
+  s.buttons = pen_buttons(s.contact, key_[BTN_STYLUS], key_[BTN_STYLUS2], key_[BTN_STYLUS3]);
   if (!s.in_proximity) s.contact = false, contact_ = false, s.buttons = 0;
   return s;
 }

@@ -1,4 +1,5 @@
 #include "input/evemu_reader.hpp"
+#include "input/recording_file.hpp"
 
 #include <libevdev/libevdev.h>
 #include <linux/input-event-codes.h>
@@ -196,8 +197,7 @@ EvdevRecording read_evemu(std::istream& in, const std::string& source_name) {
 }
 
 EvdevRecording read_evemu_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_recording(path);
   return read_evemu(in, path);
 }
 

@@ -1,4 +1,5 @@
 #include "input/evtest_reader.hpp"
+#include "input/recording_file.hpp"
 
 #include <linux/input-event-codes.h>
 
@@ -95,8 +96,7 @@ EvdevRecording read_evtest(std::istream& in, const std::string& source) {
 }
 
 EvdevRecording read_evtest_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_recording(path);
   return read_evtest(in, path);
 }
 

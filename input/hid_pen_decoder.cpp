@@ -165,10 +165,9 @@ std::optional<PenSample> HidPenDecoder::decode(std::span<const std::uint8_t> rep
   s.tilt_x_deg = axis(pen->tilt_x);
   s.tilt_y_deg = axis(pen->tilt_y);
   s.serial = static_cast<std::uint32_t>(value(pen->serial));
-  if (s.contact) s.buttons |= kTip;
-  if (value(pen->barrel)) s.buttons |= kBarrel1;
-  if (value(pen->secondary_barrel) || value(pen->second_tip) || (pen->eraser_is_button && eraser_bit))
-    s.buttons |= kBarrel2;
+  s.buttons = pen_buttons(s.contact, value(pen->barrel),
+                          value(pen->secondary_barrel) || value(pen->second_tip) ||
+                              (pen->eraser_is_button && eraser_bit));
   return s;
 }
 

@@ -1,4 +1,5 @@
 #include "input/hid_recording.hpp"
+#include "input/recording_file.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -116,8 +117,7 @@ HidRecording read_hid_recording(std::istream& in, const std::string& source) {
 }
 
 HidRecording read_hid_recording_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_recording(path);
   return read_hid_recording(in, path);
 }
 

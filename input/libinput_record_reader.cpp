@@ -1,4 +1,5 @@
 #include "input/libinput_record_reader.hpp"
+#include "input/recording_file.hpp"
 
 #include <linux/input-event-codes.h>
 
@@ -108,8 +109,7 @@ std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::st
 }
 
 std::vector<EvdevRecording> read_libinput_record_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw RecordingError(path + ": cannot open: " + std::strerror(errno));
+  std::ifstream in = open_recording(path);
   return read_libinput_record(in, path);
 }
 

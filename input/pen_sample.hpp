@@ -17,6 +17,10 @@ enum Button : std::uint32_t {
   kBarrel3 = 1u << 3,
 };
 
+constexpr std::uint32_t pen_buttons(bool tip, bool barrel1, bool barrel2, bool barrel3 = false) {
+  return (tip ? kTip : 0u) | (barrel1 ? kBarrel1 : 0u) | (barrel2 ? kBarrel2 : 0u) | (barrel3 ? kBarrel3 : 0u);
+}
+
 struct PenSample {
   std::int64_t time_us = 0;   // from the device's or the recording's clock
   double x_mm = 0, y_mm = 0;  // tablet space, origin at the axis minimum

@@ -29,9 +29,7 @@ std::optional<PenSample> WacomBptDecoder::decode(std::span<const std::uint8_t> d
   s.distance = d[8] <= model_.distance_max ? model_.distance_max - d[8] : 0;
   if (ready) {
     s.contact = d[1] & 0x01;
-    if (s.contact) s.buttons |= kTip;
-    if (d[1] & 0x02) s.buttons |= kBarrel1;
-    if (d[1] & 0x04) s.buttons |= kBarrel2;
+    s.buttons = pen_buttons(s.contact, d[1] & 0x02, d[1] & 0x04);
   }
   return s;
 }

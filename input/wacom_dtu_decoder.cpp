@@ -30,18 +30,15 @@ std::optional<PenSample> WacomDtuDecoder::decode(std::span<const std::uint8_t> d
     s.y_mm = double(d[5] << 8 | d[6]) / model_.units_per_mm;
     last_raw_pressure_ = (d[1] & 0x03) << 8 | d[2];
     s.contact = last_raw_pressure_ > 10;
-    if (d[1] & 0x20) s.buttons |= kBarrel1;
-    if (d[1] & 0x40) s.buttons |= kBarrel2;
+    s.buttons = pen_buttons(s.contact, d[1] & 0x20, d[1] & 0x40);
   } else {
     s.x_mm = double(d[2] | d[3] << 8) / model_.units_per_mm;
     s.y_mm = double(d[4] | d[5] << 8) / model_.units_per_mm;
     last_raw_pressure_ = (d[7] & 0x01) << 8 | d[6];
     s.contact = d[1] & 0x05;
-    if (d[1] & 0x02) s.buttons |= kBarrel1;
-    if (d[1] & 0x10) s.buttons |= kBarrel2;
+    s.buttons = pen_buttons(s.contact, d[1] & 0x02, d[1] & 0x10);
   }
   s.pressure = std::min(1.0, double(last_raw_pressure_) / model_.pressure_max);
-  if (s.contact) s.buttons |= kTip;
   return s;
 }
 

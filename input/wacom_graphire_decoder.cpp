@@ -31,9 +31,7 @@ std::optional<PenSample> WacomGraphireDecoder::decode(std::span<const std::uint8
   last_raw_pressure_ = bluetooth ? (d[6] | (d[1] & 0x08) << 5) : (d[6] | (d[7] & 0x03) << 8);
   s.pressure = std::min(1.0, double(last_raw_pressure_) / model_.pressure_max);
   s.contact = d[1] & 0x01;
-  if (s.contact) s.buttons |= kTip;
-  if (d[1] & 0x02) s.buttons |= kBarrel1;
-  if (d[1] & 0x04) s.buttons |= kBarrel2;
+  s.buttons = pen_buttons(s.contact, d[1] & 0x02, d[1] & 0x04);
   return s;
 }
 

@@ -81,9 +81,7 @@ std::optional<PenSample> WacomIntuosDecoder::decode(std::span<const std::uint8_t
     s.tilt_x_deg = ((((d[7] << 1) & 0x7e) | (d[8] >> 7)) - 64) / per_degree;
     s.tilt_y_deg = ((d[8] & 0x7f) - 64) / per_degree;
     s.contact = pressure > 10;  // the driver's touch threshold
-    if (s.contact) s.buttons |= kTip;
-    if (status & 2) s.buttons |= kBarrel1;
-    if (status & 4) s.buttons |= kBarrel2;
+    s.buttons = pen_buttons(s.contact, status & 2, status & 4);
     last_pen_ = s;
   } else if (pen_tool) {
     // An airbrush wheel or marker rotation packet: pressure, tilt and buttons stay as the last
