@@ -25,5 +25,6 @@ hexpen_library(hexpen_input
   evemu_writer.cpp
   evdev_device.cpp
   device_enumeration.cpp
+  pen_source.cpp
   PRIVATE PkgConfig::LIBEVDEV PkgConfig::LIBUDEV PkgConfig::HIDAPI PkgConfig::LIBWACOM
 )
