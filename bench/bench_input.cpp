@@ -58,6 +58,27 @@ void BM_EvdevDecode(benchmark::State& state) {
 }
 BENCHMARK(BM_EvdevDecode);
 
+// The latency one frame adds: the time to decode the 6 events of a 200 Hz frame into a sample
+// (the Time column is per frame; the report interval is 5 ms).
+void BM_EvdevFrameLatency(benchmark::State& state) {
+  auto device = intuos_like();
+  auto events = pen_stream(2);
+  EvdevPenDecoder decoder(device);
+  decoder.feed(events[0]);
+  int f = 0;
+  for (auto _ : state) {
+    std::optional<PenSample> s;
+    for (std::size_t i = 1; i < events.size() && i <= 6; ++i) {
+      EvdevEvent e = events[i];
+      e.value += f & 1;  // a changing frame
+      s = decoder.feed(e);
+    }
+    ++f;
+    benchmark::DoNotOptimize(s);
+  }
+}
+BENCHMARK(BM_EvdevFrameLatency);
+
 void BM_EvemuParse(benchmark::State& state) {
   std::ostringstream text;
   text << "N: bench pen\nI: 0003 056a 0315 0110\n";

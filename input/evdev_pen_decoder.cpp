@@ -26,6 +26,9 @@ EvdevPenDecoder::EvdevPenDecoder(const EvdevDevice& device) : device_(device) {
   // Until the first event of an axis arrives, it sits at its minimum (pressure 0, no hover).
   for (const auto& [code, info] : device_.abs)
     if (code < abs_.size()) abs_[code] = info.minimum;
+  missing_tool_keys_ = true;
+  for (const auto& tk : kToolKeys)
+    if (device_.has_key(tk.code)) missing_tool_keys_ = false;
 }
 
 double EvdevPenDecoder::to_mm(std::uint16_t code, int value) const {
@@ -57,6 +60,7 @@ PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) {
       s.tool = tk.tool;
       break;
     }
+  if (missing_tool_keys_) s.tool = Tool::Pen;  // kMissingToolPen: a frame means a pen is there
   s.in_proximity = s.tool != Tool::None;
   s.x_mm = to_mm(ABS_X, abs_[ABS_X]);
   s.y_mm = to_mm(ABS_Y, abs_[ABS_Y]);
@@ -130,7 +134,7 @@ std::optional<PenSample> EvdevPenDecoder::feed(const EvdevEvent& ev) {
       sends_proximity_out_ = true;  // kMissingProximityOut does not apply to this device
     key_[ev.code] = ev.value != 0;
   }
-  else if (ev.type == EV_MSC && ev.code == MSC_SERIAL) serial_ = static_cast<std::uint32_t>(ev.value);
+  else if (ev.type == EV_MSC && ev.code == MSC_SERIAL) serial_ = static_cast<std::uint32_t>(ev.value);  // kSignedSerial
   return std::nullopt;
 }
 

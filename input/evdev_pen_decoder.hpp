@@ -13,6 +13,11 @@
 //                          ends proximity (expire()), until the device shows it sends
 //                          proximity-out itself.
 //   kPenAndEraser          a frame with both BTN_TOOL_PEN and BTN_TOOL_RUBBER is the eraser.
+//   kMissingToolPen        a device with no BTN_TOOL_* key at all (some serial and I2C pens)
+//                          has a pen in proximity while frames arrive; kMissingProximityOut
+//                          ends it.
+//   kSignedSerial          MSC_SERIAL is 32 bits the kernel passes as a signed int (older
+//                          kernels print it negative): it is read as unsigned.
 //   kTiltUnits             tilt with a resolution is in units per radian; without one the
 //                          Wacom convention of degrees holds.
 #include <array>
@@ -61,6 +66,7 @@ class EvdevPenDecoder {
   std::int64_t last_frame_us_ = 0;
   bool expired_ = false;               // proximity ended by timeout; the tool key is still down
   bool sends_proximity_out_ = false;   // seen a real tool-key release
+  bool missing_tool_keys_ = false;     // kMissingToolPen
 };
 
 }  // namespace hexpen::input

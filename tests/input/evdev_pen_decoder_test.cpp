@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "input/evemu_reader.hpp"
+#include "input/replay_summary.hpp"
 #include "tests/shared_data.hpp"
 
 namespace hexpen::input {
@@ -159,6 +160,34 @@ TEST(EvdevPenDecoder, QuirkPenAndEraserTogetherIsTheEraser) {
   PenDriver pen;
   auto s = pen.frame({{0, EV_KEY, BTN_TOOL_PEN, 1}, {0, EV_KEY, BTN_TOOL_RUBBER, 1}});
   EXPECT_EQ(s->tool, Tool::Eraser);
+}
+
+TEST(EvdevPenDecoder, QuirkMissingToolPenFakesAPenWhileFramesArrive) {
+  EvdevDevice dev;
+  dev.abs[ABS_X] = {0, 1000, 0, 0, 10};
+  dev.abs[ABS_Y] = {0, 1000, 0, 0, 10};
+  dev.keys = {BTN_TOUCH, BTN_STYLUS};  // no BTN_TOOL_* at all
+  EvdevPenDecoder d(dev);
+  d.feed({0, EV_ABS, ABS_X, 100});
+  d.feed({0, EV_KEY, BTN_TOUCH, 1});
+  auto s = d.feed({0, EV_SYN, SYN_REPORT, 0});
+  ASSERT_TRUE(s);
+  EXPECT_TRUE(s->in_proximity);
+  EXPECT_EQ(s->tool, Tool::Pen);
+  EXPECT_TRUE(s->contact);
+  auto out = d.expire(100000);
+  ASSERT_TRUE(out);
+  EXPECT_FALSE(out->in_proximity);
+}
+
+TEST(EvdevPenDecoder, QuirkSignedSerialIsReadUnsigned) {
+  const auto path = test::shared_data("tablet/linuxwacom-wiki-archive/Wacom_Intuos4_6x9_056a_00b9.evtest.excerpt");
+  HEXPEN_REQUIRE_SHARED(path);
+  auto r = replay_recording(path, RecordingFormat::Evtest, true);
+  ASSERT_FALSE(r.devices[0].samples.empty());
+  // The 2010 kernel printed the eraser's serial as -1719661676.
+  EXPECT_EQ(r.devices[0].samples[0].serial, 2575305620u);
+  EXPECT_EQ(r.devices[0].samples[0].tool, Tool::Eraser);
 }
 
 TEST(EvdevPenDecoder, DecodesTheCintiqExcerptAsAHoveringPen) {
