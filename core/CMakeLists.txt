@@ -11,8 +11,10 @@ hexpen_library(hexpen_core
   two_hole_block.cpp
   tessellate.cpp
   webcut.cpp
+  cutting_tools.cpp
   imprint_merge.cpp
   command.cpp
   session.cpp
+  pick.cpp
   PRIVATE hexpen_occt
 )

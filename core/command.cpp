@@ -76,6 +76,30 @@ class Parser {
     ++pos_;
     return v;
   }
+  bool next_is_number() const {
+    if (done() || tokens_[pos_].quoted) return false;
+    const std::string& t = tokens_[pos_].text;
+    double v = 0;
+    auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    return ec == std::errc() && ptr == t.data() + t.size();
+  }
+  // "X Y Z X Y Z ...": points until the next word.
+  Polyline points(const char* what) {
+    Polyline out;
+    while (next_is_number()) {
+      Point3 p;
+      for (auto& c : p) c = number(what);
+      out.push_back(p);
+    }
+    if (out.size() < 2) fail(std::string("expected two or more points (X Y Z each) for the ") + what);
+    return out;
+  }
+  int id(const char* what) {
+    if (!next_is_integer()) fail(std::string("expected the ") + what + " ID");
+    int v = integer();
+    if (v <= 0) fail("IDs start at 1");
+    return v;
+  }
   bool next_is_integer() const {
     if (done() || tokens_[pos_].quoted) return false;
     const std::string& t = tokens_[pos_].text;
@@ -122,12 +146,72 @@ class Parser {
   std::size_t pos_ = 0;
 };
 
+Command parse_webcut_tool(Parser& p, const VolumeSelection& volumes) {
+  if (p.accept("sheet")) {
+    if (p.accept("extended")) {
+      p.expect("from");
+      p.expect("surface");
+      WebcutExtendCommand cmd{volumes, p.id("surface")};
+      p.finish();
+      return cmd;
+    }
+    if (p.accept("swept")) {
+      p.expect("from");
+      p.expect("polyline");
+      WebcutSweepPolylineCommand cmd{volumes, p.points("polyline"), {}};
+      p.expect("along");
+      for (auto& c : cmd.direction) c = p.number("the direction DX DY DZ");
+      p.finish();
+      return cmd;
+    }
+    if (p.accept("revolved")) {
+      p.expect("from");
+      WebcutRevolveCommand cmd;
+      cmd.volumes = volumes;
+      if (p.accept("surface")) cmd.profile_is_surface = true;
+      else p.expect("curve");
+      cmd.profile = p.id(cmd.profile_is_surface ? "surface" : "curve");
+      p.expect("about");
+      p.expect("curve");
+      cmd.axis_curve = p.id("axis curve");
+      p.finish();
+      return cmd;
+    }
+    p.fail("expected 'extended', 'swept' or 'revolved'");
+  }
+  if (p.accept("sweep")) {
+    p.expect("surface");
+    WebcutAlongCommand cmd{volumes, p.id("surface"), 0};
+    p.expect("along");
+    p.expect("curve");
+    cmd.curve = p.id("curve");
+    p.finish();
+    return cmd;
+  }
+  if (p.accept("loop")) {
+    p.expect("curve");
+    WebcutLoopCommand cmd{volumes, {}};
+    while (p.next_is_integer()) cmd.curves.push_back(p.id("curve"));
+    if (cmd.curves.empty()) p.fail("expected the loop's curve IDs");
+    p.finish();
+    return cmd;
+  }
+  if (p.accept("loft")) {
+    WebcutLoftCommand cmd{volumes, {}};
+    while (p.accept("polyline")) cmd.sections.push_back(p.points("polyline"));
+    if (cmd.sections.size() < 2) p.fail("expected two or more 'polyline X Y Z ...' sections");
+    p.finish();
+    return cmd;
+  }
+  p.fail("expected 'plane', 'sheet', 'sweep', 'loop' or 'loft'");
+}
+
 Command parse_webcut(Parser& p) {
   p.expect("volume");
   WebcutPlaneCommand cmd;
   cmd.volumes = p.volumes();
   p.expect("with");
-  p.expect("plane");
+  if (!p.accept("plane")) return parse_webcut_tool(p, cmd.volumes);
   if (p.accept("normal")) {
     for (auto& c : cmd.plane.normal) c = p.number("the normal's components NX NY NZ");
     p.expect("point");

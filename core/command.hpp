@@ -6,6 +6,13 @@
 //   brick x DX [y DY z DZ]                                 box centred at the origin (Cubit)
 //   webcut volume <ids|all> with plane xplane|yplane|zplane [offset D]
 //   webcut volume <ids|all> with plane normal NX NY NZ point PX PY PZ
+//   webcut volume <ids|all> with sheet extended from surface N
+//   webcut volume <ids|all> with sheet swept from polyline X Y Z X Y Z ... along DX DY DZ
+//   webcut volume <ids|all> with sheet revolved from curve N about curve M   (M circular)
+//   webcut volume <ids|all> with sheet revolved from surface N about curve M
+//   webcut volume <ids|all> with sweep surface N along curve M
+//   webcut volume <ids|all> with loop curve A B C ...                       (a closed loop)
+//   webcut volume <ids|all> with loft polyline X Y Z ... polyline X Y Z ... (two or more)
 //   imprint volume all
 //   merge volume all
 //   export step "PATH"      export brep "PATH"
@@ -19,6 +26,7 @@
 #include <vector>
 
 #include "core/plane.hpp"
+#include "core/webcut.hpp"
 
 namespace hexpen::core {
 
@@ -36,14 +44,27 @@ struct VolumeSelection {
 struct ImportCommand { std::string path; };
 struct BrickCommand { double x = 0, y = 0, z = 0; };
 struct WebcutPlaneCommand { VolumeSelection volumes; Plane plane; };
+struct WebcutExtendCommand { VolumeSelection volumes; int surface = 0; };
+struct WebcutSweepPolylineCommand { VolumeSelection volumes; Polyline polyline; Point3 direction{}; };
+struct WebcutRevolveCommand {
+  VolumeSelection volumes;
+  bool profile_is_surface = false;
+  int profile = 0;     // curve or surface ID
+  int axis_curve = 0;  // a circular curve
+};
+struct WebcutAlongCommand { VolumeSelection volumes; int surface = 0, curve = 0; };
+struct WebcutLoopCommand { VolumeSelection volumes; std::vector<int> curves; };
+struct WebcutLoftCommand { VolumeSelection volumes; std::vector<Polyline> sections; };
 struct ImprintCommand {};
 struct MergeCommand {};
 struct ExportCommand { std::string format; std::string path; };  // format "step" or "brep"
 struct UndoCommand {};
 struct RedoCommand {};
 
-using Command = std::variant<ImportCommand, BrickCommand, WebcutPlaneCommand, ImprintCommand,
-                             MergeCommand, ExportCommand, UndoCommand, RedoCommand>;
+using Command = std::variant<ImportCommand, BrickCommand, WebcutPlaneCommand, WebcutExtendCommand,
+                             WebcutSweepPolylineCommand, WebcutRevolveCommand, WebcutAlongCommand,
+                             WebcutLoopCommand, WebcutLoftCommand, ImprintCommand, MergeCommand,
+                             ExportCommand, UndoCommand, RedoCommand>;
 
 // Parses one non-blank, non-comment line; throws CommandError saying what was expected.
 Command parse_command(const std::string& line);

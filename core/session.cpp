@@ -29,6 +29,33 @@ std::string join_ids(const std::vector<int>& ids) {
   return s;
 }
 
+std::string cut_message(const CutResult& cut) {
+  return "cut volume" + std::string(cut.cut_volumes.size() > 1 ? "s " : " ") + join_ids(cut.cut_volumes) +
+         "; new volume" + (cut.new_volumes.size() > 1 ? "s " : " ") + join_ids(cut.new_volumes);
+}
+
+bool is_cutting_tool(const Command& c) {
+  return std::holds_alternative<WebcutExtendCommand>(c) || std::holds_alternative<WebcutSweepPolylineCommand>(c) ||
+         std::holds_alternative<WebcutRevolveCommand>(c) || std::holds_alternative<WebcutAlongCommand>(c) ||
+         std::holds_alternative<WebcutLoopCommand>(c) || std::holds_alternative<WebcutLoftCommand>(c);
+}
+
+CutResult run_cutting_tool(const Model& model, const Command& command) {
+  if (const auto* c = std::get_if<WebcutExtendCommand>(&command))
+    return webcut_with_extended_surface(model, c->volumes.ids, c->surface);
+  if (const auto* c = std::get_if<WebcutSweepPolylineCommand>(&command))
+    return webcut_with_swept_polyline(model, c->volumes.ids, c->polyline, c->direction);
+  if (const auto* c = std::get_if<WebcutRevolveCommand>(&command))
+    return c->profile_is_surface ? webcut_with_revolved_surface(model, c->volumes.ids, c->profile, c->axis_curve)
+                                 : webcut_with_revolved_curve(model, c->volumes.ids, c->profile, c->axis_curve);
+  if (const auto* c = std::get_if<WebcutAlongCommand>(&command))
+    return webcut_with_surface_along_curve(model, c->volumes.ids, c->surface, c->curve);
+  if (const auto* c = std::get_if<WebcutLoopCommand>(&command))
+    return webcut_with_loop(model, c->volumes.ids, c->curves);
+  const auto& loft = std::get<WebcutLoftCommand>(command);
+  return webcut_with_loft(model, loft.volumes.ids, loft.sections);
+}
+
 }  // namespace
 
 Session::Session(const std::string& journal_path, const std::string& base_dir)
@@ -98,9 +125,11 @@ CommandOutcome Session::run(const Command& command, const std::string& text) {
   } else if (const auto* c = std::get_if<WebcutPlaneCommand>(&command)) {
     CutResult cut = webcut_with_plane(model_, c->volumes.ids, c->plane);
     next = std::move(cut.model);
-    out.message = "cut volume" + std::string(cut.cut_volumes.size() > 1 ? "s " : " ") +
-                  join_ids(cut.cut_volumes) + "; new volume" +
-                  (cut.new_volumes.size() > 1 ? "s " : " ") + join_ids(cut.new_volumes);
+    out.message = cut_message(cut);
+  } else if (is_cutting_tool(command)) {
+    CutResult cut = run_cutting_tool(model_, command);
+    next = std::move(cut.model);
+    out.message = cut_message(cut);
   } else if (std::holds_alternative<ImprintCommand>(command) ||
              std::holds_alternative<MergeCommand>(command)) {
     bool imprint = std::holds_alternative<ImprintCommand>(command);

@@ -6,6 +6,7 @@
 #include <BRep_Builder.hxx>
 #include <Bnd_Box.hxx>
 #include <Standard_Failure.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS_Compound.hxx>
 #include <gp_Pln.hxx>
@@ -16,6 +17,7 @@
 
 #include "core/model_impl.hpp"
 #include "core/volume_check.hpp"
+#include "core/webcut_impl.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -53,14 +55,11 @@ TopoDS_Shape plane_sheet(const Plane& plane, const Bnd_Box& box) {
 
 }  // namespace
 
-CutResult webcut_with_plane(const Model& model, const std::vector<int>& volume_ids, const Plane& plane) {
+CutResult webcut_with_tool(const Model& model, const std::vector<int>& volume_ids,
+                           const std::function<TopoDS_Shape(const Bnd_Box&)>& make_tool,
+                           const std::string& tool_name) {
   const auto& impl = model.impl();
   if (impl.volumes.empty()) throw ModelError("there are no volumes to cut");
-  double len = std::hypot(plane.normal[0], plane.normal[1], plane.normal[2]);
-  if (!(len > 1e-12)) throw ModelError("the plane's normal is zero");
-  Plane unit = plane;
-  for (auto& c : unit.normal) c /= len;
-
   auto targets = targets_of(impl, volume_ids);
   Bnd_Box box;
   TopTools_ListOfShape arguments;
@@ -69,7 +68,18 @@ CutResult webcut_with_plane(const Model& model, const std::vector<int>& volume_i
     arguments.Append(v->solid);
   }
   TopTools_ListOfShape tools;
-  tools.Append(plane_sheet(unit, box));
+  try {
+    TopoDS_Shape tool = make_tool(box);
+    if (tool.IsNull()) throw ModelError("could not build the " + tool_name);
+    // A solid tool cuts with its boundary: the splitter is given the faces.
+    if (TopExp_Explorer(tool, TopAbs_SOLID).More()) {
+      for (TopExp_Explorer ex(tool, TopAbs_FACE); ex.More(); ex.Next()) tools.Append(ex.Current());
+    } else {
+      tools.Append(tool);
+    }
+  } catch (const Standard_Failure& e) {
+    throw ModelError("could not build the " + tool_name + ": " + e.GetMessageString());
+  }
 
   BRepAlgoAPI_Splitter splitter;
   splitter.SetArguments(arguments);
@@ -86,7 +96,7 @@ CutResult webcut_with_plane(const Model& model, const std::vector<int>& volume_i
   for (const auto* v : targets)
     if (splitter.Modified(v->solid).Extent() > 1) result.cut_volumes.push_back(v->id);
   if (result.cut_volumes.empty())
-    throw ModelError("the plane cuts none of the volumes (it misses them or only touches them)");
+    throw ModelError("the " + tool_name + " cuts none of the volumes (it misses them or only touches them)");
 
   // The new model: untouched volumes as they were, targets replaced by their pieces.
   std::set<int> target_ids;
@@ -104,6 +114,15 @@ CutResult webcut_with_plane(const Model& model, const std::vector<int>& volume_i
     if (std::find(before.begin(), before.end(), id) == before.end()) result.new_volumes.push_back(id);
   check_volume_conserved(model, result.model, "webcut");
   return result;
+}
+
+CutResult webcut_with_plane(const Model& model, const std::vector<int>& volume_ids, const Plane& plane) {
+  double len = std::hypot(plane.normal[0], plane.normal[1], plane.normal[2]);
+  if (!(len > 1e-12)) throw ModelError("the plane's normal is zero");
+  Plane unit = plane;
+  for (auto& c : unit.normal) c /= len;
+  return webcut_with_tool(model, volume_ids, [&](const Bnd_Box& box) { return plane_sheet(unit, box); },
+                          "plane");
 }
 
 }  // namespace hexpen::core

@@ -1,0 +1,21 @@
+#pragma once
+// Picking entities by position: the surface or curve of the model nearest a point (the 3D point a
+// ray from the viewer hits, or a stroke's end), by its stable ID.
+#include <array>
+
+#include "core/model.hpp"
+
+namespace hexpen::core {
+
+struct Pick {
+  int id = 0;             // 0 when the model has no such entity
+  double distance = 0;    // from the point, mm
+};
+
+Pick surface_nearest(const Model& model, const std::array<double, 3>& point);
+Pick curve_nearest(const Model& model, const std::array<double, 3>& point);
+
+// Whether the curve is periodic (a circle or closed curve): what revolve tools turn about.
+bool curve_is_periodic(const Model& model, int curve_id);
+
+}  // namespace hexpen::core
