@@ -16,5 +16,6 @@ hexpen_library(hexpen_core
   command.cpp
   session.cpp
   pick.cpp
+  smart_cut.cpp
   PRIVATE hexpen_occt
 )

@@ -232,6 +232,19 @@ Command parse_webcut(Parser& p) {
 
 }  // namespace
 
+std::string join_ids(const std::vector<int>& ids) {
+  std::string s;
+  for (int id : ids) {
+    if (!s.empty()) s += ' ';
+    s += std::to_string(id);
+  }
+  return s;
+}
+
+std::string selection_text(const VolumeSelection& volumes) {
+  return volumes.all() ? "all" : join_ids(volumes.ids);
+}
+
 bool is_blank_or_comment(const std::string& line) {
   for (char c : line) {
     if (c == '#') return true;

@@ -72,4 +72,9 @@ Command parse_command(const std::string& line);
 // True for lines that hold no command (blank or comment).
 bool is_blank_or_comment(const std::string& line);
 
+// "3 4 7": IDs as commands and messages write them.
+std::string join_ids(const std::vector<int>& ids);
+// "all" or the IDs: the <ids|all> of a command.
+std::string selection_text(const VolumeSelection& volumes);
+
 }  // namespace hexpen::core

@@ -20,15 +20,6 @@
 namespace hexpen::core {
 namespace {
 
-std::string join_ids(const std::vector<int>& ids) {
-  std::string s;
-  for (int id : ids) {
-    if (!s.empty()) s += ' ';
-    s += std::to_string(id);
-  }
-  return s;
-}
-
 std::string cut_message(const CutResult& cut) {
   return "cut volume" + std::string(cut.cut_volumes.size() > 1 ? "s " : " ") + join_ids(cut.cut_volumes) +
          "; new volume" + (cut.new_volumes.size() > 1 ? "s " : " ") + join_ids(cut.new_volumes);
