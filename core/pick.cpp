@@ -3,6 +3,11 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <GeomLProp_SLProps.hxx>
+#include <Geom_Surface.hxx>
+#include <Precision.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
@@ -36,6 +41,24 @@ Pick surface_nearest(const Model& model, const std::array<double, 3>& point) {
 
 Pick curve_nearest(const Model& model, const std::array<double, 3>& point) {
   return nearest(model, EntityKind::Curve, point);
+}
+
+std::array<double, 3> surface_normal_at(const Model& model, int surface_id, const std::array<double, 3>& p) {
+  TopoDS_Shape s = model.impl().ids.find(EntityKind::Surface, surface_id, model.impl().compound());
+  if (s.IsNull()) throw ModelError("surface " + std::to_string(surface_id) + " does not exist");
+  const TopoDS_Face face = TopoDS::Face(s);
+  Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+  GeomAPI_ProjectPointOnSurf projection(gp_Pnt(p[0], p[1], p[2]), surface);
+  if (!projection.IsDone() || projection.NbPoints() == 0)
+    throw ModelError("cannot project the point onto surface " + std::to_string(surface_id));
+  double u, v;
+  projection.LowerDistanceParameters(u, v);
+  GeomLProp_SLProps props(surface, u, v, 1, Precision::Confusion());
+  if (!props.IsNormalDefined()) throw ModelError("surface " + std::to_string(surface_id) + " has no normal there");
+  gp_Dir n = props.Normal();
+  // Faces of a solid are oriented: a reversed face's outside is against its surface's normal.
+  if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+  return {n.X(), n.Y(), n.Z()};
 }
 
 bool curve_is_periodic(const Model& model, int curve_id) {

@@ -15,6 +15,10 @@ struct Pick {
 Pick surface_nearest(const Model& model, const std::array<double, 3>& point);
 Pick curve_nearest(const Model& model, const std::array<double, 3>& point);
 
+// The outward unit normal of a surface at the point of it nearest `point`: the direction a
+// stroke drawn on that surface is swept along into a cutting sheet.
+std::array<double, 3> surface_normal_at(const Model& model, int surface_id, const std::array<double, 3>& point);
+
 // Whether the curve is periodic (a circle or closed curve): what revolve tools turn about.
 bool curve_is_periodic(const Model& model, int curve_id);
 

@@ -1,5 +1,6 @@
 #include "core/webcut.hpp"
 
+#include <BRepAlgoAPI_Check.hxx>
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -71,6 +72,10 @@ CutResult webcut_with_tool(const Model& model, const std::vector<int>& volume_id
   try {
     TopoDS_Shape tool = make_tool(box);
     if (tool.IsNull()) throw ModelError("could not build the " + tool_name);
+    // A sheet that crosses itself (a stroke drawn over itself, a sweep that folds) would split
+    // the volume into pieces no user meant.
+    if (!BRepAlgoAPI_Check(tool, /*bTestSE=*/false, /*bTestSI=*/true).IsValid())
+      throw ModelError("the " + tool_name + " intersects itself");
     // A solid tool cuts with its boundary: the splitter is given the faces.
     if (TopExp_Explorer(tool, TopAbs_SOLID).More()) {
       for (TopExp_Explorer ex(tool, TopAbs_FACE); ex.More(); ex.Next()) tools.Append(ex.Current());

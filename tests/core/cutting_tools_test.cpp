@@ -38,6 +38,18 @@ TEST(CuttingTools, SweptPolylineCutsTheBlockBetweenTheHoles) {
   EXPECT_EQ(b.session.model().topology().shared_surfaces, 2);  // the two segments of the sheet
 }
 
+TEST(CuttingTools, TheSweepDirectionOfAStrokeIsTheSurfaceNormalAtItsMidpoint) {
+  BlockSession b;
+  const auto& m = b.session.model();
+  auto n = surface_normal_at(m, surface_nearest(m, {50, 30, 40}).id, {50, 30, 40});
+  EXPECT_NEAR(n[2], 1, 1e-12);  // the top face points up, out of the block
+  auto side = surface_normal_at(m, surface_nearest(m, {0, 30, 20}).id, {0, 30, 20});
+  EXPECT_NEAR(side[0], -1, 1e-12);
+  // Inside the z hole the outside of the material points at the hole's axis.
+  auto hole = surface_normal_at(m, surface_nearest(m, {35, 30, 20}).id, {35, 30, 20});
+  EXPECT_NEAR(hole[0], -1, 1e-9);
+}
+
 TEST(CuttingTools, ExtendedSurfaceCutsAlongItsPlane) {
   BlockSession b;
   b.session.execute("webcut volume 1 with plane xplane offset 50");
@@ -138,6 +150,14 @@ TEST(CuttingTools, ParseErrorsSayWhatWasExpected) {
                           "webcut volume 1 with sheet revolved from curve 1 about",
                           "webcut volume 1 with loop curve", "webcut volume 1 with sheet bent"})
     EXPECT_THROW(s.execute(bad), CommandError) << bad;
+  // A stroke drawn across itself sweeps into a sheet that intersects itself.
+  try {
+    s.execute("webcut volume 1 with sheet swept from polyline 0 -4 5 0 4 5 3 0 5 -3 0 5 along 0 0 -1");
+    ADD_FAILURE() << "accepted a self-intersecting sheet";
+  } catch (const CommandError& e) {
+    EXPECT_NE(std::string(e.what()).find("intersects itself"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.model().volumes().size(), 1u);
   // A sweep along the stroke itself has no area.
   EXPECT_THROW(s.execute("webcut volume 1 with sheet swept from polyline 0 0 0 0 0 1 along 0 0 1"), CommandError);
 }
