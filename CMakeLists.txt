@@ -34,7 +34,9 @@ if(HEXPEN_SANITIZE)
 endif()
 
 # Warnings for our own code only; third-party headers come in as SYSTEM.
-set(HEXPEN_WARNINGS -Wall -Wextra)
+# -Wno-restrict: GCC 12's false positive on std::string concatenation inlined from CLI11's
+# formatter (GCC bug 105329), not a finding about our code.
+set(HEXPEN_WARNINGS -Wall -Wextra -Wno-restrict)
 
 # --- Dependencies: Debian bookworm packages only (scripts/packages.txt lists them) ---
 find_package(PkgConfig REQUIRED)

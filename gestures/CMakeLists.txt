@@ -5,4 +5,10 @@ hexpen_library(hexpen_gestures
   resample.cpp
   normalise.cpp
   stroke_dataset.cpp
+  laplacian_smooth.cpp
+  fit_line.cpp
+  fit_circle.cpp
+  fit_ellipse.cpp
+  beautify.cpp
+  PRIVATE Eigen3::Eigen
 )

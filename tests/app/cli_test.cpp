@@ -122,5 +122,20 @@ TEST(Cli, RecordNamesTheDeviceItCannotOpen) {
   EXPECT_NE(r.out.find("/dev/input/hexpen-none"), std::string::npos) << r.out;
 }
 
+TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
+  auto path = std::filesystem::temp_directory_path() / "hexpen_strokes.tsv";
+  std::ofstream(path) << "# class\tsubject\tcondition\tindex\tstrokes\n"
+                         "line\t1\tfast\t0\t0,0,0 10,0,10 20,0,20 30,0,30 40,0,40 50,0,50\n"
+                         "x\t1\tfast\t1\t0,0,0 10,10,10 20,20,20 | 20,0,30 10,10,40 0,20,50\n";
+  auto r = run_hexpen("strokes classify '" + path.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("0\tline\tline\t"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1\tx\tline+line\t"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("# 2 samples: line 3"), std::string::npos) << r.out;
+  auto bad = run_hexpen("strokes classify /nonexistent.tsv", true);
+  EXPECT_EQ(bad.exit_code, 1);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace hexpen::test

@@ -1,0 +1,190 @@
+#include "gestures/beautify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "gestures/fit_circle.hpp"
+#include "gestures/fit_ellipse.hpp"
+#include "gestures/fit_line.hpp"
+#include "gestures/laplacian_smooth.hpp"
+#include "gestures/path_length.hpp"
+#include "gestures/resample.hpp"
+
+namespace hexpen::gestures {
+
+std::string_view primitive_name(PrimitiveKind kind) {
+  switch (kind) {
+    case PrimitiveKind::Line: return "line";
+    case PrimitiveKind::Polyline: return "polyline";
+    case PrimitiveKind::Arc: return "arc";
+    case PrimitiveKind::Circle: return "circle";
+    case PrimitiveKind::Ellipse: return "ellipse";
+    case PrimitiveKind::Spline: return "spline";
+  }
+  return "spline";
+}
+
+namespace {
+
+// Pen-down and pen-up hooks: samples at the ends with under 20 % of the stroke's peak pressure.
+Stroke2D trim_light_ends(const Stroke2D& s) {
+  double peak = 0;
+  for (const auto& p : s) peak = std::max(peak, p.pressure);
+  if (peak <= 0) return s;
+  std::size_t first = 0, last = s.size();
+  while (first + 2 < last && s[first].pressure < 0.2 * peak) ++first;
+  while (last > first + 2 && s[last - 1].pressure < 0.2 * peak) --last;
+  return Stroke2D(s.begin() + first, s.begin() + last);
+}
+
+double turning_angle(const Stroke2D& s, std::size_t i, std::size_t w) {
+  const auto& a = s[i - w];
+  const auto& b = s[i];
+  const auto& c = s[i + w];
+  double a1 = std::atan2(b.y - a.y, b.x - a.x), a2 = std::atan2(c.y - b.y, c.x - b.x);
+  double d = std::abs(a2 - a1);
+  return d > std::numbers::pi ? 2 * std::numbers::pi - d : d;
+}
+
+std::vector<std::size_t> find_corners(const Stroke2D& s, double corner_rad) {
+  const std::size_t w = 3;
+  std::vector<std::size_t> corners;
+  if (s.size() < 2 * w + 1) return corners;
+  std::vector<double> angle(s.size(), 0);
+  for (std::size_t i = w; i + w < s.size(); ++i) angle[i] = turning_angle(s, i, w);
+  // Pen speed at each resampled point (equal spacing: speed ~ 1 / dt), where times are known.
+  std::vector<double> dt(s.size(), 0);
+  for (std::size_t i = 1; i < s.size(); ++i) dt[i] = s[i].t_ms - s[i - 1].t_ms;
+  std::vector<double> sorted(dt.begin() + 1, dt.end());
+  std::sort(sorted.begin(), sorted.end());
+  const double median_dt = sorted.empty() ? 0 : sorted[sorted.size() / 2];
+  for (std::size_t i = w; i + w < s.size(); ++i) {
+    if (angle[i] < angle[i - 1] || angle[i] < angle[i + 1]) continue;  // not a local peak
+    const bool slow = median_dt > 0 && dt[i] > 1.8 * median_dt;
+    if (angle[i] > corner_rad || (slow && angle[i] > 0.6 * corner_rad)) {
+      if (!corners.empty() && i - corners.back() < 2 * w) {
+        if (angle[i] > angle[corners.back()]) corners.back() = i;
+        continue;
+      }
+      corners.push_back(i);
+    }
+  }
+  return corners;
+}
+
+double sweep_angle(const Stroke2D& s, double cx, double cy) {
+  double total = 0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    double a1 = std::atan2(s[i - 1].y - cy, s[i - 1].x - cx), a2 = std::atan2(s[i].y - cy, s[i].x - cx);
+    double d = a2 - a1;
+    while (d > std::numbers::pi) d -= 2 * std::numbers::pi;
+    while (d < -std::numbers::pi) d += 2 * std::numbers::pi;
+    total += d;
+  }
+  return total;
+}
+
+Primitive2D spline_of(const Stroke2D& s, double residual) {
+  Primitive2D p;
+  p.kind = PrimitiveKind::Spline;
+  p.points = s;
+  p.residual = residual;
+  return p;
+}
+
+}  // namespace
+
+PrimitiveKind seed_rule_classify(const Stroke2D& stroke) {
+  const double length = path_length(stroke);
+  if (stroke.size() < 2 || length <= 0) return PrimitiveKind::Line;
+  const double ratio = std::hypot(stroke.back().x - stroke.front().x, stroke.back().y - stroke.front().y) / length;
+  if (ratio > 0.99) return PrimitiveKind::Line;
+  if (ratio < 0.06) return PrimitiveKind::Circle;
+  return PrimitiveKind::Spline;
+}
+
+Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
+  Primitive2D out;
+  if (raw.size() < 2 || path_length(raw) <= 0) {
+    out.kind = PrimitiveKind::Line;
+    if (!raw.empty()) out.points = {raw.front(), raw.front()};
+    return out;
+  }
+  const Stroke2D s = laplacian_smooth(resample(trim_light_ends(raw), opt.resample_points));
+  const double length = path_length(s);
+  const double gap = std::hypot(s.back().x - s.front().x, s.back().y - s.front().y) / length;
+  const auto corners = find_corners(s, opt.corner_angle_deg * std::numbers::pi / 180);
+
+  const LineFit line = fit_line(s);
+  const CircleFit circle = fit_circle(s);
+  const double circle_res = circle.ok ? circle.rms / length : 1e9;
+
+  if (gap < opt.closed_gap) {
+    if (circle_res < opt.circle_tolerance && corners.size() < 2) {
+      out.kind = PrimitiveKind::Circle;
+      out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
+      out.residual = circle_res;
+      return out;
+    }
+    const EllipseFit ellipse = fit_ellipse(s);
+    const double ellipse_res = ellipse.ok ? ellipse.rms / length : 1e9;
+    if (ellipse_res < opt.ellipse_tolerance && corners.size() < 2) {
+      out.kind = PrimitiveKind::Ellipse;
+      out.cx = ellipse.cx, out.cy = ellipse.cy, out.a = ellipse.a, out.b = ellipse.b;
+      out.rotation = ellipse.rotation;
+      out.residual = ellipse_res;
+      return out;
+    }
+  }
+  if (corners.empty()) {
+    const double line_res = line.rms / length;
+    if (line_res < opt.line_tolerance) {
+      out.kind = PrimitiveKind::Line;
+      // The fitted line between the ends' projections onto it.
+      auto project = [&](const Point2& p) {
+        double t = (p.x - line.px) * line.dx + (p.y - line.py) * line.dy;
+        return Point2{line.px + t * line.dx, line.py + t * line.dy, p.t_ms, p.pressure};
+      };
+      out.points = {project(s.front()), project(s.back())};
+      out.residual = line_res;
+      return out;
+    }
+    if (circle_res < opt.circle_tolerance) {
+      const double sweep = sweep_angle(s, circle.cx, circle.cy);
+      if (std::abs(sweep) < 2 * std::numbers::pi * 0.95) {
+        out.kind = PrimitiveKind::Arc;
+        out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
+        out.start_angle = std::atan2(s.front().y - circle.cy, s.front().x - circle.cx);
+        out.end_angle = out.start_angle + sweep;
+        out.residual = circle_res;
+        return out;
+      }
+    }
+    return spline_of(s, std::min(line_res, circle_res));
+  }
+  // Pieces between corners: a polyline when each is straight.
+  std::vector<std::size_t> cuts = {0};
+  cuts.insert(cuts.end(), corners.begin(), corners.end());
+  cuts.push_back(s.size() - 1);
+  double sum_sq = 0, worst = 0;
+  std::size_t count = 0;
+  for (std::size_t k = 1; k < cuts.size(); ++k) {
+    Stroke2D piece(s.begin() + cuts[k - 1], s.begin() + cuts[k] + 1);
+    const double piece_len = path_length(piece);
+    const LineFit f = fit_line(piece);
+    worst = std::max(worst, piece_len > 0 ? f.rms / piece_len : 0);
+    sum_sq += f.rms * f.rms * piece.size();
+    count += piece.size();
+  }
+  const double residual = std::sqrt(sum_sq / std::max<std::size_t>(count, 1)) / length;
+  if (worst < 3 * opt.line_tolerance) {
+    out.kind = PrimitiveKind::Polyline;
+    for (std::size_t c : cuts) out.points.push_back(s[c]);
+    out.residual = residual;
+    return out;
+  }
+  return spline_of(s, residual);
+}
+
+}  // namespace hexpen::gestures

@@ -1,0 +1,109 @@
+#include "gestures/beautify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "gestures/fit_circle.hpp"
+#include "gestures/fit_ellipse.hpp"
+#include "gestures/fit_line.hpp"
+
+namespace hexpen::gestures {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// A hand-like stroke: points along a curve with a little jitter, at 10 ms steps.
+template <typename F>
+Stroke2D drawn(F curve, int n, double jitter, unsigned seed = 7) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0, jitter);
+  Stroke2D s;
+  for (int i = 0; i < n; ++i) {
+    auto [x, y] = curve(double(i) / (n - 1));
+    s.push_back({x + noise(rng), y + noise(rng), i * 10.0, 1.0});
+  }
+  return s;
+}
+
+TEST(FitLine, FindsThePrincipalAxis) {
+  auto f = fit_line(drawn([](double t) { return std::pair{100 * t, 50 * t}; }, 50, 0));
+  EXPECT_NEAR(std::abs(f.dx * 1 + f.dy * 0.5) / std::hypot(1, 0.5), 1, 1e-9);
+  EXPECT_NEAR(f.rms, 0, 1e-9);
+}
+
+TEST(FitCircle, RecoversCentreAndRadiusFromAnArc) {
+  auto arc = drawn([](double t) { return std::pair{30 + 20 * std::cos(t * kPi / 2), -5 + 20 * std::sin(t * kPi / 2)}; }, 40, 0);
+  auto f = fit_circle(arc);
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.cx, 30, 1e-6);
+  EXPECT_NEAR(f.cy, -5, 1e-6);
+  EXPECT_NEAR(f.radius, 20, 1e-6);
+  EXPECT_FALSE(fit_circle({{0, 0}, {1, 1}, {2, 2}, {3, 3}}).ok);  // collinear
+}
+
+TEST(FitEllipse, RecoversAxesAndRotation) {
+  auto e = drawn([](double t) {
+    double a = 2 * kPi * t, c = std::cos(0.5), s = std::sin(0.5);
+    double x = 40 * std::cos(a), y = 15 * std::sin(a);
+    return std::pair{10 + c * x - s * y, 20 + s * x + c * y};
+  }, 80, 0);
+  auto f = fit_ellipse(e);
+  ASSERT_TRUE(f.ok);
+  EXPECT_NEAR(f.cx, 10, 1e-6);
+  EXPECT_NEAR(f.a, 40, 1e-6);
+  EXPECT_NEAR(f.b, 15, 1e-6);
+  EXPECT_NEAR(std::remainder(f.rotation - 0.5, kPi), 0, 1e-6);
+}
+
+TEST(Beautify, TellsTheSixPrimitivesApart) {
+  const double j = 0.4;  // 0.4 units of jitter on strokes 100 units across
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{100 * t, 30 * t}; }, 60, j)).kind, PrimitiveKind::Line);
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{50 * std::cos(t * kPi), 50 * std::sin(t * kPi)}; }, 60, j)).kind,
+            PrimitiveKind::Arc);
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{40 * std::cos(2 * kPi * t), 40 * std::sin(2 * kPi * t)}; }, 80, j)).kind,
+            PrimitiveKind::Circle);
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{60 * std::cos(2 * kPi * t), 20 * std::sin(2 * kPi * t)}; }, 80, j)).kind,
+            PrimitiveKind::Ellipse);
+  auto l_shape = drawn([](double t) { return t < 0.5 ? std::pair{0.0, 100 * (0.5 - t) * 2} : std::pair{100 * (t - 0.5) * 2, 0.0}; }, 61, j);
+  auto poly = beautify(l_shape);
+  EXPECT_EQ(poly.kind, PrimitiveKind::Polyline);
+  EXPECT_EQ(poly.points.size(), 3u);
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{100 * t, 25 * std::sin(3 * kPi * t)}; }, 80, j)).kind,
+            PrimitiveKind::Spline);
+}
+
+TEST(Beautify, ALineComesOutStraightBetweenItsEnds) {
+  auto p = beautify(drawn([](double t) { return std::pair{100 * t, 0.0}; }, 60, 0.5));
+  ASSERT_EQ(p.kind, PrimitiveKind::Line);
+  ASSERT_EQ(p.points.size(), 2u);
+  EXPECT_NEAR(p.points[0].y, p.points[1].y, 1.0);  // within 0.6 degrees of the true direction
+  EXPECT_LT(p.residual, 0.01);
+}
+
+TEST(Beautify, DropsLightPenHooksAtTheEnds) {
+  // A straight stroke with a hook at the start drawn with almost no pressure.
+  Stroke2D s;
+  for (int i = 0; i < 5; ++i) s.push_back({-5.0 + i, 5.0 - i, i * 10.0, 0.05});
+  for (int i = 0; i <= 50; ++i) s.push_back({2.0 * i, 0, 50 + i * 10.0, 0.8});
+  EXPECT_EQ(beautify(s).kind, PrimitiveKind::Line);
+}
+
+TEST(Beautify, TheSeedRuleIsKeptForComparison) {
+  EXPECT_EQ(seed_rule_classify(drawn([](double t) { return std::pair{100 * t, 0.0}; }, 20, 0)), PrimitiveKind::Line);
+  EXPECT_EQ(seed_rule_classify(drawn([](double t) { return std::pair{std::cos(2 * kPi * t), std::sin(2 * kPi * t)}; }, 40, 0)),
+            PrimitiveKind::Circle);
+  EXPECT_EQ(seed_rule_classify(drawn([](double t) { return std::pair{100 * t, 30 * std::sin(kPi * t)}; }, 40, 0)),
+            PrimitiveKind::Spline);
+}
+
+TEST(Beautify, SurvivesDegenerateStrokes) {
+  EXPECT_EQ(beautify({}).kind, PrimitiveKind::Line);
+  EXPECT_EQ(beautify({{1, 1}}).kind, PrimitiveKind::Line);
+  EXPECT_EQ(beautify({{1, 1}, {1, 1}, {1, 1}}).kind, PrimitiveKind::Line);
+}
+
+}  // namespace
+}  // namespace hexpen::gestures
