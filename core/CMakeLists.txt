@@ -10,6 +10,7 @@ hexpen_library(hexpen_core
   cad_io.cpp
   two_hole_block.cpp
   tessellate.cpp
+  ray_cast.cpp
   webcut.cpp
   cutting_tools.cpp
   imprint_merge.cpp
