@@ -45,13 +45,6 @@ double EvdevPenDecoder::to_degrees(std::uint16_t code, int value) const {
   return value / static_cast<double>(it->second.resolution) * 180.0 / std::numbers::pi;
 }
 
-double EvdevPenDecoder::normalised(std::uint16_t code, int value) const {
-  auto it = device_.abs.find(code);
-  if (it == device_.abs.end() || it->second.maximum <= it->second.minimum) return 0;
-  double t = double(value - it->second.minimum) / (it->second.maximum - it->second.minimum);
-  return std::clamp(t, 0.0, 1.0);
-}
-
 PenSample EvdevPenDecoder::make_sample(std::int64_t time_us) {
   PenSample s;
   s.time_us = time_us;

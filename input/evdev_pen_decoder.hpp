@@ -50,7 +50,6 @@ class EvdevPenDecoder {
   PenSample make_sample(std::int64_t time_us);
   double to_mm(std::uint16_t code, int value) const;
   double to_degrees(std::uint16_t code, int value) const;
-  double normalised(std::uint16_t code, int value) const;
 
   EvdevDevice device_;
   std::array<int, 0x40> abs_{};       // last value of each ABS_* code
