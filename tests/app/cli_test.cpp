@@ -99,6 +99,24 @@ TEST(Cli, ReplaySummarisesARecordingAsJson) {
   EXPECT_TRUE(j.contains("seconds"));
 }
 
+TEST(Cli, ReplayWritesSamplesAndStrokes) {
+  auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_replay";
+  std::filesystem::create_directories(dir);
+  auto r = run_hexpen("replay '" + std::string(HEXPEN_SOURCE_DIR) + "/tests/input/fixtures/pen_two_strokes.evemu' --samples '" +
+                      (dir / "s.tsv").string() + "' --strokes '" + (dir / "k.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  std::ifstream samples(dir / "s.tsv");
+  int lines = 0;
+  for (std::string line; std::getline(samples, line);) ++lines;
+  EXPECT_EQ(lines, 1 + 7);  // header and the 7 samples
+  std::ifstream strokes_file(dir / "k.json");
+  auto strokes = nlohmann::json::parse(strokes_file);
+  ASSERT_EQ(strokes["strokes"].size(), 2u);
+  EXPECT_EQ(strokes["strokes"][0]["points"].size(), 2u);
+  EXPECT_EQ(strokes["strokes"][0]["tool"], "pen");
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, ReplayOfAMalformedRecordingNamesTheLine) {
   auto path = std::filesystem::temp_directory_path() / "hexpen_bad.evemu";
   std::ofstream(path) << "# EVEMU 1.3\nN: pen\nE: 0.000000 0003 0000 10\nE: 0.1 0003\n";
