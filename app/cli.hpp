@@ -18,5 +18,6 @@ void add_run_command(CLI::App& app);
 void add_replay_command(CLI::App& app);
 void add_device_commands(CLI::App& app);
 void add_strokes_commands(CLI::App& app);
+void add_gestures_commands(CLI::App& app);
 
 }  // namespace hexpen::app

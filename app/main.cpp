@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   hexpen::app::add_replay_command(app);
   hexpen::app::add_device_commands(app);
   hexpen::app::add_strokes_commands(app);
+  hexpen::app::add_gestures_commands(app);
 
   try {
     app.parse(argc, argv);

@@ -10,5 +10,7 @@ hexpen_library(hexpen_gestures
   fit_circle.cpp
   fit_ellipse.cpp
   beautify.cpp
+  recogniser.cpp
+  recogniser_evaluation.cpp
   PRIVATE Eigen3::Eigen
 )

@@ -140,6 +140,21 @@ TEST(Cli, RecordNamesTheDeviceItCannotOpen) {
   EXPECT_NE(r.out.find("/dev/input/hexpen-none"), std::string::npos) << r.out;
 }
 
+TEST(Cli, GesturesEvalPrintsTheAccuracy) {
+  auto path = std::filesystem::temp_directory_path() / "hexpen_gestures.tsv";
+  std::ofstream(path) << "v\t1\tfast\t0\t0,0,0 5,10,1 10,0,2\n"
+                         "caret\t1\tfast\t0\t0,10,0 5,0,1 10,10,2\n"
+                         "v\t1\tfast\t1\t0,1,0 5,11,1 11,0,2\n"
+                         "caret\t1\tfast\t1\t0,9,0 5,0,1 10,11,2\n";
+  auto r = run_hexpen("gestures eval --json '" + path.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["tested"], 2);
+  EXPECT_DOUBLE_EQ(j["accuracy"].get<double>(), 1.0);
+  EXPECT_EQ(run_hexpen("gestures eval --per-class 0 '" + path.string() + "'").exit_code, 1);
+  std::filesystem::remove(path);
+}
+
 TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
   auto path = std::filesystem::temp_directory_path() / "hexpen_strokes.tsv";
   std::ofstream(path) << "# class\tsubject\tcondition\tindex\tstrokes\n"

@@ -1,0 +1,43 @@
+#pragma once
+// A template recogniser for pen gestures, invariant to position, size and drawing direction,
+// and to rotation as far as each class allows (Protractor's closed-form best rotation, clamped
+// to the class's tolerance, so that `v` and `caret` stay apart). Multistroke gestures are
+// matched as their strokes joined in drawing order. A stroke that matches nothing well enough
+// is no gesture: recognise() says so, with the best score, so geometry is not taken for commands.
+#include <string>
+#include <vector>
+
+#include "gestures/stroke2d.hpp"
+
+namespace hexpen::gestures {
+
+struct Recognition {
+  std::string name;     // empty: no gesture (rejected)
+  double score = 0;     // cosine similarity after the best allowed rotation, -1..1
+  std::string best;     // the best template's name even when rejected
+};
+
+class Recogniser {
+ public:
+  explicit Recogniser(double accept_score = 0.90) : accept_score_(accept_score) {}
+
+  // `rotation_tolerance_deg`: how far the drawing may be turned from the template (180: any).
+  void add(const std::string& name, const MultiStroke& example, double rotation_tolerance_deg = 30);
+  Recognition recognise(const MultiStroke& strokes) const;
+  std::size_t size() const { return templates_.size(); }
+
+ private:
+  struct Template {
+    std::string name;
+    std::vector<double> vector;  // 2N coordinates, centred and unit length
+    double tolerance_rad;
+  };
+  double accept_score_;
+  std::vector<Template> templates_;
+};
+
+// The recogniser's vector of a gesture: its strokes joined, resampled to 32 points, centred
+// and scaled to unit length.
+std::vector<double> gesture_vector(const MultiStroke& strokes);
+
+}  // namespace hexpen::gestures
