@@ -3,7 +3,10 @@
 // they throw to exit codes (0 ok, 1 user error, 2 internal error).
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <cstdio>
 #include <stdexcept>
+#include <string>
 
 namespace hexpen::app {
 
@@ -12,6 +15,13 @@ class UserError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// "056a:0315": a USB vendor and product as lsusb and the device lists write them.
+inline std::string usb_id(std::uint16_t vendor, std::uint16_t product) {
+  char text[16];
+  std::snprintf(text, sizeof text, "%04x:%04x", vendor, product);
+  return text;
+}
 
 void add_demo_command(CLI::App& app);
 void add_run_command(CLI::App& app);

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <csignal>
-#include <cstdio>
 #include <iostream>
 
 #include "app/cli.hpp"
@@ -16,12 +15,6 @@
 namespace hexpen::app {
 namespace {
 
-std::string hex4(unsigned v) {
-  char text[8];
-  std::snprintf(text, sizeof text, "%04x", v & 0xffff);
-  return text;
-}
-
 void list_devices() {
   auto tablets = input::find_tablets();
   if (tablets.empty()) {
@@ -30,7 +23,7 @@ void list_devices() {
     return;
   }
   for (const auto& t : tablets) {
-    std::cout << t.kind << " " << t.path << "  " << hex4(t.vendor) << ":" << hex4(t.product) << "  "
+    std::cout << t.kind << " " << t.path << "  " << usb_id(t.vendor, t.product) << "  "
               << t.name << "\n";
     if (!t.problem.empty()) std::cout << "    " << t.problem << "\n";
     for (const auto& [code, a] : t.evdev.abs)

@@ -1,7 +1,6 @@
 // `hexpen replay FILE`: decodes a recorded pen session through the same decoders as live devices
 // and prints what it holds, per device, as one JSON object.
 #include <chrono>
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 
@@ -18,12 +17,6 @@ struct ReplayOptions {
   std::string format = "auto";
   std::string samples_out, strokes_out;
 };
-
-std::string vid_pid(std::uint16_t vid, std::uint16_t pid) {
-  char text[16];
-  std::snprintf(text, sizeof text, "%04x:%04x", vid, pid);
-  return text;
-}
 
 void write_samples(const input::ReplayResult& r, const std::string& path) {
   std::ofstream out(path);
@@ -69,7 +62,7 @@ void run(const ReplayOptions& opt) {
   nlohmann::json devices = nlohmann::json::array();
   for (const auto& d : r.devices)
     devices.push_back({{"name", d.name},
-                       {"vid_pid", vid_pid(d.vendor, d.product)},
+                       {"vid_pid", usb_id(d.vendor, d.product)},
                        {"events", d.events},
                        {"frames", d.frames},
                        {"proximity_in", d.proximity_in},

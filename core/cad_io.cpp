@@ -11,6 +11,7 @@
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <ShapeFix_Shape.hxx>
+#include <XSControl_Reader.hxx>
 #include <ShapeFix_Solid.hxx>
 #include <ShapeUpgrade_UnifySameDomain.hxx>
 #include <Standard_Failure.hxx>
@@ -41,22 +42,18 @@ std::string lower_extension(const std::string& path) {
   return ext;
 }
 
+// STEP and IGES readers share XSControl_Reader's interface.
+TopoDS_Shape read_exchange_file(XSControl_Reader&& reader, const std::string& path, const char* format) {
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw ModelError(path + ": not a readable " + format + " file");
+  if (reader.TransferRoots() == 0) throw ModelError(path + ": " + format + " file holds no shape");
+  return reader.OneShape();
+}
+
 TopoDS_Shape read_raw(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".step" || ext == ".stp") {
-    STEPControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-      throw ModelError(path + ": not a readable STEP file");
-    if (reader.TransferRoots() == 0) throw ModelError(path + ": STEP file holds no shape");
-    return reader.OneShape();
-  }
-  if (ext == ".iges" || ext == ".igs") {
-    IGESControl_Reader reader;
-    if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-      throw ModelError(path + ": not a readable IGES file");
-    if (reader.TransferRoots() == 0) throw ModelError(path + ": IGES file holds no shape");
-    return reader.OneShape();
-  }
+  if (ext == ".step" || ext == ".stp") return read_exchange_file(STEPControl_Reader(), path, "STEP");
+  if (ext == ".iges" || ext == ".igs") return read_exchange_file(IGESControl_Reader(), path, "IGES");
   if (ext == ".brep" || ext == ".brp") {
     TopoDS_Shape shape;
     BRep_Builder builder;

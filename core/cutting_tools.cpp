@@ -88,16 +88,13 @@ CutResult webcut_with_extended_surface(const Model& model, const std::vector<int
         for (bool after : {true, false}) GeomLib::ExtendSurfByLength(bounded, grow, 1, in_u, after);
       return BRepBuilderAPI_MakeFace(bounded, Precision::Confusion()).Face();
     }
-    // Elementary surfaces: periodic directions close, the others grow past the box.
+    // Elementary surfaces: periodic directions close, the others grow past the box, except the
+    // V of cones and spheres, which cannot grow past their apex or poles.
+    const bool v_bounded = adaptor.GetType() == GeomAbs_Cone || adaptor.GetType() == GeomAbs_Sphere;
     if (adaptor.IsUPeriodic()) u0 = 0, u1 = adaptor.UPeriod();
     else u0 -= grow, u1 += grow;
     if (adaptor.IsVPeriodic()) v0 = 0, v1 = adaptor.VPeriod();
-    else v0 -= grow, v1 += grow;
-    if (adaptor.GetType() == GeomAbs_Cone || adaptor.GetType() == GeomAbs_Sphere) {
-      // Their V cannot grow without bound (apex, poles): keep the face's own V range, widened.
-      BRepTools::UVBounds(face, u0, u1, v0, v1);
-      if (adaptor.IsUPeriodic()) u0 = 0, u1 = adaptor.UPeriod();
-    }
+    else if (!v_bounded) v0 -= grow, v1 += grow;
     return BRepBuilderAPI_MakeFace(surface, u0, u1, v0, v1, Precision::Confusion()).Face();
   }, "sheet extended from surface " + std::to_string(surface_id));
 }

@@ -134,21 +134,16 @@ CommandOutcome Session::run(const Command& command, const std::string& text) {
     else export_brep(model_, path);
     out.message = "wrote " + path;
     changes_model = false;
-  } else if (std::holds_alternative<UndoCommand>(command)) {
-    if (undo_.empty()) throw CommandError("nothing to undo");
+  } else if (std::holds_alternative<UndoCommand>(command) || std::holds_alternative<RedoCommand>(command)) {
+    const bool undo = std::holds_alternative<UndoCommand>(command);
+    auto& from = undo ? undo_ : redo_;
+    auto& to = undo ? redo_ : undo_;
+    if (from.empty()) throw CommandError(undo ? "nothing to undo" : "nothing to redo");
     journal(text);
-    redo_.push_back(std::move(model_));
-    model_ = std::move(undo_.back());
-    undo_.pop_back();
-    out.message = "undone";
-    return out;
-  } else if (std::holds_alternative<RedoCommand>(command)) {
-    if (redo_.empty()) throw CommandError("nothing to redo");
-    journal(text);
-    undo_.push_back(std::move(model_));
-    model_ = std::move(redo_.back());
-    redo_.pop_back();
-    out.message = "redone";
+    to.push_back(std::move(model_));
+    model_ = std::move(from.back());
+    from.pop_back();
+    out.message = undo ? "undone" : "redone";
     return out;
   }
   journal(text);  // first: if the journal cannot be written, the model stays as it was

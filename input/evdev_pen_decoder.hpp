@@ -42,8 +42,6 @@ class EvdevPenDecoder {
   std::optional<PenSample> expire(std::int64_t now_us);
   static constexpr std::int64_t kProximityTimeoutUs = 50000;
 
-  // True while the stream is between a SYN_DROPPED and the SYN_REPORT that ends it.
-  bool dropping() const { return dropping_; }
   std::uint64_t frames() const { return frames_; }
 
  private:

@@ -123,12 +123,6 @@ bool HidPenDecoder::has_tilt() const {
   return false;
 }
 
-bool HidPenDecoder::has_pressure() const {
-  for (const auto& p : pens_)
-    if (p.pressure) return true;
-  return false;
-}
-
 std::optional<PenSample> HidPenDecoder::decode(std::span<const std::uint8_t> report, std::int64_t time_us) {
   if (report.empty()) return std::nullopt;
   const std::uint8_t id = descriptor_.uses_report_ids ? report[0] : 0;

@@ -29,7 +29,6 @@ class HidPenDecoder : public PenReportDecoder {
 
   bool has_pen() const { return !pens_.empty(); }
   bool has_tilt() const override;
-  bool has_pressure() const;
   const char* protocol() const override { return "hid-generic"; }
 
   // A sample for a pen report while the pen is in proximity, and one (in_proximity false) for

@@ -92,7 +92,7 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
     if (e.type == EV_ABS && e.code == ABS_PRESSURE) pressure = e.value;
     if (auto s = decoder.feed(e)) d.count(*s, pressure, keep);
   }
-  d.frames = decoder.frames();
+  d.frames = decoder.frames();  // every SYN_REPORT frame, not only the pen samples counted
   d.end_of_stream(keep);
   return d;
 }
@@ -111,20 +111,14 @@ std::vector<DeviceReplaySummary> replay_hid(const HidRecording& rec, const std::
     out[i].tilt = decoders[i] && decoders[i]->has_tilt();
     if (decoders[i]) out[i].protocol = decoders[i]->protocol();
   }
-  std::vector<std::uint64_t> pen_frames(rec.devices.size(), 0);
   for (const auto& r : rec.reports) {
     auto& d = out[r.device];
     ++d.events;
     if (!decoders[r.device]) continue;
-    if (auto s = decoders[r.device]->decode(r.bytes, r.time_us)) {
-      d.count(*s, decoders[r.device]->last_raw_pressure(), keep);
-      ++pen_frames[r.device];
-    }
+    if (auto s = decoders[r.device]->decode(r.bytes, r.time_us))
+      d.count(*s, decoders[r.device]->last_raw_pressure(), keep);  // counts it as a pen frame
   }
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].end_of_stream(keep);
-    out[i].frames = pen_frames[i];
-  }
+  for (auto& d : out) d.end_of_stream(keep);
   return out;
 }
 
