@@ -8,3 +8,10 @@ add_executable(bench_core bench_core.cpp)
 target_compile_options(bench_core PRIVATE ${HEXPEN_WARNINGS})
 target_compile_definitions(bench_core PRIVATE HEXPEN_SHARED_DATA="${HEXPEN_SHARED_DATA}")
 target_link_libraries(bench_core PRIVATE hexpen_core hexpen_occt benchmark::benchmark_main)
+
+add_executable(bench_gestures bench_gestures.cpp)
+target_compile_options(bench_gestures PRIVATE ${HEXPEN_WARNINGS})
+target_include_directories(bench_gestures PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(bench_gestures PRIVATE HEXPEN_SHARED_DATA="${HEXPEN_SHARED_DATA}"
+  HEXPEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(bench_gestures PRIVATE hexpen_gestures benchmark::benchmark_main)

@@ -12,5 +12,7 @@ hexpen_library(hexpen_gestures
   beautify.cpp
   recogniser.cpp
   recogniser_evaluation.cpp
+  gesture_bindings.cpp
+  stroke_role.cpp
   PRIVATE Eigen3::Eigen
 )

@@ -29,15 +29,16 @@ class Recogniser {
  private:
   struct Template {
     std::string name;
-    std::vector<double> vector;  // 2N coordinates, centred and unit length
-    double tolerance_rad;
+    std::vector<double> vector;  // gesture_vector()
+    double cos_tolerance, sin_tolerance;
   };
+  static double similarity(const Template& t, const std::vector<double>& drawing);
   double accept_score_;
   std::vector<Template> templates_;
 };
 
-// The recogniser's vector of a gesture: its strokes joined, resampled to 32 points, centred
-// and scaled to unit length.
+// The recogniser's vector of a gesture: its strokes joined and resampled to 32 points, centred
+// and scaled to unit length (64 numbers), then the 31 unit tangents between them (62 numbers).
 std::vector<double> gesture_vector(const MultiStroke& strokes);
 
 }  // namespace hexpen::gestures

@@ -23,6 +23,7 @@ hexpen_library(hexpen_input
   tablet_detection.cpp
   libwacom_info.cpp
   evemu_writer.cpp
+  virtual_pen.cpp
   evdev_device.cpp
   device_enumeration.cpp
   pen_source.cpp

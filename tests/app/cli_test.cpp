@@ -149,10 +149,56 @@ TEST(Cli, GesturesEvalPrintsTheAccuracy) {
   auto r = run_hexpen("gestures eval --json '" + path.string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["tested"], 2);
+  EXPECT_EQ(j["samples"], 2);
   EXPECT_DOUBLE_EQ(j["accuracy"].get<double>(), 1.0);
-  EXPECT_EQ(run_hexpen("gestures eval --per-class 0 '" + path.string() + "'").exit_code, 1);
+  for (const char* key : {"per_class", "confusions", "us_mean", "us_p95"}) EXPECT_TRUE(j.contains(key)) << key;
+  r = run_hexpen("gestures eval --json --protocol user-independent '" + path.string() + "'");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(run_hexpen("gestures eval --templates-per-class 0 '" + path.string() + "'").exit_code, 1);
   std::filesystem::remove(path);
+}
+
+TEST(Cli, GesturesRecogniseTurnsTheProjectsGestureSessionIntoActions) {
+  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/tests/gestures/fixtures/gesture_session.evemu";
+  auto r = run_hexpen("gestures recognise --json --templates /nonexistent/none.tsv '" + capture + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  std::vector<std::string> actions;
+  for (const auto& g : j["gestures"]) actions.push_back(g["action"]);
+  EXPECT_EQ(actions, (std::vector<std::string>{"webcut", "sweep", "extend", "offset", "trim", "toggle-snapping",
+                                               "accept", "cancel", "undo", "redo", "imprint-merge", "mesh", ""}));
+}
+
+TEST(Cli, GesturesAddAppendsTheCapturesStrokesAsATemplate) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_gestures_add";
+  std::filesystem::remove_all(dir);
+  const auto templates = dir / "own.tsv";
+  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/tests/input/fixtures/pen_two_strokes.evemu";
+  auto r = run_hexpen("gestures add hook '" + capture + "' --templates '" + templates.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("added hook (2 strokes"), std::string::npos) << r.out;
+  r = run_hexpen("gestures add hook '" + capture + "' --templates '" + templates.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  // The file is a dataset like any other: the user can measure their own templates.
+  r = run_hexpen("gestures eval --json '" + templates.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["samples"], 1);
+  // A bad name or a capture without strokes changes nothing.
+  const auto before = std::filesystem::file_size(templates);
+  EXPECT_EQ(run_hexpen("gestures add 'two words' '" + capture + "' --templates '" + templates.string() + "'", true).exit_code, 1);
+  EXPECT_EQ(run_hexpen("gestures add hook /nonexistent.evemu --templates '" + templates.string() + "'", true).exit_code, 1);
+  EXPECT_EQ(std::filesystem::file_size(templates), before);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, GesturesRecogniseNamesTheLineOfABadBindingsFile) {
+  const auto bindings = std::filesystem::temp_directory_path() / "hexpen_bad_bindings.conf";
+  std::ofstream(bindings) << "alpha 30 webcut always\nline 30 explode button\n";
+  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/tests/gestures/fixtures/gesture_session.evemu";
+  auto r = run_hexpen("gestures recognise --bindings '" + bindings.string() + "' '" + capture + "'", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find(bindings.string() + ":2: unknown action 'explode'"), std::string::npos) << r.out;
+  std::filesystem::remove(bindings);
 }
 
 TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {

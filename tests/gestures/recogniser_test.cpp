@@ -85,11 +85,36 @@ TEST(Recogniser, JoinsTheStrokesOfAMultistrokeGesture) {
 TEST(Recogniser, RecognisesTheDollarOneSetWithThreeTemplatesPerClass) {
   const auto path = test::shared_data("gestures/dollar1_unistroke.tsv");
   HEXPEN_REQUIRE_SHARED(path);
-  const auto e = evaluate_recogniser(read_stroke_dataset_file(path), 3);
-  EXPECT_EQ(e.tested, 5280u - 11 * 16 * 3);
+  EvaluationOptions options;
+  options.templates_per_class = 3;
+  const auto e = evaluate_recogniser(read_stroke_dataset_file(path), options);
+  EXPECT_EQ(e.tested, 5280u - 11 * 3 * 16 * 3);  // 3 templates per class, subject and speed
   const double accuracy = e.accuracy();
   RecordProperty("accuracy", std::to_string(accuracy));
-  EXPECT_GT(accuracy, 0.97);  // measured 0.981 (`hexpen gestures eval ... --per-class 3`)
+  EXPECT_GT(accuracy, 0.985);  // measured 0.993 (`hexpen gestures eval ... -k 3`)
+}
+
+TEST(Recogniser, RecognisesOtherSubjectsOfTheDollarOneSet) {
+  const auto path = test::shared_data("gestures/dollar1_unistroke.tsv");
+  HEXPEN_REQUIRE_SHARED(path);
+  EvaluationOptions options;
+  options.protocol = EvaluationProtocol::UserIndependent;
+  options.templates_per_class = 10;
+  const auto e = evaluate_recogniser(read_stroke_dataset_file(path), options);
+  EXPECT_EQ(e.tested, 5280u);
+  EXPECT_GT(e.accuracy(), 0.965);  // measured 0.974 (`... --protocol user-independent -k 10`); the goal is 0.99
+  EXPECT_EQ(e.microseconds.size(), e.tested);
+}
+
+TEST(Recogniser, BadStrokesAreNoGesture) {
+  auto r = recogniser();
+  const double nan = std::nan(""), huge = 1e300;
+  EXPECT_TRUE(r.recognise({{}}).name.empty());
+  EXPECT_TRUE(r.recognise({polyline({{3, 4}})}).name.empty());
+  EXPECT_TRUE(r.recognise({polyline({{3, 4}, {3, 4}, {3, 4}})}).name.empty());
+  EXPECT_TRUE(r.recognise({polyline({{0, 0}, {nan, 1}, {2, 2}})}).name.empty());
+  EXPECT_EQ(r.recognise({polyline({{0, 0}, {5 * huge, 10 * huge}, {10 * huge, 0}})}).name, "v");
+  EXPECT_TRUE(r.recognise({polyline({{-huge, huge}, {huge, -huge}, {1, 0}})}).score <= 1);
 }
 
 }  // namespace
