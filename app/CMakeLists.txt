@@ -7,6 +7,7 @@ add_executable(hexpen
   devices_command.cpp
   strokes_command.cpp
   gestures_command.cpp
+  mesh_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
   HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

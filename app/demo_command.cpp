@@ -1,7 +1,7 @@
 // `hexpen demo`: the main job on the bundled default model. It builds the two-hole block, writes
 // it as STEP, runs the bundled decomposition journal on it through a Session (which records its
-// own journal), renders a picture and prints the summary; later issues extend it to a pen session
-// replayed all the way to a hex mesh.
+// own journal), sweeps the pieces into one all-hex mesh, renders a picture and prints the summary;
+// later issues extend it to a pen session replayed all the way to the mesh.
 #include <filesystem>
 #include <iostream>
 
@@ -9,6 +9,8 @@
 
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
+#include "core/mesh_export.hpp"
+#include "core/sweep_mesher.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
 #include "render/render_error.hpp"
@@ -50,6 +52,11 @@ void run_demo(const DemoOptions& opt) {
   const core::Model& decomposed = session.model();
   const core::TopologyReport topo = decomposed.topology();
 
+  // The all-hex mesh of the pieces, and its quality.
+  const core::MeshResult mesh = core::mesh_model(decomposed, {});
+  const std::string mesh_path = (fs::path(opt.out_dir) / "two_hole_block.msh").string();
+  core::write_mesh(mesh.mesh, mesh.scaled_jacobian, mesh_path);
+
   std::string png_path, picture_note;
   if (opt.picture) {
     try {
@@ -70,7 +77,10 @@ void run_demo(const DemoOptions& opt) {
                         {"decomposed", summary_json(decomposed.summary())},
                         {"shared_surfaces", topo.shared_surfaces},
                         {"free_surfaces", topo.free_surfaces},
-                        {"png", png_path}};
+                        {"png", png_path},
+                        {"mesh", {{"path", mesh_path}, {"hexes", mesh.mesh.hexes.size()}, {"nodes", mesh.mesh.nodes.size()},
+                                  {"sj_min", mesh.quality.min}, {"sj_mean", mesh.quality.mean},
+                                  {"nonconformal_surfaces", mesh.nonconformal_surfaces}}}};
     nlohmann::json volumes = nlohmann::json::array();
     for (const auto& v : decomposed.volumes())
       volumes.push_back({{"id", v.id}, {"volume", v.volume}, {"faces", v.surfaces}});
@@ -94,6 +104,11 @@ void run_demo(const DemoOptions& opt) {
     std::cout << "  volume " << v.id << ": " << v.volume << " mm^3, " << v.surfaces << " surfaces\n";
   std::cout << "  " << topo.shared_surfaces << " shared surface(s), " << topo.free_surfaces
             << " free; journal " << session_journal << "\n";
+  for (const auto& v : mesh.volumes)
+    std::cout << "  mesh of volume " << v.verdict.volume_id << ": " << v.verdict.scheme << ", " << v.hexes
+              << " hexes, scaled Jacobian min " << v.sj_min << " mean " << v.sj_mean << "\n";
+  std::cout << "  wrote " << mesh_path << ": " << mesh.mesh.hexes.size() << " hexes, " << mesh.mesh.nodes.size()
+            << " nodes, " << mesh.nonconformal_surfaces << " nonconformal surfaces\n";
   if (!png_path.empty()) std::cout << "  wrote " << png_path << "\n";
   if (!picture_note.empty()) std::cout << "  picture skipped: " << picture_note << "\n";
 }

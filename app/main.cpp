@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   hexpen::app::add_device_commands(app);
   hexpen::app::add_strokes_commands(app);
   hexpen::app::add_gestures_commands(app);
+  hexpen::app::add_mesh_command(app);
 
   try {
     app.parse(argc, argv);

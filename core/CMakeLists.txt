@@ -18,5 +18,10 @@ hexpen_library(hexpen_core
   session.cpp
   pick.cpp
   smart_cut.cpp
-  PRIVATE hexpen_occt
+  hex_quality.cpp
+  quad_mesher.cpp
+  quad_smoothing.cpp
+  sweep_mesher.cpp
+  mesh_export.cpp
+  PRIVATE hexpen_occt ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
 )

@@ -201,6 +201,34 @@ TEST(Cli, GesturesRecogniseNamesTheLineOfABadBindingsFile) {
   std::filesystem::remove(bindings);
 }
 
+TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_mesh";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run_hexpen("demo --no-picture --out '" + dir.string() + "'").exit_code, 0);
+  const auto out = (dir / "m.vtu").string();
+  // The journal imports two_hole_block.step from its own folder: run it beside the demo's STEP.
+  std::filesystem::copy(std::string(HEXPEN_SOURCE_DIR) + "/data/demo/cut_between_holes.jou", dir / "cut.jou");
+  auto r = run_hexpen("mesh --json --journal '" + (dir / "cut.jou").string() + "' --size 5 --out '" + out + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"hexes", "nodes", "volumes", "sj_min", "sj_mean", "sj_below_0_2", "sj_below_0_5", "seconds"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["volumes"].size(), 2u);
+  for (const auto& v : j["volumes"]) {
+    EXPECT_EQ(v["scheme"], "sweep");
+    EXPECT_GT(v["sj_min"].get<double>(), 0.5);
+  }
+  EXPECT_EQ(j["nonconformal_surfaces"], 0);
+  EXPECT_TRUE(std::filesystem::exists(out));
+  // The uncut block cannot be swept: exit 1, and the reason names a surface.
+  r = run_hexpen("mesh '" + (dir / "two_hole_block.step").string() + "' --out '" + (dir / "none.msh").string() + "'", true);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("cannot be swept"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir / "none.msh"));
+  EXPECT_EQ(run_hexpen("mesh --out x.msh", true).exit_code, 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
   auto path = std::filesystem::temp_directory_path() / "hexpen_strokes.tsv";
   std::ofstream(path) << "# class\tsubject\tcondition\tindex\tstrokes\n"

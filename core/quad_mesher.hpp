@@ -1,0 +1,34 @@
+#pragma once
+// Private to core/: an all-quad mesh of one B-rep face, through Gmsh's C++ API (Debian's
+// libgmsh-dev, built on the same OpenCASCADE): Frontal-Delaunay triangles recombined by the
+// Blossom matching. Each boundary edge gets exactly `edge_intervals(edge)` segments, so faces
+// that share an edge (and sweeps along it) agree on its nodes.
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Face.hxx>
+
+#include <array>
+#include <functional>
+#include <vector>
+
+#include "core/hex_mesh.hpp"
+
+namespace hexpen::core {
+
+struct QuadMesh {
+  std::vector<MeshPoint> nodes;
+  std::vector<std::array<int, 4>> quads;
+  struct Segment {
+    int a = 0, b = 0;     // node indices
+    TopoDS_Edge edge;     // the face's boundary edge it lies on
+  };
+  std::vector<Segment> boundary;
+};
+
+// Intervals of an edge for target element size `size`: even (so any face's boundary has an
+// even count, which an all-quad mesh needs) and at least 2.
+int edge_intervals(double length, double size);
+
+// Throws ModelError (naming `face_name`) when Gmsh fails or leaves triangles.
+QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name);
+
+}  // namespace hexpen::core

@@ -1,0 +1,399 @@
+#include "core/sweep_mesher.hpp"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepGProp.hxx>
+#include <BRepLProp_SLProps.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GCPnts_UniformAbscissa.hxx>
+#include <GProp_GProps.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <unordered_map>
+
+#include "core/model_impl.hpp"
+#include "core/quad_mesher.hpp"
+#include "core/quad_smoothing.hpp"
+
+namespace hexpen::core {
+namespace {
+
+constexpr double kParallel = 1e-6;  // |normal . direction| below this: the face contains the direction
+
+std::string surface_name(const EntityIds& ids, const TopoDS_Shape& face) {
+  return "surface " + std::to_string(ids.id(EntityKind::Surface, face));
+}
+
+// The outward normal of a planar face, or nothing for a face that is not planar.
+std::optional<gp_Dir> planar_outward_normal(const TopoDS_Face& face) {
+  BRepAdaptor_Surface s(face, false);
+  if (s.GetType() != GeomAbs_Plane) return std::nullopt;
+  gp_Dir n = s.Plane().Axis().Direction();
+  if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+  return n;
+}
+
+// Does the face contain the direction everywhere (a plane along it, a cylinder about it, an
+// extrusion along it)? Checked on a grid of normals across the face's parameter range.
+bool face_contains_direction(const TopoDS_Face& face, const gp_Dir& d) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  BRepAdaptor_Surface s(face, true);
+  BRepLProp_SLProps props(s, 1, 1e-9);
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) {
+      props.SetParameters(u0 + (u1 - u0) * (0.05 + 0.9 * i / 4), v0 + (v1 - v0) * (0.05 + 0.9 * j / 4));
+      if (!props.IsNormalDefined()) continue;
+      if (std::abs(props.Normal().Dot(d)) > kParallel) return false;
+    }
+  return true;
+}
+
+double face_area(const TopoDS_Face& f) {
+  GProp_GProps g;
+  BRepGProp::SurfaceProperties(f, g);
+  return g.Mass();
+}
+
+struct SweepPlan {
+  SweepVerdict verdict;
+  TopoDS_Face source, target;
+  gp_Dir direction;
+};
+
+SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id) {
+  SweepPlan best;
+  best.verdict.volume_id = volume_id;
+  best.verdict.scheme = "none";
+  TopTools_IndexedMapOfShape faces;
+  TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  int best_passing = -1;
+  for (int i = 1; i <= faces.Extent(); ++i) {
+    const TopoDS_Face source = TopoDS::Face(faces(i));
+    const auto n = planar_outward_normal(source);
+    if (!n) continue;
+    const gp_Dir d = n->Reversed();  // into the volume
+    TopoDS_Face target;
+    int passing = 0;
+    std::string broken;
+    for (int j = 1; j <= faces.Extent(); ++j) {
+      if (j == i) continue;
+      const TopoDS_Face f = TopoDS::Face(faces(j));
+      const auto m = planar_outward_normal(f);
+      if (m && m->Dot(d) > 1 - 1e-9 && target.IsNull()) {
+        target = f;
+        ++passing;
+      } else if (face_contains_direction(f, d)) {
+        ++passing;
+      } else if (broken.empty()) {
+        broken = surface_name(ids, f);
+      }
+    }
+    if (target.IsNull() && broken.empty()) broken = "no planar target opposite";
+    if (broken.empty() && std::abs(face_area(source) - face_area(target)) > 1e-6 * face_area(source))
+      broken = surface_name(ids, target) + " (target) differs from the source in area";
+    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable)) continue;
+    best_passing = passing;
+    best.source = source, best.target = target, best.direction = d;
+    best.verdict.source_surface = ids.id(EntityKind::Surface, source);
+    best.verdict.target_surface = target.IsNull() ? 0 : ids.id(EntityKind::Surface, target);
+    best.verdict.direction = {d.X(), d.Y(), d.Z()};
+    if (broken.empty()) {
+      gp_Pnt ps = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(source, TopAbs_EDGE).Current())));
+      gp_Pnt pt = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(target, TopAbs_EDGE).Current())));
+      best.verdict.height = gp_Vec(ps, pt).Dot(gp_Vec(d));
+      best.verdict.sweepable = true;
+      best.verdict.reason.clear();
+      bool mapped = faces.Extent() == 6;
+      for (int j = 1; j <= faces.Extent() && mapped; ++j) {
+        TopTools_IndexedMapOfShape edges;
+        TopExp::MapShapes(faces(j), TopAbs_EDGE, edges);
+        mapped = planar_outward_normal(TopoDS::Face(faces(j))).has_value() && edges.Extent() == 4;
+      }
+      best.verdict.scheme = mapped ? "map" : "sweep";
+      if (mapped) break;
+    } else {
+      best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: from " +
+                            surface_name(ids, source) + " along its normal, " + broken + " is not parallel to the sweep";
+      if (broken.rfind("no planar", 0) == 0 || broken.find("(target)") != std::string::npos)
+        best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept from " + surface_name(ids, source) +
+                              ": " + broken;
+    }
+  }
+  if (best_passing < 0)
+    best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: it has no planar surface";
+  return best;
+}
+
+// Points every equal arc length along an edge, from `from` (a vertex of it) to the other end.
+std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from) {
+  BRepAdaptor_Curve c(e);
+  GCPnts_UniformAbscissa ua(c, intervals + 1, c.FirstParameter(), c.LastParameter());
+  std::vector<gp_Pnt> pts;
+  for (int i = 1; i <= ua.NbPoints(); ++i) pts.push_back(c.Value(ua.Parameter(i)));
+  if (pts.size() != std::size_t(intervals + 1)) return {};
+  if (BRep_Tool::Pnt(from).Distance(pts.front()) > BRep_Tool::Pnt(from).Distance(pts.back()))
+    std::reverse(pts.begin(), pts.end());
+  return pts;
+}
+
+// A structured grid on a planar face of four edges whose opposite edges have equal intervals
+// (transfinite interpolation of the boundary), or nothing.
+std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double size) {
+  TopTools_IndexedMapOfShape wires;
+  TopExp::MapShapes(face, TopAbs_WIRE, wires);
+  if (wires.Extent() != 1 || !planar_outward_normal(face)) return std::nullopt;
+  std::vector<TopoDS_Edge> edges;
+  std::vector<TopoDS_Vertex> starts;
+  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {
+    edges.push_back(w.Current());
+    starts.push_back(w.CurrentVertex());
+  }
+  if (edges.size() != 4) return std::nullopt;
+  std::array<int, 4> n;
+  std::array<std::vector<gp_Pnt>, 4> side;
+  for (int i = 0; i < 4; ++i) {
+    BRepAdaptor_Curve c(edges[i]);
+    n[i] = edge_intervals(GCPnts_AbscissaPoint::Length(c), size);
+    side[i] = edge_points(edges[i], n[i], starts[i]);
+    if (side[i].empty()) return std::nullopt;
+  }
+  if (n[0] != n[2] || n[1] != n[3]) return std::nullopt;
+  const int ni = n[0], nj = n[1];
+  // Sides in grid terms: bottom = side 0 (i), right = side 1 (j), top = side 2 reversed, left = side 3 reversed.
+  auto bottom = [&](int i) { return side[0][i].XYZ(); };
+  auto right = [&](int j) { return side[1][j].XYZ(); };
+  auto top = [&](int i) { return side[2][ni - i].XYZ(); };
+  auto left = [&](int j) { return side[3][nj - j].XYZ(); };
+  QuadMesh m;
+  auto at = [&](int i, int j) { return j * (ni + 1) + i; };
+  for (int j = 0; j <= nj; ++j)
+    for (int i = 0; i <= ni; ++i) {
+      const double u = double(i) / ni, v = double(j) / nj;
+      gp_XYZ p = (1 - v) * bottom(i) + v * top(i) + (1 - u) * left(j) + u * right(j) -
+                 ((1 - u) * (1 - v) * bottom(0) + u * (1 - v) * bottom(ni) + (1 - u) * v * top(0) + u * v * top(ni));
+      if (i == 0) p = left(j);
+      if (i == ni) p = right(j);
+      if (j == 0) p = bottom(i);
+      if (j == nj) p = top(i);
+      m.nodes.push_back({p.X(), p.Y(), p.Z()});
+    }
+  for (int j = 0; j < nj; ++j)
+    for (int i = 0; i < ni; ++i) m.quads.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i, 0), at(i + 1, 0), edges[0]});
+  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(ni, j), at(ni, j + 1), edges[1]});
+  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i + 1, nj), at(i, nj), edges[2]});
+  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(0, j + 1), at(0, j), edges[3]});
+  return m;
+}
+
+// Merges nodes closer than `tolerance` (a spatial hash over cells of that size).
+class NodeMerger {
+ public:
+  explicit NodeMerger(double tolerance) : tol_(tolerance) {}
+  int add(const MeshPoint& p, std::vector<MeshPoint>& nodes) {
+    const auto key = cell(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          auto it = cells_.find(hash({key[0] + dx, key[1] + dy, key[2] + dz}));
+          if (it == cells_.end()) continue;
+          for (int n : it->second) {
+            const auto& q = nodes[n];
+            if (std::abs(q[0] - p[0]) <= tol_ && std::abs(q[1] - p[1]) <= tol_ && std::abs(q[2] - p[2]) <= tol_) return n;
+          }
+        }
+    nodes.push_back(p);
+    cells_[hash(key)].push_back(int(nodes.size() - 1));
+    return int(nodes.size() - 1);
+  }
+
+ private:
+  std::array<long long, 3> cell(const MeshPoint& p) const {
+    return {std::llround(p[0] / tol_), std::llround(p[1] / tol_), std::llround(p[2] / tol_)};
+  }
+  static std::size_t hash(const std::array<long long, 3>& k) {
+    return std::size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+  }
+  double tol_;
+  std::unordered_map<std::size_t, std::vector<int>> cells_;
+};
+
+// The local side (0..5) of a hex holding both nodes a and b on one of its four lateral sides.
+int lateral_side(const Hex& h, int a, int b) {
+  for (int s = 0; s < 4; ++s) {
+    const auto q = hex_side_nodes(h, s);
+    if (std::count(q.begin(), q.end(), a) && std::count(q.begin(), q.end(), b)) return s;
+  }
+  return -1;
+}
+
+struct VolumeMesh {
+  std::vector<Hex> hexes;
+  std::map<int, std::vector<HexSide>> sides;  // surface id -> sides (hex indices local)
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
+                        NodeMerger& merger, std::vector<MeshPoint>& nodes, double& surface_seconds) {
+  const std::string source_name = surface_name(ids, plan.source);
+  const auto start = std::chrono::steady_clock::now();
+  QuadMesh source;
+  if (auto grid = structured_face_mesh(plan.source, size))
+    source = std::move(*grid);
+  else
+    source = quad_mesh_face(plan.source, size, source_name);
+  std::vector<bool> fixed(source.nodes.size(), false);
+  for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  smooth_planar_quads(source.nodes, source.quads, fixed, {plan.direction.X(), plan.direction.Y(), plan.direction.Z()});
+  surface_seconds += seconds_since(start);
+  const gp_Vec d(plan.direction);
+  const double h = plan.verdict.height;
+  const int layers = edge_intervals(std::abs(h), size);
+  const std::size_t n = source.nodes.size();
+  std::vector<int> id(n * (layers + 1));
+  for (int k = 0; k <= layers; ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = source.nodes[i];
+      const double t = h * k / layers;
+      id[k * n + i] = merger.add({p[0] + t * d.X(), p[1] + t * d.Y(), p[2] + t * d.Z()}, nodes);
+    }
+  VolumeMesh vm;
+  const int source_id = ids.id(EntityKind::Surface, plan.source), target_id = ids.id(EntityKind::Surface, plan.target);
+  // Linking surface of each source edge: the solid's other face on that edge.
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  auto linking_surface = [&](const TopoDS_Edge& e) {
+    const int index = edge_faces.FindIndex(e);
+    if (index == 0) return 0;
+    for (const auto& f : edge_faces(index))
+      if (!f.IsSame(plan.source)) return ids.id(EntityKind::Surface, f);
+    return 0;
+  };
+  std::vector<std::array<int, 4>> quads = source.quads;
+  for (auto& q : quads) {
+    const auto &a = source.nodes[q[0]], &b = source.nodes[q[1]], &c = source.nodes[q[2]], &e = source.nodes[q[3]];
+    const gp_Vec ac(c[0] - a[0], c[1] - a[1], c[2] - a[2]), be(e[0] - b[0], e[1] - b[1], e[2] - b[2]);
+    if (ac.Crossed(be).Dot(d) * h < 0) std::swap(q[1], q[3]);  // bottom face turning towards the top
+  }
+  // hex index of (quad, layer)
+  for (int k = 0; k < layers; ++k)
+    for (const auto& q : quads) {
+      Hex hex;
+      for (int c = 0; c < 4; ++c) hex[c] = id[k * n + q[c]], hex[c + 4] = id[(k + 1) * n + q[c]];
+      vm.hexes.push_back(hex);
+    }
+  const int per_layer = int(quads.size());
+  for (int qi = 0; qi < per_layer; ++qi) {
+    vm.sides[source_id].push_back({qi, 4});
+    vm.sides[target_id].push_back({(layers - 1) * per_layer + qi, 5});
+  }
+  // Which quad holds each boundary segment: the one with both nodes.
+  std::map<std::pair<int, int>, int> quad_of_edge;
+  for (int qi = 0; qi < per_layer; ++qi)
+    for (int c = 0; c < 4; ++c) {
+      const int a = quads[qi][c], b = quads[qi][(c + 1) % 4];
+      quad_of_edge[{std::min(a, b), std::max(a, b)}] = qi;
+    }
+  for (const auto& seg : source.boundary) {
+    const auto it = quad_of_edge.find({std::min(seg.a, seg.b), std::max(seg.a, seg.b)});
+    const int surface = linking_surface(seg.edge);
+    if (it == quad_of_edge.end() || surface == 0) continue;
+    for (int k = 0; k < layers; ++k) {
+      const int hex = k * per_layer + it->second;
+      const int side = lateral_side(vm.hexes[hex], id[k * n + seg.a], id[k * n + seg.b]);
+      if (side >= 0) vm.sides[surface].push_back({hex, side});
+    }
+  }
+  return vm;
+}
+
+std::array<int, 4> sorted_key(std::array<int, 4> q) {
+  std::sort(q.begin(), q.end());
+  return q;
+}
+
+}  // namespace
+
+SweepVerdict sweep_verdict(const Model& model, int volume_id) {
+  const auto* v = model.impl().find_volume(volume_id);
+  if (!v) throw ModelError("volume " + std::to_string(volume_id) + " does not exist");
+  return plan_sweep(v->solid, model.impl().ids, volume_id).verdict;
+}
+
+MeshResult mesh_model(const Model& model, const MeshOptions& options) {
+  if (model.empty()) throw ModelError("mesh: the model has no volumes");
+  const auto start = std::chrono::steady_clock::now();
+  const auto& impl = model.impl();
+  const auto summary = model.summary();
+  MeshResult r;
+  r.size = options.size > 0 ? options.size : std::cbrt(summary.volume / 2000);
+  if (!(r.size > 0) || !std::isfinite(r.size)) throw ModelError("mesh: size must be a positive number");
+  const double diagonal = std::hypot(summary.bbox[3] - summary.bbox[0], summary.bbox[4] - summary.bbox[1],
+                                     summary.bbox[5] - summary.bbox[2]);
+  NodeMerger merger(std::max(1e-9, 1e-7 * diagonal));
+  std::map<int, std::vector<HexSide>> sides;
+  std::map<int, int> surface_volumes;  // surface id -> volumes meshed that bound it
+  for (const auto& v : impl.volumes) {
+    VolumeMeshReport report;
+    const auto plan = plan_sweep(v.solid, impl.ids, v.id);
+    report.verdict = plan.verdict;
+    if (plan.verdict.sweepable) {
+      const auto vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, r.seconds_surfaces);
+      MeshBlock block{v.id, plan.verdict.scheme, {}};
+      const int first = int(r.mesh.hexes.size());
+      std::vector<double> sj;
+      for (const auto& h : vm.hexes) {
+        block.hexes.push_back(int(r.mesh.hexes.size()));
+        r.mesh.hexes.push_back(h);
+        sj.push_back(hex_scaled_jacobian(r.mesh, int(r.mesh.hexes.size() - 1)));
+      }
+      r.scaled_jacobian.insert(r.scaled_jacobian.end(), sj.begin(), sj.end());
+      const auto q = summarise_quality(sj);
+      report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean;
+      for (const auto& [surface, list] : vm.sides) {
+        ++surface_volumes[surface];
+        for (const auto& s : list) sides[surface].push_back({first + s.hex, s.side});
+      }
+      r.mesh.blocks.push_back(std::move(block));
+    }
+    r.volumes.push_back(std::move(report));
+  }
+  r.quality = summarise_quality(r.scaled_jacobian);
+  // Conformity: every hex face on a surface meshed from both sides must be shared by two hexes.
+  std::vector<std::array<int, 4>> all_faces;
+  all_faces.reserve(6 * r.mesh.hexes.size());
+  for (const auto& h : r.mesh.hexes)
+    for (int s = 0; s < 6; ++s) all_faces.push_back(sorted_key(hex_side_nodes(h, s)));
+  std::sort(all_faces.begin(), all_faces.end());
+  auto uses = [&](const std::array<int, 4>& key) {
+    const auto range = std::equal_range(all_faces.begin(), all_faces.end(), key);
+    return range.second - range.first;
+  };
+  for (const auto& [surface, list] : sides) {
+    if (surface_volumes[surface] < 2) continue;
+    bool conformal = true;
+    for (const auto& s : list) conformal = conformal && uses(sorted_key(hex_side_nodes(r.mesh.hexes[s.hex], s.side))) == 2;
+    r.nonconformal_surfaces += !conformal;
+  }
+  for (auto& [surface, list] : sides) r.mesh.side_sets.push_back({surface, std::move(list)});
+  r.seconds = seconds_since(start);
+  return r;
+}
+
+}  // namespace hexpen::core

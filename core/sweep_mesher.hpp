@@ -1,0 +1,57 @@
+#pragma once
+// Hex meshing of a decomposed model, one volume at a time, into one conformal mesh.
+//  - Scheme: a volume whose faces are all parallel to one direction except a planar source and
+//    a planar target face (a translational sweep) is swept along it; a six-sided volume of
+//    four-sided planar faces is the special case "map". Other volumes are not meshed: the
+//    verdict names the surface that breaks the sweep.
+//  - Source faces: a four-sided face with matching opposite intervals gets a structured
+//    (transfinite) grid, any other an all-quad mesh from Gmsh. Every curve's interval count
+//    is a function of its length alone (core/quad_mesher.hpp), so faces shared by two volumes
+//    get the same nodes from both sides, which are then merged.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/hex_mesh.hpp"
+#include "core/hex_quality.hpp"
+#include "core/model.hpp"
+
+namespace hexpen::core {
+
+struct SweepVerdict {
+  int volume_id = 0;
+  bool sweepable = false;
+  std::string scheme;                 // "map", "sweep", or "none"
+  int source_surface = 0, target_surface = 0;
+  std::array<double, 3> direction{};  // from source to target, unit
+  double height = 0;
+  std::string reason;                 // why not, naming the surface at fault
+};
+
+SweepVerdict sweep_verdict(const Model& model, int volume_id);
+
+struct MeshOptions {
+  double size = 0;  // target edge length; 0: automatic (about 2000 hexes for the whole model)
+};
+
+struct VolumeMeshReport {
+  SweepVerdict verdict;
+  int hexes = 0;
+  double sj_min = 0, sj_mean = 0;
+};
+
+struct MeshResult {
+  HexMesh mesh;
+  double size = 0;
+  std::vector<VolumeMeshReport> volumes;
+  QualitySummary quality;
+  std::vector<double> scaled_jacobian;  // per hex
+  int nonconformal_surfaces = 0;        // shared surfaces whose two meshes do not match
+  double seconds = 0;                   // the whole of mesh_model()
+  double seconds_surfaces = 0;          // of which meshing the source faces
+};
+
+// Throws ModelError when the model is empty or a face cannot be meshed.
+MeshResult mesh_model(const Model& model, const MeshOptions& options);
+
+}  // namespace hexpen::core

@@ -1,0 +1,175 @@
+#include "core/sweep_mesher.hpp"
+
+#include <gtest/gtest.h>
+#include <gmsh.h>
+#include <exodusII.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+
+#include "core/cad_io.hpp"
+#include "core/mesh_export.hpp"
+#include "core/session.hpp"
+#include "core/two_hole_block.hpp"
+
+namespace hexpen::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+Model brick_model() {
+  Session s;
+  s.execute("brick x 40 y 20 z 10");
+  return s.model();
+}
+
+// The demo's decomposition: the two-hole block cut between its holes, imprinted and merged.
+Model decomposed_two_hole_block() {
+  const auto step = fs::temp_directory_path() / ("hexpen_mesh_block_" + std::to_string(::getpid()) + ".step");
+  export_step(make_two_hole_block(), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  s.execute("webcut volume 1 with plane xplane offset 50");
+  s.execute("imprint volume all");
+  s.execute("merge volume all");
+  return s.model();
+}
+
+fs::path temp_file(const std::string& name) {
+  return fs::temp_directory_path() / ("hexpen_mesh_" + std::to_string(::getpid()) + "_" + name);
+}
+
+TEST(SweepMesher, MapsABrickIntoPerfectCubes) {
+  MeshOptions o;
+  o.size = 5;
+  const auto r = mesh_model(brick_model(), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  EXPECT_EQ(r.volumes[0].verdict.scheme, "map");
+  EXPECT_EQ(r.mesh.hexes.size(), 8u * 4 * 2);  // 40/5, 20/5, 10/5 intervals (even)
+  EXPECT_EQ(r.mesh.nodes.size(), 9u * 5 * 3);
+  EXPECT_DOUBLE_EQ(r.quality.min, 1);
+  // Six surfaces, each a side set covering its face: 2 (8x4 + 8x2 + 4x2) sides.
+  std::size_t sides = 0;
+  for (const auto& s : r.mesh.side_sets) sides += s.sides.size();
+  EXPECT_EQ(r.mesh.side_sets.size(), 6u);
+  EXPECT_EQ(sides, 2u * (32 + 16 + 8));
+}
+
+TEST(SweepMesher, TheUncutTwoHoleBlockCannotBeSweptAndSaysWhichSurfaceBreaksIt) {
+  const auto v = sweep_verdict(make_two_hole_block(), 1);
+  EXPECT_FALSE(v.sweepable);
+  EXPECT_EQ(v.scheme, "none");
+  EXPECT_NE(v.reason.find("is not parallel to the sweep"), std::string::npos) << v.reason;
+  EXPECT_NE(v.reason.find("surface "), std::string::npos) << v.reason;
+}
+
+TEST(SweepMesher, SweepsEachHalfAlongItsHoleIntoOneConformalMesh) {
+  MeshOptions o;
+  o.size = 4;
+  const auto r = mesh_model(decomposed_two_hole_block(), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) {
+    EXPECT_EQ(v.verdict.scheme, "sweep") << v.verdict.reason;
+    EXPECT_GT(v.sj_min, 0.5);
+  }
+  // One half sweeps along z (its hole), the other along y.
+  EXPECT_NEAR(std::abs(r.volumes[0].verdict.direction[2]), 1, 1e-9);
+  EXPECT_NEAR(std::abs(r.volumes[1].verdict.direction[1]), 1, 1e-9);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  // Independently of the mesher's own check: no hex face on the cut plane x = 50 is a boundary
+  // face, and every hex face is used once (boundary) or twice (interior).
+  std::map<std::array<int, 4>, int> count;
+  for (const auto& h : r.mesh.hexes)
+    for (int s = 0; s < 6; ++s) {
+      auto q = hex_side_nodes(h, s);
+      std::sort(q.begin(), q.end());
+      ++count[q];
+    }
+  int on_cut = 0;
+  for (const auto& [q, n] : count) {
+    EXPECT_LE(n, 2);
+    bool all = true;
+    for (int i : q) all &= std::abs(r.mesh.nodes[i][0] - 50) < 1e-9;
+    if (all && n == 1) ++on_cut;
+  }
+  EXPECT_EQ(on_cut, 0);
+}
+
+TEST(SweepMesher, GmshReadsTheMshFileAndAgreesOnTheScaledJacobian) {
+  MeshOptions o;
+  o.size = 6;
+  const auto r = mesh_model(decomposed_two_hole_block(), o);
+  const auto path = temp_file("two_hole.msh");
+  write_mesh(r.mesh, r.scaled_jacobian, path.string());
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::open(path.string());
+  std::vector<std::size_t> tags;
+  std::vector<double> coords, params;
+  gmsh::model::mesh::getNodes(tags, coords, params);
+  EXPECT_EQ(tags.size(), r.mesh.nodes.size());
+  std::vector<std::size_t> hexes, nodes;
+  gmsh::model::mesh::getElementsByType(5, hexes, nodes);
+  ASSERT_EQ(hexes.size(), r.mesh.hexes.size());
+  // Gmsh's Jacobians at the eight corners of each hex, normalised by their columns: the corner
+  // part of the scaled Jacobian, computed from Gmsh's own shape functions.
+  const std::vector<double> corners{-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1,
+                                    -1, -1, 1,  1, -1, 1,  1, 1, 1,  -1, 1, 1};
+  std::vector<double> jac, det, xyz;
+  gmsh::model::mesh::getJacobians(5, corners, jac, det, xyz);
+  ASSERT_EQ(det.size(), 8 * hexes.size());
+  double gmsh_min = 1;
+  for (std::size_t k = 0; k < det.size(); ++k) {
+    const double* j = &jac[9 * k];
+    const double l = std::hypot(j[0], j[1], j[2]) * std::hypot(j[3], j[4], j[5]) * std::hypot(j[6], j[7], j[8]);
+    gmsh_min = std::min(gmsh_min, det[k] / l);
+  }
+  double ours_min = 1;
+  for (double q : r.scaled_jacobian) ours_min = std::min(ours_min, q);
+  EXPECT_GT(gmsh_min, 0) << "Gmsh finds inverted hexes";
+  EXPECT_LE(ours_min, gmsh_min + 1e-9);  // ours adds the centre term to the corners
+  EXPECT_NEAR(ours_min, gmsh_min, 0.05);
+  gmsh::clear();
+  fs::remove(path);
+}
+
+TEST(SweepMesher, WritesExodusWithABlockPerVolumeAndASideSetPerSurface) {
+  MeshOptions o;
+  o.size = 6;
+  const auto r = mesh_model(decomposed_two_hole_block(), o);
+  const auto path = temp_file("two_hole.exo");
+  write_mesh(r.mesh, r.scaled_jacobian, path.string());
+  int cpu = sizeof(double), io = 0;
+  float version = 0;
+  const int exo = ex_open(path.string().c_str(), EX_READ, &cpu, &io, &version);
+  ASSERT_GE(exo, 0);
+  char title[MAX_LINE_LENGTH + 1];
+  int dim = 0, nodes = 0, elements = 0, blocks = 0, node_sets = 0, side_sets = 0;
+  ASSERT_GE(ex_get_init(exo, title, &dim, &nodes, &elements, &blocks, &node_sets, &side_sets), 0);
+  EXPECT_EQ(dim, 3);
+  EXPECT_EQ(nodes, int(r.mesh.nodes.size()));
+  EXPECT_EQ(elements, int(r.mesh.hexes.size()));
+  EXPECT_EQ(blocks, 2);
+  EXPECT_EQ(side_sets, int(r.mesh.side_sets.size()));
+  ex_close(exo);
+  fs::remove(path);
+}
+
+TEST(SweepMesher, WritesVtuAndAbaqusAndRefusesAnUnknownFormat) {
+  MeshOptions o;
+  o.size = 5;
+  const auto r = mesh_model(brick_model(), o);
+  for (const char* name : {"brick.vtu", "brick.inp"}) {
+    const auto path = temp_file(name);
+    write_mesh(r.mesh, r.scaled_jacobian, path.string());
+    EXPECT_GT(fs::file_size(path), 1000u) << name;
+    fs::remove(path);
+  }
+  EXPECT_THROW(write_mesh(r.mesh, r.scaled_jacobian, temp_file("brick.stl").string()), ModelError);
+  EXPECT_THROW(write_mesh(r.mesh, r.scaled_jacobian, "/proc/hexpen/none.msh"), ModelError);
+}
+
+}  // namespace
+}  // namespace hexpen::core
