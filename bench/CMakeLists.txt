@@ -15,3 +15,7 @@ target_include_directories(bench_gestures PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(bench_gestures PRIVATE HEXPEN_SHARED_DATA="${HEXPEN_SHARED_DATA}"
   HEXPEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(bench_gestures PRIVATE hexpen_gestures benchmark::benchmark_main)
+
+add_executable(bench_mesh bench_mesh.cpp)
+target_compile_options(bench_mesh PRIVATE ${HEXPEN_WARNINGS})
+target_link_libraries(bench_mesh PRIVATE hexpen_core benchmark::benchmark_main)

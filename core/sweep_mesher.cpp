@@ -267,11 +267,18 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   const int layers = edge_intervals(std::abs(h), size);
   const std::size_t n = source.nodes.size();
   std::vector<int> id(n * (layers + 1));
+  // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
   for (int k = 0; k <= layers; ++k)
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
       const double t = h * k / layers;
-      id[k * n + i] = merger.add({p[0] + t * d.X(), p[1] + t * d.Y(), p[2] + t * d.Z()}, nodes);
+      const MeshPoint q{p[0] + t * d.X(), p[1] + t * d.Y(), p[2] + t * d.Z()};
+      if (k == 0 || k == layers || fixed[i]) {
+        id[k * n + i] = merger.add(q, nodes);
+      } else {
+        id[k * n + i] = int(nodes.size());
+        nodes.push_back(q);
+      }
     }
   VolumeMesh vm;
   const int source_id = ids.id(EntityKind::Surface, plan.source), target_id = ids.id(EntityKind::Surface, plan.target);
@@ -323,6 +330,19 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   return vm;
 }
 
+// Nodes of volumes left out are dropped, and the others renumbered in their order.
+void drop_unused_nodes(HexMesh& mesh) {
+  std::vector<int> renumber(mesh.nodes.size(), -1);
+  for (const auto& h : mesh.hexes)
+    for (int n : h) renumber[n] = 0;
+  std::vector<MeshPoint> kept;
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
+    if (renumber[i] == 0) renumber[i] = int(kept.size()), kept.push_back(mesh.nodes[i]);
+  for (auto& h : mesh.hexes)
+    for (int& n : h) n = renumber[n];
+  mesh.nodes = std::move(kept);
+}
+
 std::array<int, 4> sorted_key(std::array<int, 4> q) {
   std::sort(q.begin(), q.end());
   return q;
@@ -354,27 +374,50 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     const auto plan = plan_sweep(v.solid, impl.ids, v.id);
     report.verdict = plan.verdict;
     if (plan.verdict.sweepable) {
-      const auto vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, r.seconds_surfaces);
-      MeshBlock block{v.id, plan.verdict.scheme, {}};
-      const int first = int(r.mesh.hexes.size());
+      // One volume that fails (a face Gmsh cannot quad-mesh, an inverted hex) is reported and
+      // left out; the others are still meshed.
+      VolumeMesh vm;
+      try {
+        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, r.seconds_surfaces);
+      } catch (const ModelError& e) {
+        report.verdict.sweepable = false;
+        report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();
+      }
       std::vector<double> sj;
       for (const auto& h : vm.hexes) {
-        block.hexes.push_back(int(r.mesh.hexes.size()));
-        r.mesh.hexes.push_back(h);
-        sj.push_back(hex_scaled_jacobian(r.mesh, int(r.mesh.hexes.size() - 1)));
+        std::array<MeshPoint, 8> corners;
+        for (int c = 0; c < 8; ++c) corners[c] = r.mesh.nodes[h[c]];
+        sj.push_back(hex_scaled_jacobian(corners));
       }
-      r.scaled_jacobian.insert(r.scaled_jacobian.end(), sj.begin(), sj.end());
       const auto q = summarise_quality(sj);
-      report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean;
-      for (const auto& [surface, list] : vm.sides) {
-        ++surface_volumes[surface];
-        for (const auto& s : list) sides[surface].push_back({first + s.hex, s.side});
+      const auto inverted = std::count_if(sj.begin(), sj.end(), [](double x) { return x <= 0; });
+      if (inverted > 0) {
+        report.verdict.sweepable = false;
+        report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + std::to_string(inverted) +
+                                " inverted or degenerate hexes (scaled Jacobian <= 0)";
       }
-      r.mesh.blocks.push_back(std::move(block));
+      if (report.verdict.sweepable) {
+        MeshBlock block{v.id, plan.verdict.scheme, {}};
+        const int first = int(r.mesh.hexes.size());
+        for (const auto& h : vm.hexes) {
+          block.hexes.push_back(int(r.mesh.hexes.size()));
+          r.mesh.hexes.push_back(h);
+        }
+        r.scaled_jacobian.insert(r.scaled_jacobian.end(), sj.begin(), sj.end());
+        report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean;
+        for (const auto& [surface, list] : vm.sides) {
+          ++surface_volumes[surface];
+          for (const auto& s : list) sides[surface].push_back({first + s.hex, s.side});
+        }
+        r.mesh.blocks.push_back(std::move(block));
+      } else {
+        report.verdict.scheme = "none";
+      }
     }
     r.volumes.push_back(std::move(report));
   }
   r.quality = summarise_quality(r.scaled_jacobian);
+  drop_unused_nodes(r.mesh);
   // Conformity: every hex face on a surface meshed from both sides must be shared by two hexes.
   std::vector<std::array<int, 4>> all_faces;
   all_faces.reserve(6 * r.mesh.hexes.size());

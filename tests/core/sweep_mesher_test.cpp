@@ -12,6 +12,7 @@
 #include "core/mesh_export.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
+#include "tests/shared_data.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -169,6 +170,33 @@ TEST(SweepMesher, WritesVtuAndAbaqusAndRefusesAnUnknownFormat) {
   }
   EXPECT_THROW(write_mesh(r.mesh, r.scaled_jacobian, temp_file("brick.stl").string()), ModelError);
   EXPECT_THROW(write_mesh(r.mesh, r.scaled_jacobian, "/proc/hexpen/none.msh"), ModelError);
+}
+
+TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
+  for (const char* part : {"cad/occt/bug3883_xr2-ct-214_nut.stp", "cad/occt/bug3883_xr2-ct-214_plate.stp",
+                           "cad/occt/bug3883_xr2-ct-214_rod.stp", "cad/occt/mal_ecrou.brep", "cad/occt/mal_tige.brep"}) {
+    const auto path = test::shared_data(part);
+    HEXPEN_REQUIRE_SHARED(path);
+    const auto r = mesh_model(import_cad(path), {});
+    ASSERT_EQ(r.volumes.size(), 1u) << part;
+    EXPECT_TRUE(r.volumes[0].verdict.sweepable) << part << ": " << r.volumes[0].verdict.reason;
+    EXPECT_GT(r.quality.min, 0.5) << part;  // measured 0.665 to 0.733 (`hexpen mesh PART --out m.vtu`)
+    EXPECT_GT(r.quality.mean, 0.88) << part;
+  }
+}
+
+TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
+  const auto path = test::shared_data("cad/occt/CrankArm.brep");
+  HEXPEN_REQUIRE_SHARED(path);
+  const auto r = mesh_model(import_cad(path), {});
+  ASSERT_EQ(r.volumes.size(), 2u);
+  EXPECT_TRUE(r.volumes[0].verdict.sweepable);
+  EXPECT_FALSE(r.volumes[1].verdict.sweepable);
+  EXPECT_NE(r.volumes[1].verdict.reason.find("volume 2 cannot be swept"), std::string::npos) << r.volumes[1].verdict.reason;
+  EXPECT_EQ(r.mesh.blocks.size(), 1u);
+  EXPECT_GT(r.mesh.hexes.size(), 0u);
+  for (const auto& h : r.mesh.hexes)
+    for (int n : h) ASSERT_LT(n, int(r.mesh.nodes.size()));
 }
 
 }  // namespace
