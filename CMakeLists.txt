@@ -19,6 +19,7 @@ endif()
 
 option(HEXPEN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HEXPEN_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+option(HEXPEN_FUZZ "Build only the libFuzzer harnesses of fuzz/ (needs clang; see scripts/fuzz)" OFF)
 set(HEXPEN_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Third-party test data; tests and benchmarks that need it skip when it is absent")
 
@@ -26,6 +27,13 @@ find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_C_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+if(HEXPEN_FUZZ)
+  # Coverage for libFuzzer and the sanitizers in every library the harnesses reach.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 if(HEXPEN_SANITIZE)
@@ -36,7 +44,10 @@ endif()
 # Warnings for our own code only; third-party headers come in as SYSTEM.
 # -Wno-restrict: GCC 12's false positive on std::string concatenation inlined from CLI11's
 # formatter (GCC bug 105329), not a finding about our code.
-set(HEXPEN_WARNINGS -Wall -Wextra -Wno-restrict)
+set(HEXPEN_WARNINGS -Wall -Wextra)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND HEXPEN_WARNINGS -Wno-restrict)
+endif()
 
 # --- Dependencies: Debian bookworm packages only (scripts/packages.txt lists them) ---
 find_package(PkgConfig REQUIRED)
@@ -77,9 +88,14 @@ target_link_libraries(hexpen_occt INTERFACE
 
 add_subdirectory(input)
 add_subdirectory(gestures)
+if(HEXPEN_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)
+add_subdirectory(fuzz)
 
 enable_testing()
 find_package(GTest REQUIRED CONFIG)

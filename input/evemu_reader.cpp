@@ -1,5 +1,6 @@
 #include "input/evemu_reader.hpp"
 #include "input/recording_file.hpp"
+#include "input/timestamp.hpp"
 
 #include <libevdev/libevdev.h>
 #include <linux/input-event-codes.h>
@@ -61,8 +62,9 @@ std::int64_t parse_time_us(const std::string& word, const LineReader& at) {
   while (usec.size() < 6) usec += '0';
   long long sec = parse_int(word.substr(0, dot), 10, at);
   long long us = parse_int(usec, 10, at);
-  if (sec < 0 || us < 0) at.fail("negative timestamp: '" + word + "'");
-  return sec * 1000000 + us;
+  const auto t = timestamp_us(sec, us);
+  if (!t) at.fail("timestamp out of range: '" + word + "'");
+  return *t;
 }
 
 // Older evemu and hand-made excerpts describe axes in comments:

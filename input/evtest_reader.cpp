@@ -1,5 +1,6 @@
 #include "input/evtest_reader.hpp"
 #include "input/recording_file.hpp"
+#include "input/timestamp.hpp"
 
 #include <linux/input-event-codes.h>
 
@@ -27,7 +28,9 @@ std::int64_t to_time_us(const std::string& sec, const std::string& usec, const s
   if (usec.size() > 6) fail(source, line, "bad timestamp");
   std::string padded = usec;
   padded.resize(6, '0');
-  return to_int(sec, 10, source, line) * 1000000 + to_int(padded, 10, source, line);
+  const auto t = timestamp_us(to_int(sec, 10, source, line), to_int(padded, 10, source, line));
+  if (!t) fail(source, line, "timestamp out of range");
+  return *t;
 }
 
 }  // namespace

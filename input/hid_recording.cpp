@@ -1,5 +1,6 @@
 #include "input/hid_recording.hpp"
 #include "input/recording_file.hpp"
+#include "input/timestamp.hpp"
 
 #include <cerrno>
 #include <charconv>
@@ -53,8 +54,12 @@ std::int64_t parse_time(const std::string& word, const std::string& source, int 
     fail(source, line, "bad timestamp '" + word + "'");
   std::string usec = word.substr(dot + 1);
   usec.resize(6, '0');
-  return static_cast<std::int64_t>(parse_unsigned(word.substr(0, dot), 10, source, line)) * 1000000 +
-         static_cast<std::int64_t>(parse_unsigned(usec, 10, source, line));
+  const auto sec = parse_unsigned(word.substr(0, dot), 10, source, line);
+  const auto t = sec > std::uint64_t(std::numeric_limits<long long>::max())
+                     ? std::nullopt
+                     : timestamp_us(static_cast<long long>(sec), static_cast<long long>(parse_unsigned(usec, 10, source, line)));
+  if (!t) fail(source, line, "timestamp out of range '" + word + "'");
+  return *t;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "input/libinput_record_reader.hpp"
 #include "input/recording_file.hpp"
+#include "input/timestamp.hpp"
 
 #include <linux/input-event-codes.h>
 
@@ -70,7 +71,7 @@ std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::st
     EvdevRecording& rec = out.back();
     if (body.rfind("name:", 0) == 0 && section == Section::None) {
       auto q1 = body.find('"'), q2 = body.rfind('"');
-      rec.device.name = q1 != std::string::npos && q2 > q1 ? body.substr(q1 + 1, q2 - q1 - 1) : body.substr(6);
+      rec.device.name = q1 != std::string::npos && q2 > q1 ? body.substr(q1 + 1, q2 - q1 - 1) : body.substr(5);
     } else if (body.rfind("id:", 0) == 0 && section == Section::None) {
       auto id = int_list(body, source, line_no);
       if (id.size() != 4) fail(source, line_no, "id: needs [bus, vendor, product, version]");
@@ -85,21 +86,21 @@ std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::st
     } else if (body == "events:") {
       section = Section::Events, section_indent = ind;
     } else if (section == Section::Codes && std::regex_match(line, m, kCodeLine)) {
-      if (std::stoi(m[1]) == EV_KEY)
+      if (m[1].length() <= 4 && std::stoi(m[1]) == EV_KEY)
         for (long long code : int_list(body, source, line_no))
           if (code >= 0 && code <= KEY_MAX) rec.device.keys.insert(static_cast<std::uint16_t>(code));
     } else if (section == Section::Absinfo && std::regex_match(line, m, kCodeLine)) {
-      int code = std::stoi(m[1]);
+      const int code = m[1].length() <= 4 ? std::stoi(m[1]) : ABS_MAX + 1;
       auto v = int_list(body, source, line_no);
       if (code > ABS_MAX || v.size() < 5) fail(source, line_no, "absinfo needs code: [min, max, fuzz, flat, res]");
       rec.device.abs[static_cast<std::uint16_t>(code)] = {int(v[0]), int(v[1]), int(v[2]), int(v[3]), int(v[4])};
     } else if (section == Section::Events && body.rfind("- [", 0) == 0) {
       auto v = int_list(body, source, line_no);
       if (v.size() != 5) fail(source, line_no, "an evdev event needs [sec, usec, type, code, value]");
-      if (v[0] < 0 || v[1] < 0 || v[1] > 999999 || v[2] < 0 || v[2] > EV_MAX || v[3] < 0 || v[3] > KEY_MAX ||
-          v[4] < INT32_MIN || v[4] > INT32_MAX)
+      const auto t = timestamp_us(v[0], v[1]);
+      if (!t || v[2] < 0 || v[2] > EV_MAX || v[3] < 0 || v[3] > KEY_MAX || v[4] < INT32_MIN || v[4] > INT32_MAX)
         fail(source, line_no, "event out of range");
-      rec.events.push_back({v[0] * 1000000 + v[1], static_cast<std::uint16_t>(v[2]),
+      rec.events.push_back({*t, static_cast<std::uint16_t>(v[2]),
                             static_cast<std::uint16_t>(v[3]), static_cast<std::int32_t>(v[4])});
     }
   }
