@@ -40,14 +40,17 @@ void run(const RunOptions& opt) {
   auto start = std::chrono::steady_clock::now();
   std::string base = std::filesystem::absolute(opt.journal).parent_path().string();
   core::Session session(opt.journal_out, base);
-  std::vector<core::CommandOutcome> outcomes = core::run_journal(session, opt.journal);
+  // Each command is printed (and flushed) as soon as it is done: what a watcher of the output
+  // has seen done is in the journal.
+  auto print = [&](const core::CommandOutcome& o) {
+    if (!opt.json) std::cout << o.text << "\n    " << o.message << " (" << o.seconds << " s)" << std::endl;
+  };
+  core::run_journal(session, opt.journal, print);
   double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (opt.json) {
     std::cout << model_json(session.model(), seconds).dump(2) << "\n";
     return;
   }
-  for (const auto& o : outcomes)
-    std::cout << o.text << "\n    " << o.message << " (" << o.seconds << " s)\n";
   auto topo = session.model().topology();
   std::cout << session.model().volumes().size() << " volumes, " << topo.shared_surfaces
             << " shared surfaces, " << topo.free_surfaces << " free surfaces, " << seconds << " s\n";

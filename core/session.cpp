@@ -155,7 +155,8 @@ CommandOutcome Session::run(const Command& command, const std::string& text) {
   return out;
 }
 
-std::vector<CommandOutcome> run_journal(Session& session, const std::string& path) {
+std::vector<CommandOutcome> run_journal(Session& session, const std::string& path,
+                                        const std::function<void(const CommandOutcome&)>& on_done) {
   std::ifstream in(path);
   if (!in) throw CommandError(path + ": cannot open the journal: " + std::strerror(errno));
   std::vector<CommandOutcome> outcomes;
@@ -165,6 +166,7 @@ std::vector<CommandOutcome> run_journal(Session& session, const std::string& pat
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (is_blank_or_comment(line)) continue;
     outcomes.push_back(session.execute(line, path + ":" + std::to_string(line_no)));
+    if (on_done) on_done(outcomes.back());
   }
   return outcomes;
 }

@@ -3,6 +3,7 @@
 // appends every command that succeeded to the journal, flushed to disk before execute() returns,
 // so a crash loses nothing that was done. Everything a user does goes through here.
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,7 +52,9 @@ class Session {
 
 // Runs every command of a journal file in `session` (give the session the journal's folder as
 // base_dir so the journal's relative paths work from anywhere). Throws CommandError naming
-// FILE:LINE on the first failing command; the commands before it stay done.
-std::vector<CommandOutcome> run_journal(Session& session, const std::string& path);
+// FILE:LINE on the first failing command; the commands before it stay done. `on_done`, when
+// given, hears of each command as soon as it is done (and journalled).
+std::vector<CommandOutcome> run_journal(Session& session, const std::string& path,
+                                        const std::function<void(const CommandOutcome&)>& on_done = {});
 
 }  // namespace hexpen::core

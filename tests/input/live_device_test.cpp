@@ -1,6 +1,8 @@
 // The live-device path without devices: detection by capability on recorded device
 // descriptions, libwacom lookups, and the evemu writer that `hexpen record` uses.
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <linux/input-event-codes.h>
 #include <unistd.h>
 
@@ -13,6 +15,7 @@
 #include "input/evtest_reader.hpp"
 #include "input/libwacom_info.hpp"
 #include "input/tablet_detection.hpp"
+#include "input/virtual_pen.hpp"
 #include "tests/shared_data.hpp"
 
 namespace hexpen::input {
@@ -80,6 +83,40 @@ TEST(EvemuWriter, FlushesEachFrameSoACrashLosesAtMostTheLastOne) {
   // Read while the writer is still open, as after a kill -9.
   auto partial = read_evemu_file(path.string());
   EXPECT_EQ(partial.events.size(), 6u);
+  std::filesystem::remove(path);
+}
+
+TEST(EvemuWriter, AProcessKilledWhileRecordingLosesAtMostTheFrameInProgress) {
+  // The virtual pen's strokes, recorded by a child process that tells after each frame; the
+  // parent kills it with SIGKILL after 40 frames, as a crash would.
+  std::vector<VirtualPenStroke> strokes(1);
+  for (int i = 0; i <= 200; ++i) strokes[0].path.push_back({50 + 0.5 * i, 40 + 0.2 * i});
+  const auto rec = draw_with_virtual_pen(strokes);
+  const auto path = std::filesystem::temp_directory_path() / ("hexpen_kill_" + std::to_string(::getpid()) + ".evemu");
+  int tell[2];
+  ASSERT_EQ(pipe(tell), 0);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(tell[0]);
+    EvemuWriter writer(path.string(), rec.device);
+    for (const auto& e : rec.events) {
+      writer.write(e);
+      if (e.type == EV_SYN && write(tell[1], "f", 1) != 1) _exit(1);
+      if (e.type == EV_SYN) usleep(200);
+    }
+    pause();
+    _exit(0);
+  }
+  close(tell[1]);
+  char c;
+  int frames = 0;
+  while (frames < 40 && read(tell[0], &c, 1) == 1) ++frames;
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  close(tell[0]);
+  const auto kept = read_evemu_file(path.string());
+  const auto kept_frames = std::count_if(kept.events.begin(), kept.events.end(), [](auto& e) { return e.type == EV_SYN; });
+  EXPECT_GE(kept_frames, 40);  // every frame the recorder had finished is on disk
   std::filesystem::remove(path);
 }
 
