@@ -27,5 +27,6 @@ hexpen_library(hexpen_input
   evdev_device.cpp
   device_enumeration.cpp
   pen_source.cpp
+  stroke_stream.cpp
   PRIVATE PkgConfig::LIBEVDEV PkgConfig::LIBUDEV PkgConfig::HIDAPI PkgConfig::LIBWACOM
 )
