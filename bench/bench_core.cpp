@@ -37,23 +37,30 @@ Plane centre_plane(const Model& model) {
   auto s = model.summary();
   Plane p;
   p.normal = {1, 0, 0};
-  p.point = {(s.bbox[0] + s.bbox[3]) / 2 + 0.0123 * (s.bbox[3] - s.bbox[0]), 0, 0};
+  // Through the box's centre in y and z too: a sheet centred on (x, 0, 0) misses a part that
+  // lies far from the origin (Pump_Nut does), and a raw split that cuts nothing is no yardstick.
+  p.point = {(s.bbox[0] + s.bbox[3]) / 2 + 0.0123 * (s.bbox[3] - s.bbox[0]), (s.bbox[1] + s.bbox[4]) / 2,
+             (s.bbox[2] + s.bbox[5]) / 2};
   return p;
 }
 
 void BM_RawOcctSplitAndFuse(benchmark::State& state) {
   const std::string path = part_path(static_cast<int>(state.range(0)));
   if (!std::filesystem::exists(path)) return state.SkipWithError(("needs ../shared: " + path).c_str());
-  Model model = import_cad(path);
-  Plane plane = centre_plane(model);
-  TopoDS_Shape solids = model.impl().compound();
-  Bnd_Box box;
-  BRepBndLib::Add(solids, box);
-  double size = std::sqrt(box.SquareExtent());
-  TopoDS_Face sheet = BRepBuilderAPI_MakeFace(
-      gp_Pln(gp_Pnt(plane.point[0], plane.point[1], plane.point[2]), gp_Dir(1, 0, 0)), -2 * size,
-      2 * size, -2 * size, 2 * size);
+  Plane plane = centre_plane(import_cad(path));
   for (auto _ : state) {
+    // A fresh copy each time, as for hexpen's row: OpenCASCADE's booleans add p-curves and
+    // tolerances to the shapes they are given, so a repeated run on the same shapes is faster.
+    state.PauseTiming();
+    Model model = import_cad(path);
+    TopoDS_Shape solids = model.impl().compound();
+    Bnd_Box box;
+    BRepBndLib::Add(solids, box);
+    double size = std::sqrt(box.SquareExtent());
+    TopoDS_Face sheet = BRepBuilderAPI_MakeFace(
+        gp_Pln(gp_Pnt(plane.point[0], plane.point[1], plane.point[2]), gp_Dir(1, 0, 0)), -2 * size,
+        2 * size, -2 * size, 2 * size);
+    state.ResumeTiming();
     TopTools_ListOfShape args, tools;
     for (TopExp_Explorer ex(solids, TopAbs_SOLID); ex.More(); ex.Next()) args.Append(ex.Current());
     tools.Append(sheet);
@@ -75,6 +82,7 @@ void BM_RawOcctSplitAndFuse(benchmark::State& state) {
     glue.SetRunParallel(false);
     glue.SetNonDestructive(true);
     glue.Build();
+    if (pieces.Extent() < 2) return state.SkipWithError("the raw split cut nothing");
     benchmark::DoNotOptimize(glue.Shape());
   }
   state.SetLabel(kParts[state.range(0)]);

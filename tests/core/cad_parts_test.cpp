@@ -34,6 +34,8 @@ TEST_P(CadPart, CutThroughItsCentreImprintedAndMergedKeepsItsVolume) {
   char figure[64];
   std::snprintf(figure, sizeof figure, "%.3g", change / before.volume);
   RecordProperty("relative_volume_change", figure);
+  std::snprintf(figure, sizeof figure, "%.3g", change / s.model().volume_tolerance());
+  RecordProperty("change_over_tolerance_volume", figure);
   // Within the measuring precision of OpenCASCADE's volume integration (volume_check.hpp).
   EXPECT_LE(change, std::max(1e-3 * before.volume, s.model().volume_tolerance())) << GetParam();
   EXPECT_GT(after.volumes, before.volumes);
