@@ -7,11 +7,13 @@ add_executable(hexpen
   devices_command.cpp
   strokes_command.cpp
   gestures_command.cpp
+  pen_strokes.cpp
   mesh_command.cpp
+  session_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
   HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 target_compile_options(hexpen PRIVATE ${HEXPEN_WARNINGS})
 target_link_libraries(hexpen PRIVATE
-  hexpen_input hexpen_gestures hexpen_core hexpen_render
+  hexpen_input hexpen_gestures hexpen_core hexpen_pen hexpen_render
   CLI11::CLI11 nlohmann_json::nlohmann_json)

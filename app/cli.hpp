@@ -30,5 +30,6 @@ void add_device_commands(CLI::App& app);
 void add_strokes_commands(CLI::App& app);
 void add_gestures_commands(CLI::App& app);
 void add_mesh_command(CLI::App& app);
+void add_session_command(CLI::App& app);
 
 }  // namespace hexpen::app

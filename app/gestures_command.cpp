@@ -65,47 +65,10 @@ void evaluate(EvalOptions opt) {
             << " us mean, " << e.us_p95() << " us p95\n";
 }
 
-// Where the user's own templates and bindings live: $XDG_CONFIG_HOME/hexpen, else ~/.config/hexpen.
-std::filesystem::path user_config_dir() {
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "hexpen";
-  if (const char* home = std::getenv("HOME"); home && *home) return std::filesystem::path(home) / ".config/hexpen";
-  return "hexpen-config";
-}
-
-struct GestureFiles {
-  std::string user_templates;  // empty: the default in user_config_dir()
-  std::string bindings;        // empty: the user's, else the built-in ones
-  std::string templates_path() const {
-    return user_templates.empty() ? (user_config_dir() / "gestures.tsv").string() : user_templates;
-  }
-  std::string bindings_path() const {
-    if (!bindings.empty()) return bindings;
-    const auto own = user_config_dir() / "bindings.conf";
-    return std::filesystem::exists(own) ? own.string() : std::string(HEXPEN_DATA_DIR "/gestures/bindings.conf");
-  }
-};
-
-// The pen strokes of a capture's first device with pen strokes, in the gestures layer's terms.
-std::vector<gestures::DrawnStroke> drawn_strokes(const std::string& capture) {
-  const auto replay = input::replay_recording(capture, input::RecordingFormat::Auto, true);
-  for (const auto& device : replay.devices) {
-    if (device.stroke_list.empty()) continue;
-    std::vector<gestures::DrawnStroke> strokes;
-    for (const auto& s : device.stroke_list) strokes.push_back(drawn_stroke(s));
-    return strokes;
-  }
-  throw UserError(capture + ": no pen strokes in this capture");
-}
-
 void recognise_capture(const std::string& capture, const GestureFiles& files, bool json) {
-  auto templates = gestures::read_stroke_dataset_file(HEXPEN_DATA_DIR "/gestures/templates.tsv");
-  if (std::filesystem::exists(files.templates_path())) {
-    auto own = gestures::read_stroke_dataset_file(files.templates_path());
-    templates.insert(templates.end(), own.begin(), own.end());
-  }
-  const auto bindings = gestures::read_gesture_bindings_file(files.bindings_path());
-  const auto recogniser = gestures::make_recogniser(templates, bindings);
-  const auto strokes = drawn_strokes(capture);
+  const auto bindings = files.bindings();
+  const auto recogniser = files.recogniser(bindings);
+  const auto strokes = drawn_strokes(capture).strokes;
   nlohmann::json list = nlohmann::json::array();
   for (const auto& group : gestures::group_gesture_strokes(strokes)) {
     gestures::MultiStroke drawing;
@@ -128,7 +91,7 @@ void recognise_capture(const std::string& capture, const GestureFiles& files, bo
 void add_template(const std::string& name, const std::string& capture, const GestureFiles& files) {
   if (name.empty() || name.find_first_of(" \t|#") != std::string::npos || name[0] == '#')
     throw UserError("gesture name '" + name + "' must be one word without tabs, '|' or '#'");
-  const auto strokes = drawn_strokes(capture);
+  const auto strokes = drawn_strokes(capture).strokes;
   std::ostringstream line;
   line << name << "\t" << (std::getenv("USER") ? std::getenv("USER") : "user") << "\trecorded\t"
        << std::filesystem::path(capture).filename().string() << "\t";
@@ -183,7 +146,7 @@ void add_gestures_commands(CLI::App& app) {
   CLI::App* recognise = gestures->add_subcommand("recognise", "Recognise the gestures in a pen capture");
   recognise->add_option("capture", *capture, "Pen capture (evemu, libinput record, evtest, hid-recorder)")->required();
   recognise->add_option("--templates", files->user_templates, "The user's template file (default ~/.config/hexpen/gestures.tsv)");
-  recognise->add_option("--bindings", files->bindings, "Bindings file (default ~/.config/hexpen/bindings.conf, else built in)");
+  recognise->add_option("--bindings", files->bindings_file, "Bindings file (default ~/.config/hexpen/bindings.conf, else built in)");
   recognise->add_flag("--json", *json, "Print JSON");
   recognise->callback([=] { recognise_capture(*capture, *files, *json); });
 

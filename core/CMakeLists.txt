@@ -18,6 +18,7 @@ hexpen_library(hexpen_core
   session.cpp
   pick.cpp
   smart_cut.cpp
+  snap_line.cpp
   hex_quality.cpp
   quad_mesher.cpp
   quad_smoothing.cpp

@@ -43,6 +43,12 @@ Pick curve_nearest(const Model& model, const std::array<double, 3>& point) {
   return nearest(model, EntityKind::Curve, point);
 }
 
+int volume_of_surface(const Model& model, int surface_id) {
+  for (const auto& v : model.impl().volumes)
+    if (!model.impl().ids.find(EntityKind::Surface, surface_id, v.solid).IsNull()) return v.id;
+  return 0;
+}
+
 std::array<double, 3> surface_normal_at(const Model& model, int surface_id, const std::array<double, 3>& p) {
   TopoDS_Shape s = model.impl().ids.find(EntityKind::Surface, surface_id, model.impl().compound());
   if (s.IsNull()) throw ModelError("surface " + std::to_string(surface_id) + " does not exist");

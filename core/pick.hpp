@@ -15,6 +15,9 @@ struct Pick {
 Pick surface_nearest(const Model& model, const std::array<double, 3>& point);
 Pick curve_nearest(const Model& model, const std::array<double, 3>& point);
 
+// The (first) volume a surface bounds; 0 when no volume has it.
+int volume_of_surface(const Model& model, int surface_id);
+
 // The outward unit normal of a surface at the point of it nearest `point`: the direction a
 // stroke drawn on that surface is swept along into a cutting sheet.
 std::array<double, 3> surface_normal_at(const Model& model, int surface_id, const std::array<double, 3>& point);

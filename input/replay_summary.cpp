@@ -82,6 +82,9 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
   d.vendor = rec.device.vendor;
   d.product = rec.device.product;
   d.tilt = rec.device.has_abs(ABS_TILT_X) || rec.device.has_abs(ABS_TILT_Y);
+  for (auto [code, size] : {std::pair{ABS_X, &d.width_mm}, std::pair{ABS_Y, &d.height_mm}})
+    if (rec.device.has_abs(code) && rec.device.abs.at(code).resolution > 0)
+      *size = double(rec.device.abs.at(code).maximum - rec.device.abs.at(code).minimum) / rec.device.abs.at(code).resolution;
   for (const auto& e : rec.events)
     if (e.type == EV_ABS && (e.code == ABS_TILT_X || e.code == ABS_TILT_Y)) d.tilt = true;
   EvdevPenDecoder decoder(rec.device);

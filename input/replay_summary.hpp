@@ -24,6 +24,7 @@ struct DeviceReplaySummary {
   bool tilt = false;                  // the device reports tilt
   bool decoded = true;                // false: no decoder knows this device's reports
   std::string protocol;               // the decoder that read it: "evdev", "hid-generic", ...
+  double width_mm = 0, height_mm = 0; // the active area, where the device gives its resolution
   std::vector<PenSample> samples;     // kept when asked for
   std::vector<Stroke> stroke_list;
 

@@ -32,3 +32,18 @@ ScreenPoint TabletMapping::map(double x, double y) const {
 }
 
 }  // namespace hexpen::input
+
+namespace hexpen::input {
+
+std::pair<double, double> TabletMapping::unmap(ScreenPoint p) const {
+  const double u = offset_u_ + (p.x - window_.x) / window_.width * used_w_;
+  const double v = offset_v_ + (p.y - window_.y) / window_.height * used_h_;
+  switch (rotation_) {
+    case 90: return {v, tablet_h_ - u};
+    case 180: return {tablet_w_ - u, tablet_h_ - v};
+    case 270: return {tablet_w_ - v, u};
+    default: return {u, v};
+  }
+}
+
+}  // namespace hexpen::input

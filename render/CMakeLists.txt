@@ -1,12 +1,11 @@
 # render: GLFW/OpenGL 3.3 drawing of the model, visual aids, ink and meshes; offscreen snapshots.
 hexpen_library(hexpen_render
   SOURCES
-  camera.cpp
   image.cpp
   gl_context.cpp
   shader_program.cpp
   surface_painter.cpp
   snapshot.cpp
-  PUBLIC hexpen_core Eigen3::Eigen
+  PUBLIC hexpen_pen hexpen_core Eigen3::Eigen
   PRIVATE glfw PkgConfig::EPOXY PkgConfig::STB
 )

@@ -3,7 +3,7 @@
 #include <epoxy/gl.h>
 
 #include "core/tessellate.hpp"
-#include "render/camera.hpp"
+#include "pen/camera.hpp"
 #include "render/gl_context.hpp"
 #include "render/surface_painter.hpp"
 
@@ -38,7 +38,7 @@ Image snapshot(const core::Model& model, const SnapshotOptions& options) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
 
-  Camera camera;
+  pen::Camera camera;
   camera.aspect = double(w) / h;
   camera.yaw_deg = options.yaw_deg;
   camera.pitch_deg = options.pitch_deg;

@@ -89,7 +89,7 @@ SurfacePainter::~SurfacePainter() {
   glDeleteVertexArrays(1, &vao_);
 }
 
-void SurfacePainter::draw(const Camera& camera) const {
+void SurfacePainter::draw(const pen::Camera& camera) const {
   glUseProgram(program_->id());
   Eigen::Matrix4f view = camera.view().cast<float>();
   Eigen::Matrix4f projection = camera.projection().cast<float>();

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/triangle_mesh.hpp"
-#include "render/camera.hpp"
+#include "pen/camera.hpp"
 
 namespace hexpen::render {
 
@@ -21,7 +21,7 @@ class SurfacePainter {
   SurfacePainter(const SurfacePainter&) = delete;
   SurfacePainter& operator=(const SurfacePainter&) = delete;
 
-  void draw(const Camera& camera) const;
+  void draw(const pen::Camera& camera) const;
 
  private:
   std::unique_ptr<ShaderProgram> program_;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace hexpen::test {
@@ -13,6 +15,14 @@ inline std::string shared_data(const std::string& relative) {
 
 inline std::string source_path(const std::string& relative) {
   return (std::filesystem::path(HEXPEN_SOURCE_DIR) / relative).string();
+}
+
+// The whole of a file, "" when it cannot be read.
+inline std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace hexpen::test

@@ -229,6 +229,32 @@ TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, SessionReplaysTheProjectsPenCaptureToAMergedMeshedBlock) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_session";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run_hexpen("demo --no-picture --out '" + dir.string() + "'").exit_code, 0);
+  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/tests/pen/fixtures/two_hole_block_session.evemu";
+  auto r = run_hexpen("session '" + (dir / "two_hole_block.step").string() + "' --replay '" + capture +
+                      "' --view top --json --journal-out '" + (dir / "pen.jou").string() + "' --mesh-out '" +
+                      (dir / "pen.msh").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["journal"].size(), 4u);
+  EXPECT_EQ(j["journal"][1].get<std::string>().rfind("webcut volume 1 with sheet swept from polyline", 0), 0u);
+  EXPECT_EQ(j["journal"][3], "merge volume all");
+  EXPECT_EQ(j["volumes"], 2);
+  EXPECT_EQ(j["shared_faces"], 1);
+  EXPECT_GT(j["mesh"]["sj_min"].get<double>(), 0.5);
+  EXPECT_EQ(j["mesh"]["nonconformal_surfaces"], 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "pen.msh"));
+  // The journal it wrote replays to the same model.
+  r = run_hexpen("run --json '" + (dir / "pen.jou").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["volumes"].size(), 2u);
+  EXPECT_EQ(run_hexpen("session '" + (dir / "two_hole_block.step").string() + "' --replay /nonexistent.evemu", true).exit_code, 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
   auto path = std::filesystem::temp_directory_path() / "hexpen_strokes.tsv";
   std::ofstream(path) << "# class\tsubject\tcondition\tindex\tstrokes\n"

@@ -10,6 +10,7 @@
 
 #include "core/cad_io.hpp"
 #include "core/two_hole_block.hpp"
+#include "tests/shared_data.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -22,12 +23,7 @@ fs::path temp_dir() {
   return dir;
 }
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string read_all(const fs::path& p) { return test::file_text(p); }
 
 TEST(Session, WebcutsABrickIntoTwoVolumesThatShareTheCutFace) {
   Session s;

@@ -104,13 +104,6 @@ TEST(BuiltinGestures, WithoutTheButtonGeometryShapesStayGeometry) {
   }
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // The committed capture is what the virtual pen draws today; HEXPEN_REGENERATE_FIXTURES=1
 // rewrites it after a deliberate change to the templates, bindings or virtual hand.
 TEST(BuiltinGestures, TheCommittedSessionCaptureIsTheVirtualPensDrawing) {
@@ -122,7 +115,7 @@ TEST(BuiltinGestures, TheCommittedSessionCaptureIsTheVirtualPensDrawing) {
     for (const auto& e : rec.events) writer.write(e);
   }
   if (std::getenv("HEXPEN_REGENERATE_FIXTURES")) GTEST_SKIP() << "rewrote " << fixture;
-  EXPECT_TRUE(file_text(fixture) == file_text(fresh)) << fixture << " is stale: rerun with HEXPEN_REGENERATE_FIXTURES=1";
+  EXPECT_TRUE(test::file_text(fixture) == test::file_text(fresh)) << fixture << " is stale: rerun with HEXPEN_REGENERATE_FIXTURES=1";
   std::filesystem::remove(fresh);
 }
 

@@ -85,6 +85,17 @@ TEST(TabletMapping, KeepsProportionsAndCentresTheUsedArea) {
   EXPECT_NEAR(top_left.y, 0, 1e-9);
 }
 
+TEST(TabletMapping, UnmapIsTheInverseOfMapInEveryRotation) {
+  for (int rotation : {0, 90, 180, 270}) {
+    TabletMapping m(224, 140, {10, 20, 1200, 900}, rotation);
+    for (auto [x, y] : {std::pair{30.0, 40.0}, {112.0, 70.0}, {200.0, 130.0}}) {
+      const auto back = m.unmap(m.map(x, y));
+      EXPECT_NEAR(back.first, x, 1e-9) << rotation;
+      EXPECT_NEAR(back.second, y, 1e-9) << rotation;
+    }
+  }
+}
+
 TEST(TabletMapping, RotatesForLeftHandedAndPortraitUse) {
   TabletMapping flipped(100, 100, {0, 0, 100, 100}, 180);
   auto p = flipped.map(10, 20);

@@ -1,8 +1,8 @@
-#include "render/camera.hpp"
+#include "pen/camera.hpp"
 
 #include <gtest/gtest.h>
 
-namespace hexpen::render {
+namespace hexpen::pen {
 namespace {
 
 TEST(Camera, RayThroughTheCentreHitsTheTarget) {
@@ -46,4 +46,4 @@ TEST(Camera, FitKeepsTheWholeBoxInView) {
 }
 
 }  // namespace
-}  // namespace hexpen::render
+}  // namespace hexpen::pen

@@ -1,10 +1,10 @@
-#include "render/camera.hpp"
+#include "pen/camera.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-namespace hexpen::render {
+namespace hexpen::pen {
 namespace {
 double rad(double deg) { return deg * std::numbers::pi / 180.0; }
 }  // namespace
@@ -67,4 +67,13 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& world, int width, int hei
   return {(ndc.x() + 1) / 2 * width, (1 - ndc.y()) / 2 * height, (ndc.z() + 1) / 2};
 }
 
-}  // namespace hexpen::render
+Camera framed_view(const std::string& view, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect) {
+  Camera cam;
+  if (view == "top") cam.yaw_deg = 0, cam.pitch_deg = 89.9;
+  if (view == "front") cam.yaw_deg = 0, cam.pitch_deg = 0;
+  cam.aspect = aspect;
+  cam.fit(lo, hi);
+  return cam;
+}
+
+}  // namespace hexpen::pen

@@ -1,10 +1,12 @@
 #pragma once
 // An orbit camera: looks at a target from a distance along yaw/pitch, as CAD viewers do.
 // Turns screen pixels into rays for picking and drawing on the model.
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace hexpen::render {
+namespace hexpen::pen {
 
 struct Ray {
   Eigen::Vector3d origin;
@@ -34,4 +36,8 @@ class Camera {
   double far_plane() const { return distance * 10; }
 };
 
-}  // namespace hexpen::render
+// A named view ("iso", "top" looking down -z, "front" looking along +y) framing the box, for a
+// window of the given aspect. Unknown names are the iso view.
+Camera framed_view(const std::string& view, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect);
+
+}  // namespace hexpen::pen

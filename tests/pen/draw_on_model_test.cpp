@@ -10,7 +10,7 @@
 #include "core/session.hpp"
 #include "core/tessellate.hpp"
 #include "core/two_hole_block.hpp"
-#include "render/camera.hpp"
+#include "pen/camera.hpp"
 
 namespace hexpen {
 namespace {
@@ -24,7 +24,7 @@ TEST(DrawOnModel, AStrokeAcrossTheTopFaceBetweenTheHolesCutsTheBlockInTwo) {
   const core::TriangleMesh mesh = core::tessellate(session.model());
 
   // Looking straight down at the block: screen x is model x, screen y is model -y.
-  render::Camera cam;
+  pen::Camera cam;
   cam.yaw_deg = 0;
   cam.pitch_deg = 89.9;
   cam.aspect = 1;
@@ -36,7 +36,7 @@ TEST(DrawOnModel, AStrokeAcrossTheTopFaceBetweenTheHolesCutsTheBlockInTwo) {
   for (int i = 0; i <= 40; ++i) {
     double t = i / 40.0;
     double px = front.x() + t * (back.x() - front.x()) + 2 * std::sin(t * 6), py = front.y() + t * (back.y() - front.y());
-    render::Ray r = cam.ray_through(px, py, w, h);
+    pen::Ray r = cam.ray_through(px, py, w, h);
     rays.push_back({{r.origin.x(), r.origin.y(), r.origin.z()}, {r.direction.x(), r.direction.y(), r.direction.z()}});
   }
   core::ProjectedStroke stroke = core::project_stroke(mesh, rays);

@@ -1,0 +1,135 @@
+// `hexpen session MODEL --replay CAPTURE`: a captured pen session run headless through the whole
+// pipeline (input, gestures, projection, commands, imprint and merge, mesh), as pen/pen_session.hpp
+// describes; prints the journal it made and the mesh's quality.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli.hpp"
+#include "app/pen_strokes.hpp"
+#include "core/mesh_export.hpp"
+#include "core/session.hpp"
+#include "input/tablet_mapping.hpp"
+#include "pen/pen_session.hpp"
+#include "render/render_error.hpp"
+#include "render/snapshot.hpp"
+
+namespace hexpen::app {
+namespace {
+
+struct SessionOptions {
+  std::string model, capture, journal_out, mesh_out, png_out;
+  std::string view = "iso";
+  std::string size = "1200x900";
+  GestureFiles files;
+  bool json = false;
+};
+
+pen::Viewport parse_size(const std::string& text) {
+  pen::Viewport v;
+  if (std::sscanf(text.c_str(), "%dx%d", &v.width, &v.height) != 2 || v.width < 16 || v.height < 16 ||
+      v.width > 16384 || v.height > 16384)
+    throw UserError("--size '" + text + "': expected WxH, e.g. 1200x900");
+  return v;
+}
+
+void run_session(const SessionOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  const pen::Viewport viewport = parse_size(opt.size);
+  if (!opt.journal_out.empty()) std::filesystem::remove(opt.journal_out);
+  core::Session session(opt.journal_out);
+  session.execute("import \"" + std::filesystem::absolute(opt.model).string() + "\"");
+  const auto bindings = opt.files.bindings();
+  const auto box = session.model().summary().bbox;
+  const auto camera = pen::framed_view(opt.view, {box[0], box[1], box[2]}, {box[3], box[4], box[5]},
+                                       double(viewport.width) / viewport.height);
+  pen::PenSession pen(session, camera, viewport,
+                      opt.files.recogniser(bindings), bindings);
+
+  const auto capture = drawn_strokes(opt.capture);
+  // The tablet's area mapped onto the window, keeping proportions, as a tablet driver does.
+  const input::TabletMapping mapping(capture.width_mm, capture.height_mm,
+                                     {0, 0, double(viewport.width), double(viewport.height)});
+  nlohmann::json outcomes = nlohmann::json::array();
+  for (const auto& group : gestures::group_gesture_strokes(capture.strokes)) {
+    gestures::MultiStroke pixels;
+    for (auto i : group) {
+      gestures::Stroke2D s;
+      for (auto p : capture.strokes[i].points) {
+        const auto px = mapping.map(p.x, p.y);
+        p.x = px.x, p.y = px.y;
+        s.push_back(p);
+      }
+      pixels.push_back(std::move(s));
+    }
+    const auto o = pen.handle(pixels, capture.strokes[group.front()].barrel);
+    outcomes.push_back({{"first_stroke", group.front()}, {"strokes", group.size()}, {"role", o.role},
+                        {"gesture", o.gesture}, {"score", o.score}, {"action", o.action}, {"primitive", o.primitive},
+                        {"surface", o.surface}, {"volume", o.volume}, {"commands", o.commands}, {"message", o.message}});
+    if (!opt.json)
+      std::cout << "stroke " << group.front() << ": " << o.role << (o.action.empty() ? "" : " " + o.action) << " — "
+                << o.message << "\n";
+  }
+
+  // The mesh: the session's own if it ended with one, else made now when one is asked for.
+  std::optional<core::MeshResult> mesh = pen.last_mesh();
+  if (!mesh && !opt.mesh_out.empty()) mesh = core::mesh_model(session.model(), {});
+  if (mesh && !opt.mesh_out.empty()) core::write_mesh(mesh->mesh, mesh->scaled_jacobian, opt.mesh_out);
+  std::string png_note;
+  if (!opt.png_out.empty()) {
+    try {
+      render::write_png(render::snapshot(session.model()), opt.png_out);
+    } catch (const render::RenderError& e) {
+      png_note = e.what();
+    }
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto topo = session.model().topology();
+  nlohmann::json quality = nullptr;
+  if (mesh)
+    quality = {{"hexes", mesh->mesh.hexes.size()}, {"nodes", mesh->mesh.nodes.size()}, {"sj_min", mesh->quality.min},
+               {"sj_mean", mesh->quality.mean}, {"sj_below_0_2", mesh->quality.below_0_2},
+               {"sj_below_0_5", mesh->quality.below_0_5}, {"nonconformal_surfaces", mesh->nonconformal_surfaces}};
+  if (opt.json) {
+    std::cout << nlohmann::json{{"model", opt.model}, {"capture", opt.capture}, {"view", opt.view},
+                                {"journal", session.history()}, {"strokes", outcomes},
+                                {"volumes", session.model().volumes().size()},
+                                {"shared_faces", topo.shared_surfaces}, {"mesh", quality},
+                                {"png_skipped", png_note}, {"seconds", seconds}}
+                     .dump(2)
+              << "\n";
+    return;
+  }
+  std::cout << "journal:\n";
+  for (const auto& line : session.history()) std::cout << "  " << line << "\n";
+  std::cout << session.model().volumes().size() << " volumes, " << topo.shared_surfaces << " shared surfaces";
+  if (mesh)
+    std::cout << "; mesh " << mesh->mesh.hexes.size() << " hexes, scaled Jacobian min " << mesh->quality.min
+              << " mean " << mesh->quality.mean;
+  std::cout << "; " << seconds << " s\n";
+  if (!png_note.empty()) std::cout << "picture skipped: " << png_note << "\n";
+}
+
+}  // namespace
+
+void add_session_command(CLI::App& app) {
+  auto opt = std::make_shared<SessionOptions>();
+  CLI::App* cmd = app.add_subcommand("session", "Run a captured pen session on a model, headless");
+  cmd->add_option("model", opt->model, "CAD file (STEP, IGES, BREP)")->required();
+  cmd->add_option("--replay", opt->capture, "Pen capture (evemu, libinput record, evtest, hid-recorder)")->required();
+  cmd->add_option("--view", opt->view, "The view the session was drawn in")
+      ->check(CLI::IsMember({"iso", "top", "front"}))
+      ->capture_default_str();
+  cmd->add_option("--size", opt->size, "Window size WxH the tablet is mapped to")->capture_default_str();
+  cmd->add_option("--journal-out", opt->journal_out, "Write the session's journal here");
+  cmd->add_option("--mesh-out", opt->mesh_out, "Write the mesh here (.msh, .vtu, .inp, .exo)");
+  cmd->add_option("--png-out", opt->png_out, "Render the decomposed model here");
+  cmd->add_option("--templates", opt->files.user_templates, "The user's template file");
+  cmd->add_option("--bindings", opt->files.bindings_file, "Bindings file");
+  cmd->add_flag("--json", opt->json, "Print JSON");
+  cmd->callback([opt] { run_session(*opt); });
+}
+
+}  // namespace hexpen::app

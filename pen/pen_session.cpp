@@ -1,0 +1,228 @@
+#include "pen/pen_session.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+#include "core/command.hpp"
+#include "core/pick.hpp"
+#include "core/snap_line.hpp"
+#include "core/tessellate.hpp"
+#include "gestures/beautify.hpp"
+#include "gestures/resample.hpp"
+#include "gestures/stroke_role.hpp"
+
+namespace hexpen::pen {
+namespace {
+
+constexpr int kRaysPerStroke = 48;
+constexpr std::size_t kMaxSweepPoints = 24;
+constexpr double kSnapAngleDeg = 5;  // a line this close to parallel or perpendicular to an edge is made exactly so
+
+std::string number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return text;
+}
+
+// Points along the beautified entity, in pixels, for casting onto the model.
+gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures::Stroke2D& stroke) {
+  using gestures::PrimitiveKind;
+  gestures::Stroke2D path;
+  switch (p.kind) {
+    case PrimitiveKind::Line:
+    case PrimitiveKind::Polyline:
+      path = p.points;
+      break;
+    case PrimitiveKind::Arc:
+    case PrimitiveKind::Circle: {
+      const double a0 = p.kind == PrimitiveKind::Circle ? 0 : p.start_angle;
+      const double a1 = p.kind == PrimitiveKind::Circle ? 2 * M_PI : p.end_angle;
+      for (int i = 0; i <= 64; ++i) {
+        const double a = a0 + (a1 - a0) * i / 64;
+        path.push_back({p.cx + p.radius * std::cos(a), p.cy + p.radius * std::sin(a)});
+      }
+      break;
+    }
+    default:
+      path = p.points.size() >= 2 ? p.points : stroke;
+  }
+  if (path.size() < 2) path = stroke;
+  return gestures::resample(path, kRaysPerStroke);
+}
+
+}  // namespace
+
+PenSession::PenSession(core::Session& session, Camera camera, Viewport viewport, gestures::Recogniser recogniser,
+                       gestures::GestureBindings bindings)
+    : session_(session),
+      camera_(camera),
+      viewport_(viewport),
+      recogniser_(std::move(recogniser)),
+      bindings_(std::move(bindings)) {}
+
+const core::TriangleMesh& PenSession::triangles() {
+  if (triangles_version_ != session_.history().size()) {
+    triangles_ = core::tessellate(session_.model());
+    triangles_version_ = session_.history().size();
+  }
+  return triangles_;
+}
+
+StrokeOutcome PenSession::handle(const gestures::MultiStroke& strokes, bool barrel) {
+  const auto recognition = recogniser_.recognise(strokes);
+  const auto role = gestures::decide_stroke_role(recognition, barrel, bindings_);
+  StrokeOutcome outcome;
+  outcome.gesture = recognition.name;
+  outcome.score = recognition.score;
+  outcome.message = role.reason;
+  switch (role.kind) {
+    case gestures::StrokeRole::Kind::Ignored:
+      outcome.role = "ignored";
+      return outcome;
+    case gestures::StrokeRole::Kind::Geometry:
+      if (strokes.empty() || strokes.front().size() < 2) {
+        outcome.role = "ignored";
+        outcome.message = "a stroke of fewer than two points";
+        return outcome;
+      }
+      return geometry(strokes.front());
+    case gestures::StrokeRole::Kind::Command:
+      outcome.role = "command";
+      outcome.action = std::string(gestures::action_name(role.action));
+      return act(role.action, std::move(outcome));
+  }
+  return outcome;
+}
+
+StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
+  StrokeOutcome outcome;
+  outcome.role = "geometry";
+  const auto primitive = gestures::beautify(stroke);
+  outcome.primitive = std::string(gestures::primitive_name(primitive.kind));
+  std::vector<std::pair<core::Point3, core::Point3>> rays;
+  for (const auto& p : entity_points(primitive, stroke)) {
+    const Ray r = camera_.ray_through(p.x, p.y, viewport_.width, viewport_.height);
+    rays.push_back({{r.origin.x(), r.origin.y(), r.origin.z()}, {r.direction.x(), r.direction.y(), r.direction.z()}});
+  }
+  core::ProjectedStroke projected;
+  try {
+    projected = core::project_stroke(triangles(), rays);
+  } catch (const core::ModelError& e) {
+    outcome.role = "ignored";
+    outcome.message = std::string("the stroke is off the model: ") + e.what();
+    return outcome;
+  }
+  CurrentStroke current{projected.points, projected.surface, core::volume_of_surface(session_.model(), projected.surface)};
+  std::string snapped;
+  // A beautified line is straight on the model too: its ends are enough to sweep, snapped to the
+  // surface's edges (when snapping is on) and extended through the volume.
+  if (primitive.kind == gestures::PrimitiveKind::Line && current.points.size() >= 2 && current.volume) {
+    try {
+      const auto snap = core::snap_line(session_.model(), current.surface, current.volume, current.points.front(),
+                                        current.points.back(), kSnapAngleDeg, snapping_);
+      current.points = {snap.a, snap.b};
+      snapped = "; " + snap.decision;
+    } catch (const core::ModelError& e) {
+      current.points = {current.points.front(), current.points.back()};
+      snapped = std::string("; not snapped: ") + e.what();
+    }
+  }
+  stroke_ = current;
+  pending_cut_.reset();
+  outcome.surface = current.surface, outcome.volume = current.volume;
+  outcome.message = outcome.primitive + " on surface " + std::to_string(current.surface) + " of volume " +
+                    std::to_string(current.volume) + " (" + std::to_string(projected.missed) + " of " +
+                    std::to_string(rays.size()) + " rays off the model)" + snapped;
+  return outcome;
+}
+
+std::optional<std::string> PenSession::sweep_command() const {
+  if (!stroke_ || stroke_->points.size() < 2 || stroke_->volume == 0) return std::nullopt;
+  const auto& pts = stroke_->points;
+  const auto mid = pts[pts.size() / 2];
+  const auto n = core::surface_normal_at(session_.model(), stroke_->surface, mid);
+  std::string cmd = "webcut volume " + std::to_string(stroke_->volume) + " with sheet swept from polyline";
+  const std::size_t step = std::max<std::size_t>(1, (pts.size() + kMaxSweepPoints - 1) / kMaxSweepPoints);
+  for (std::size_t i = 0; i < pts.size(); i += step)
+    for (double c : pts[i]) cmd += " " + number(c);
+  if ((pts.size() - 1) % step != 0)
+    for (double c : pts.back()) cmd += " " + number(c);
+  cmd += " along " + number(-n[0]) + " " + number(-n[1]) + " " + number(-n[2]);
+  return cmd;
+}
+
+void PenSession::run(const std::string& command, StrokeOutcome& outcome) {
+  const auto done = session_.execute(command);
+  outcome.commands.push_back(done.text);
+  outcome.message = done.message;
+}
+
+StrokeOutcome PenSession::act(gestures::GestureAction action, StrokeOutcome outcome) {
+  using A = gestures::GestureAction;
+  try {
+    switch (action) {
+      case A::Sweep:
+        pending_cut_ = sweep_command();
+        outcome.message = pending_cut_ ? "cutting sheet swept from the current stroke" : "no stroke to sweep";
+        break;
+      case A::Webcut:
+      case A::Accept: {
+        auto cut = pending_cut_ ? pending_cut_ : sweep_command();
+        if (!cut) {
+          outcome.message = "nothing to cut with: draw a stroke on the model first";
+          break;
+        }
+        run(*cut, outcome);
+        pending_cut_.reset(), stroke_.reset();
+        break;
+      }
+      case A::Extend:
+        if (!stroke_) {
+          outcome.message = "nothing to extend: draw on the surface to extend first";
+          break;
+        }
+        run("webcut volume all with sheet extended from surface " + std::to_string(stroke_->surface), outcome);
+        pending_cut_.reset(), stroke_.reset();
+        break;
+      case A::Cancel:
+        outcome.message = stroke_ || pending_cut_ ? "stroke and sheet dropped" : "nothing to cancel";
+        pending_cut_.reset(), stroke_.reset();
+        break;
+      case A::Undo:
+        run("undo", outcome);
+        break;
+      case A::Redo:
+        run("redo", outcome);
+        break;
+      case A::ImprintMerge:
+        run("imprint volume all", outcome);
+        run("merge volume all", outcome);
+        break;
+      case A::Mesh: {
+        mesh_ = core::mesh_model(session_.model(), {});
+        char text[160];
+        std::snprintf(text, sizeof text, "meshed: %zu hexes, scaled Jacobian min %.3f mean %.3f", mesh_->mesh.hexes.size(),
+                      mesh_->quality.min, mesh_->quality.mean);
+        outcome.message = text;
+        break;
+      }
+      case A::ToggleSnapping:
+        snapping_ = !snapping_;
+        outcome.message = std::string("snapping ") + (snapping_ ? "on" : "off") +
+                          " (lines align with the surface's straight edges; other snapping is not built yet)";
+        break;
+      case A::Offset:
+      case A::Trim:
+        outcome.role = "ignored";
+        outcome.message = std::string(gestures::action_name(action)) + " is not built yet";
+        break;
+    }
+  } catch (const core::CommandError& e) {
+    outcome.message = e.what();
+  } catch (const core::ModelError& e) {
+    outcome.message = e.what();
+  }
+  return outcome;
+}
+
+}  // namespace hexpen::pen

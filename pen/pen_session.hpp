@@ -1,0 +1,81 @@
+#pragma once
+// The pen session: what a stroke drawn on the model does. Strokes come in screen pixels with the
+// barrel button's state; the gesture-or-geometry rule (gestures/stroke_role.hpp) decides.
+//  - geometry: the stroke is beautified, its points cast through the camera onto the model, and
+//    it becomes the current stroke on the surface under its midpoint (the target volume is the
+//    one that surface bounds);
+//  - gestures run their bound actions: sweep makes the current stroke into the cutting sheet
+//    (swept along the surface's inward normal at the midpoint); webcut and accept cut with the
+//    sheet (sweeping the current stroke first if there is no sheet yet, so a stroke followed by
+//    an alpha cuts, as in the seeds); extend cuts with the surface under the current stroke,
+//    extended; imprint-merge, undo, redo and mesh do what they say; cancel drops the stroke and
+//    sheet. Every change to the model is a journal command executed by core::Session.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/ray_cast.hpp"
+#include "core/session.hpp"
+#include "core/sweep_mesher.hpp"
+#include "core/triangle_mesh.hpp"
+#include "gestures/gesture_bindings.hpp"
+#include "gestures/recogniser.hpp"
+#include "gestures/stroke2d.hpp"
+#include "pen/camera.hpp"
+
+namespace hexpen::pen {
+
+struct Viewport {
+  int width = 1200, height = 900;
+};
+
+// What one gesture or stroke did, for the log, the HUD and `hexpen session --json`.
+struct StrokeOutcome {
+  std::string role;                   // "geometry", "command" or "ignored"
+  std::string gesture, action;        // recognised gesture and its action, when a command
+  double score = 0;
+  std::string primitive;              // geometry: line, polyline, arc, circle, ellipse, spline
+  int surface = 0, volume = 0;        // geometry: where it lies
+  std::vector<std::string> commands;  // journal commands executed
+  std::string message;                // one line: what happened, or why nothing did
+};
+
+class PenSession {
+ public:
+  PenSession(core::Session& session, Camera camera, Viewport viewport, gestures::Recogniser recogniser,
+             gestures::GestureBindings bindings);
+
+  // One gesture or geometry stroke (several strokes for a multistroke gesture), in pixels.
+  StrokeOutcome handle(const gestures::MultiStroke& strokes, bool barrel);
+
+  const Camera& camera() const { return camera_; }
+  bool snapping() const { return snapping_; }
+  // The journal command the sheet would cut with, if there is one.
+  const std::optional<std::string>& pending_cut() const { return pending_cut_; }
+  const std::optional<core::MeshResult>& last_mesh() const { return mesh_; }
+
+ private:
+  struct CurrentStroke {
+    core::Polyline points;  // on the model
+    int surface = 0, volume = 0;
+  };
+  StrokeOutcome geometry(const gestures::Stroke2D& stroke);
+  StrokeOutcome act(gestures::GestureAction action, StrokeOutcome outcome);
+  void run(const std::string& command, StrokeOutcome& outcome);
+  std::optional<std::string> sweep_command() const;
+  const core::TriangleMesh& triangles();
+
+  core::Session& session_;
+  Camera camera_;
+  Viewport viewport_;
+  gestures::Recogniser recogniser_;
+  gestures::GestureBindings bindings_;
+  std::optional<CurrentStroke> stroke_;
+  std::optional<std::string> pending_cut_;
+  std::optional<core::MeshResult> mesh_;
+  bool snapping_ = true;
+  core::TriangleMesh triangles_;
+  std::size_t triangles_version_ = std::size_t(-1);  // history size the triangles were made at
+};
+
+}  // namespace hexpen::pen

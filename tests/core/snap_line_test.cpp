@@ -1,0 +1,63 @@
+#include "core/snap_line.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/pick.hpp"
+#include "core/session.hpp"
+
+namespace hexpen::core {
+namespace {
+
+class SnapLine : public ::testing::Test {
+ protected:
+  SnapLine() { session.execute("brick x 100 y 60 z 40"); }  // centred: the top face is z = 20
+  int top() const { return surface_nearest(session.model(), {10, 10, 20}).id; }
+  static double angle_to_x(const LineSnap& s) {
+    return std::atan2(std::abs(s.b[1] - s.a[1]), std::abs(s.b[0] - s.a[0])) * 180 / M_PI;
+  }
+  Session session;
+};
+
+TEST_F(SnapLine, ALineNearlyAlongAnEdgeBecomesParallelToIt) {
+  const double t = std::tan(3 * M_PI / 180);
+  const auto s = snap_line(session.model(), top(), 1, {-20, -10, 20}, {20, -10 + 40 * t, 20});
+  EXPECT_EQ(s.alignment, "parallel");
+  EXPECT_NEAR(s.angle_deg, 3, 1e-6);
+  EXPECT_NEAR(angle_to_x(s), 0, 1e-9);
+  EXPECT_NE(s.curve, 0);
+  EXPECT_NE(s.decision.find("parallel to curve"), std::string::npos) << s.decision;
+}
+
+TEST_F(SnapLine, ALineNearlyAcrossAnEdgeBecomesPerpendicular) {
+  const double t = std::tan(2 * M_PI / 180);
+  const auto s = snap_line(session.model(), top(), 1, {0, -20, 20}, {40 * t, 20, 20});
+  // Perpendicular to an x edge is parallel to a y edge: either names the same direction.
+  EXPECT_NEAR(angle_to_x(s), 90, 1e-9);
+  EXPECT_NEAR(s.angle_deg, 2, 1e-6);
+}
+
+TEST_F(SnapLine, ALineFarFromEveryEdgeIsKeptAndItIsExtendedThroughTheVolume) {
+  const auto s = snap_line(session.model(), top(), 1, {-10, -10, 20}, {10, 10, 20});  // 45 degrees
+  EXPECT_EQ(s.alignment, "none");
+  EXPECT_NEAR(angle_to_x(s), 45, 1e-9);
+  EXPECT_LT(s.a[0], -50);  // past the box on both sides
+  EXPECT_GT(s.b[0], 50);
+  EXPECT_EQ(s.a[2], 20);
+}
+
+TEST_F(SnapLine, WithSnappingOffTheLineKeepsItsDirection) {
+  const double t = std::tan(3 * M_PI / 180);
+  const auto s = snap_line(session.model(), top(), 1, {-20, -10, 20}, {20, -10 + 40 * t, 20}, 5, false);
+  EXPECT_EQ(s.alignment, "none");
+  EXPECT_NEAR(angle_to_x(s), 3, 1e-9);
+}
+
+TEST_F(SnapLine, NamesAnUnknownSurface) {
+  EXPECT_THROW(snap_line(session.model(), 999, 1, {0, 0, 20}, {1, 0, 20}), ModelError);
+  EXPECT_THROW(snap_line(session.model(), top(), 1, {0, 0, 20}, {0, 0, 20}), ModelError);
+}
+
+}  // namespace
+}  // namespace hexpen::core

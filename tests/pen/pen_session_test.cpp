@@ -1,0 +1,157 @@
+// A captured pen session, end to end: the project's virtual hand and pen draw on the two-hole
+// block seen from the top (a stroke between the holes, an alpha, a triangle and a rectangle with
+// the barrel button); the capture goes through the input layer, the gesture-or-geometry rule,
+// the projection onto the model and the commands, to two merged halves and their hex mesh.
+#include "pen/pen_session.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/pen_strokes.hpp"
+#include "core/cad_io.hpp"
+#include "core/two_hole_block.hpp"
+#include "gestures/stroke_dataset.hpp"
+#include "input/evemu_writer.hpp"
+#include "input/replay_summary.hpp"
+#include "input/tablet_mapping.hpp"
+#include "tests/gestures/virtual_hand.hpp"
+#include "tests/shared_data.hpp"
+
+namespace hexpen::pen {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr Viewport kViewport{1200, 900};
+const std::string kFixture = "tests/pen/fixtures/two_hole_block_session.evemu";
+
+Camera top_view() {
+  return framed_view("top", {0, 0, 0}, {100, 60, 40}, double(kViewport.width) / kViewport.height);
+}
+
+const gestures::LabelledSample& template_of(const std::vector<gestures::LabelledSample>& all, const std::string& name) {
+  for (const auto& t : all)
+    if (t.label == name) return t;
+  throw std::runtime_error("no template " + name);
+}
+
+// The session as the virtual pen draws it on a 224 x 140 mm tablet mapped to the window.
+input::EvdevRecording drawn_session() {
+  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
+  const input::TabletMapping mapping(224, 140, {0, 0, double(kViewport.width), double(kViewport.height)});
+  const Camera cam = top_view();
+  std::vector<input::VirtualPenStroke> strokes;
+  // 1. Geometry: a slightly wavy line across the top face at x = 50, from off the front edge to
+  //    off the back edge, without the button.
+  input::VirtualPenStroke line;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = i / 60.0;
+    const Eigen::Vector3d px = cam.project({50 + 0.6 * std::sin(t * 7), -8 + 76 * t, 40}, kViewport.width, kViewport.height);
+    const auto [x, y] = mapping.unmap({px.x(), px.y()});
+    line.path.push_back({x, y});
+  }
+  strokes.push_back(line);
+  // 2. An alpha (webcut, no button), 3. a triangle (imprint and merge) and 4. a rectangle (mesh),
+  //    both with the barrel button, drawn by the virtual hand.
+  std::mt19937 rng(16);
+  for (auto [name, barrel] : {std::pair{"alpha", false}, {"triangle", true}, {"rectangle", true}}) {
+    auto drawn = test::hand_drawn(template_of(templates, name).strokes, {8, barrel}, rng);
+    strokes.insert(strokes.end(), drawn.begin(), drawn.end());
+  }
+  input::VirtualPenOptions options;
+  options.pause_s = 0.8;
+  options.speed_mm_s = 200;
+  return input::draw_with_virtual_pen(strokes, options);
+}
+
+TEST(PenSession, TheCommittedSessionCaptureIsTheVirtualPensDrawing) {
+  const auto rec = drawn_session();
+  const auto fixture = test::source_path(kFixture);
+  const auto fresh = (fs::temp_directory_path() / ("hexpen_pen_session_" + std::to_string(getpid()) + ".evemu")).string();
+  {
+    input::EvemuWriter writer(std::getenv("HEXPEN_REGENERATE_FIXTURES") ? fixture : fresh, rec.device);
+    for (const auto& e : rec.events) writer.write(e);
+  }
+  if (std::getenv("HEXPEN_REGENERATE_FIXTURES")) GTEST_SKIP() << "rewrote " << fixture;
+  EXPECT_TRUE(test::file_text(fixture) == test::file_text(fresh)) << fixture << " is stale: rerun with HEXPEN_REGENERATE_FIXTURES=1";
+  fs::remove(fresh);
+}
+
+TEST(PenSession, TheCapturedSessionCutsMergesAndMeshesTheBlock) {
+  const auto dir = fs::temp_directory_path() / ("hexpen_pen_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  core::export_step(core::make_two_hole_block(), (dir / "block.step").string());
+  core::Session session((dir / "session.jou").string(), dir.string());
+  session.execute("import \"block.step\"");
+  const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
+  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
+  PenSession pen(session, top_view(), kViewport, gestures::make_recogniser(templates, bindings), bindings);
+
+  const auto replay = input::replay_recording(test::source_path(kFixture), input::RecordingFormat::Auto, true);
+  const auto& device = replay.devices.at(0);
+  const input::TabletMapping mapping(device.width_mm, device.height_mm,
+                                     {0, 0, double(kViewport.width), double(kViewport.height)});
+  std::vector<gestures::DrawnStroke> strokes;
+  for (const auto& s : device.stroke_list) strokes.push_back(app::drawn_stroke(s));
+  std::vector<StrokeOutcome> outcomes;
+  for (const auto& group : gestures::group_gesture_strokes(strokes)) {
+    gestures::MultiStroke pixels;
+    for (auto i : group) {
+      gestures::Stroke2D s;
+      for (auto p : strokes[i].points) {
+        const auto px = mapping.map(p.x, p.y);
+        s.push_back({px.x, px.y, p.t_ms, p.pressure});
+      }
+      pixels.push_back(s);
+    }
+    outcomes.push_back(pen.handle(pixels, strokes[group.front()].barrel));
+  }
+  ASSERT_EQ(outcomes.size(), 4u);
+  EXPECT_EQ(outcomes[0].role, "geometry") << outcomes[0].message;
+  EXPECT_EQ(outcomes[0].primitive, "line");
+  EXPECT_EQ(outcomes[0].volume, 1);
+  EXPECT_EQ(outcomes[1].action, "webcut") << outcomes[1].message;
+  ASSERT_EQ(outcomes[1].commands.size(), 1u) << outcomes[1].message;
+  EXPECT_EQ(outcomes[1].commands[0].rfind("webcut volume 1 with sheet swept from polyline", 0), 0u);
+  EXPECT_EQ(outcomes[2].action, "imprint-merge") << outcomes[2].message;
+  EXPECT_EQ(outcomes[3].action, "mesh") << outcomes[3].message;
+  EXPECT_EQ(session.model().volumes().size(), 2u);
+  EXPECT_EQ(session.model().topology().shared_surfaces, 1);
+  ASSERT_TRUE(pen.last_mesh());
+  EXPECT_EQ(pen.last_mesh()->nonconformal_surfaces, 0);
+  EXPECT_EQ(pen.last_mesh()->mesh.blocks.size(), 2u);  // both halves swept
+  EXPECT_GT(pen.last_mesh()->quality.min, 0.5);
+  // The journal on disk replays the session: the stroke's cut, imprint, merge.
+  std::ifstream journal(dir / "session.jou");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(journal, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[2], "imprint volume all");
+  EXPECT_EQ(lines[3], "merge volume all");
+  fs::remove_all(dir);
+}
+
+TEST(PenSession, GesturesWithNothingToActOnSaySo) {
+  core::Session session;
+  session.execute("brick x 10 y 10 z 10");
+  const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
+  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
+  PenSession pen(session, framed_view("iso", {-5, -5, -5}, {5, 5, 5}, 4.0 / 3), kViewport,
+                 gestures::make_recogniser(templates, bindings), bindings);
+  auto alpha = template_of(templates, "alpha").strokes;
+  for (auto& s : alpha)
+    for (auto& p : s) p.x = 300 + 2 * p.x, p.y = 300 + 2 * p.y;
+  const auto o = pen.handle(alpha, false);
+  EXPECT_EQ(o.action, "webcut");
+  EXPECT_TRUE(o.commands.empty());
+  EXPECT_NE(o.message.find("draw a stroke on the model first"), std::string::npos) << o.message;
+  EXPECT_EQ(session.model().volumes().size(), 1u);
+}
+
+}  // namespace
+}  // namespace hexpen::pen
