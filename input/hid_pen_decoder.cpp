@@ -84,11 +84,11 @@ HidPenDecoder::HidPenDecoder(const HidDescriptor& descriptor) : descriptor_(desc
     if (desktop_usage(u, 0x30) && !pen->x.field) {
       double mm = mm_per_unit(f);
       pen->x = linear_axis(f, mm > 0 ? mm : 1.0);
-      if (mm <= 0) pen->x.offset = -f.logical_min, pen->x.scale = 1;  // no unit: logical units
+      if (mm <= 0) pen->x.offset = -double(f.logical_min), pen->x.scale = 1;  // no unit: logical units
     } else if (desktop_usage(u, 0x31) && !pen->y.field) {
       double mm = mm_per_unit(f);
       pen->y = linear_axis(f, mm > 0 ? mm : 1.0);
-      if (mm <= 0) pen->y.offset = -f.logical_min, pen->y.scale = 1;
+      if (mm <= 0) pen->y.offset = -double(f.logical_min), pen->y.scale = 1;
     } else if (digitizer_usage(u, 0x3D) && !pen->tilt_x.field) {
       pen->tilt_x = linear_axis(f, degrees_per_unit(f));
     } else if (digitizer_usage(u, 0x3E) && !pen->tilt_y.field) {
