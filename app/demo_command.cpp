@@ -1,18 +1,21 @@
 // `hexpen demo`: the main job on the bundled default model. It builds the two-hole block, writes
 // it as STEP, runs the bundled decomposition journal on it through a Session (which records its
-// own journal), sweeps the pieces into one all-hex mesh, renders a picture and prints the summary;
-// later issues extend it to a pen session replayed all the way to the mesh.
+// own journal), sweeps the pieces into one all-hex mesh, renders a picture, then replays the
+// bundled pen capture of the same decomposition through the pen session, and prints it all.
 #include <filesystem>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/cli.hpp"
+#include "app/pen_strokes.hpp"
 #include "core/cad_io.hpp"
 #include "core/mesh_export.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
+#include "input/tablet_mapping.hpp"
+#include "pen/pen_session.hpp"
 #include "render/render_error.hpp"
 #include "render/snapshot.hpp"
 
@@ -22,6 +25,7 @@ namespace {
 struct DemoOptions {
   std::string out_dir = "out/demo";
   std::string journal = HEXPEN_DATA_DIR "/demo/cut_between_holes.jou";
+  std::string capture = HEXPEN_DATA_DIR "/demo/two_hole_block_session.evemu";
   bool json = false;
   bool picture = true;
 };
@@ -57,6 +61,23 @@ void run_demo(const DemoOptions& opt) {
   const std::string mesh_path = (fs::path(opt.out_dir) / "two_hole_block.msh").string();
   core::write_mesh(mesh.mesh, mesh.scaled_jacobian, mesh_path);
 
+  // The same decomposition drawn with the pen: the bundled capture, seen from the top.
+  const std::string pen_journal = (fs::path(opt.out_dir) / "pen_session.jou").string();
+  fs::remove(pen_journal, ec);
+  core::Session pen_core(pen_journal);
+  pen_core.execute("import \"" + fs::absolute(step_path).string() + "\"");
+  const pen::Viewport viewport;
+  const GestureFiles files;
+  const auto bindings = files.bindings();
+  pen::PenSession pen_session(pen_core, pen::framed_view("top", {0, 0, 0}, {100, 60, 40}, double(viewport.width) / viewport.height),
+                              viewport, files.recogniser(bindings), bindings);
+  const auto strokes = drawn_strokes(opt.capture);
+  const input::TabletMapping mapping(strokes.width_mm, strokes.height_mm,
+                                     {0, 0, double(viewport.width), double(viewport.height)});
+  std::vector<pen::StrokeOutcome> pen_outcomes;
+  for (const auto& g : pen::captured_gestures(strokes.strokes, mapping))
+    pen_outcomes.push_back(pen_session.handle(g.pixels, g.barrel));
+
   std::string png_path, picture_note;
   if (opt.picture) {
     try {
@@ -86,6 +107,11 @@ void run_demo(const DemoOptions& opt) {
       volumes.push_back({{"id", v.id}, {"volume", v.volume}, {"faces", v.surfaces}});
     j["volumes"] = volumes;
     if (!picture_note.empty()) j["png_skipped"] = picture_note;
+    nlohmann::json pen_json = nlohmann::json::array();
+    for (const auto& o : pen_outcomes) pen_json.push_back({{"role", o.role}, {"action", o.action}, {"message", o.message}});
+    j["pen_session"] = {{"capture", opt.capture}, {"journal", pen_journal}, {"strokes", pen_json},
+                        {"volumes", pen_core.model().volumes().size()},
+                        {"sj_min", pen_session.last_mesh() ? pen_session.last_mesh()->quality.min : 0.0}};
     std::cout << j.dump(2) << "\n";
     return;
   }
@@ -110,6 +136,10 @@ void run_demo(const DemoOptions& opt) {
   std::cout << "  wrote " << mesh_path << ": " << mesh.mesh.hexes.size() << " hexes, " << mesh.mesh.nodes.size()
             << " nodes, " << mesh.nonconformal_surfaces << " nonconformal surfaces\n";
   if (!png_path.empty()) std::cout << "  wrote " << png_path << "\n";
+  std::cout << "  pen session (" << opt.capture << ", the same cut drawn with the pen):\n";
+  for (const auto& o : pen_outcomes)
+    std::cout << "    " << o.role << (o.action.empty() ? "" : " " + o.action) << ": " << o.message << "\n";
+  std::cout << "  " << pen_core.model().volumes().size() << " volumes; journal " << pen_journal << "\n";
   if (!picture_note.empty()) std::cout << "  picture skipped: " << picture_note << "\n";
 }
 
@@ -121,6 +151,8 @@ void add_demo_command(CLI::App& app) {
   cmd->add_option("--out", opt->out_dir, "Directory for the files the demo writes")
       ->capture_default_str();
   cmd->add_option("--journal", opt->journal, "Decomposition journal to run on the block")
+      ->capture_default_str();
+  cmd->add_option("--capture", opt->capture, "Pen capture replayed on the block, seen from the top")
       ->capture_default_str();
   cmd->add_flag("--json", opt->json, "Print the summary as JSON");
   cmd->add_flag("!--no-picture", opt->picture, "Do not render the PNG picture");

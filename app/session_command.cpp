@@ -53,23 +53,13 @@ void run_session(const SessionOptions& opt) {
   const input::TabletMapping mapping(capture.width_mm, capture.height_mm,
                                      {0, 0, double(viewport.width), double(viewport.height)});
   nlohmann::json outcomes = nlohmann::json::array();
-  for (const auto& group : gestures::group_gesture_strokes(capture.strokes)) {
-    gestures::MultiStroke pixels;
-    for (auto i : group) {
-      gestures::Stroke2D s;
-      for (auto p : capture.strokes[i].points) {
-        const auto px = mapping.map(p.x, p.y);
-        p.x = px.x, p.y = px.y;
-        s.push_back(p);
-      }
-      pixels.push_back(std::move(s));
-    }
-    const auto o = pen.handle(pixels, capture.strokes[group.front()].barrel);
-    outcomes.push_back({{"first_stroke", group.front()}, {"strokes", group.size()}, {"role", o.role},
+  for (const auto& g : pen::captured_gestures(capture.strokes, mapping)) {
+    const auto o = pen.handle(g.pixels, g.barrel);
+    outcomes.push_back({{"first_stroke", g.first_stroke}, {"strokes", g.strokes}, {"role", o.role},
                         {"gesture", o.gesture}, {"score", o.score}, {"action", o.action}, {"primitive", o.primitive},
                         {"surface", o.surface}, {"volume", o.volume}, {"commands", o.commands}, {"message", o.message}});
     if (!opt.json)
-      std::cout << "stroke " << group.front() << ": " << o.role << (o.action.empty() ? "" : " " + o.action) << " — "
+      std::cout << "stroke " << g.first_stroke << ": " << o.role << (o.action.empty() ? "" : " " + o.action) << " — "
                 << o.message << "\n";
   }
 

@@ -5,5 +5,5 @@ hexpen_library(hexpen_pen
   SOURCES
   camera.cpp
   pen_session.cpp
-  PUBLIC hexpen_core hexpen_gestures Eigen3::Eigen
+  PUBLIC hexpen_core hexpen_gestures hexpen_input Eigen3::Eigen
 )

@@ -225,4 +225,23 @@ StrokeOutcome PenSession::act(gestures::GestureAction action, StrokeOutcome outc
   return outcome;
 }
 
+std::vector<CapturedGesture> captured_gestures(const std::vector<gestures::DrawnStroke>& strokes_mm,
+                                               const input::TabletMapping& mapping) {
+  std::vector<CapturedGesture> out;
+  for (const auto& group : gestures::group_gesture_strokes(strokes_mm)) {
+    CapturedGesture g{group.front(), group.size(), {}, strokes_mm[group.front()].barrel};
+    for (auto i : group) {
+      gestures::Stroke2D s;
+      for (auto p : strokes_mm[i].points) {
+        const auto px = mapping.map(p.x, p.y);
+        p.x = px.x, p.y = px.y;
+        s.push_back(p);
+      }
+      g.pixels.push_back(std::move(s));
+    }
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
 }  // namespace hexpen::pen

@@ -21,6 +21,8 @@
 #include "gestures/gesture_bindings.hpp"
 #include "gestures/recogniser.hpp"
 #include "gestures/stroke2d.hpp"
+#include "gestures/stroke_role.hpp"
+#include "input/tablet_mapping.hpp"
 #include "pen/camera.hpp"
 
 namespace hexpen::pen {
@@ -77,5 +79,15 @@ class PenSession {
   core::TriangleMesh triangles_;
   std::size_t triangles_version_ = std::size_t(-1);  // history size the triangles were made at
 };
+
+// A capture's strokes (tablet mm) as the session's gestures: grouped into multistroke gestures
+// by the rule of gestures/stroke_role.hpp and mapped onto the window.
+struct CapturedGesture {
+  std::size_t first_stroke = 0, strokes = 0;
+  gestures::MultiStroke pixels;
+  bool barrel = false;
+};
+std::vector<CapturedGesture> captured_gestures(const std::vector<gestures::DrawnStroke>& strokes_mm,
+                                               const input::TabletMapping& mapping);
 
 }  // namespace hexpen::pen

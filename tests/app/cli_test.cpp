@@ -233,7 +233,7 @@ TEST(Cli, SessionReplaysTheProjectsPenCaptureToAMergedMeshedBlock) {
   const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_session";
   std::filesystem::remove_all(dir);
   ASSERT_EQ(run_hexpen("demo --no-picture --out '" + dir.string() + "'").exit_code, 0);
-  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/tests/pen/fixtures/two_hole_block_session.evemu";
+  const std::string capture = std::string(HEXPEN_SOURCE_DIR) + "/data/demo/two_hole_block_session.evemu";
   auto r = run_hexpen("session '" + (dir / "two_hole_block.step").string() + "' --replay '" + capture +
                       "' --view top --json --journal-out '" + (dir / "pen.jou").string() + "' --mesh-out '" +
                       (dir / "pen.msh").string() + "'");

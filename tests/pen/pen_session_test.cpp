@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr Viewport kViewport{1200, 900};
-const std::string kFixture = "tests/pen/fixtures/two_hole_block_session.evemu";
+const std::string kFixture = "data/demo/two_hole_block_session.evemu";
 
 Camera top_view() {
   return framed_view("top", {0, 0, 0}, {100, 60, 40}, double(kViewport.width) / kViewport.height);
@@ -99,18 +99,7 @@ TEST(PenSession, TheCapturedSessionCutsMergesAndMeshesTheBlock) {
   std::vector<gestures::DrawnStroke> strokes;
   for (const auto& s : device.stroke_list) strokes.push_back(app::drawn_stroke(s));
   std::vector<StrokeOutcome> outcomes;
-  for (const auto& group : gestures::group_gesture_strokes(strokes)) {
-    gestures::MultiStroke pixels;
-    for (auto i : group) {
-      gestures::Stroke2D s;
-      for (auto p : strokes[i].points) {
-        const auto px = mapping.map(p.x, p.y);
-        s.push_back({px.x, px.y, p.t_ms, p.pressure});
-      }
-      pixels.push_back(s);
-    }
-    outcomes.push_back(pen.handle(pixels, strokes[group.front()].barrel));
-  }
+  for (const auto& g : captured_gestures(strokes, mapping)) outcomes.push_back(pen.handle(g.pixels, g.barrel));
   ASSERT_EQ(outcomes.size(), 4u);
   EXPECT_EQ(outcomes[0].role, "geometry") << outcomes[0].message;
   EXPECT_EQ(outcomes[0].primitive, "line");
