@@ -4,10 +4,11 @@
 
 #include <linux/input-event-codes.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <regex>
+#include <string_view>
 
 namespace hexpen::input {
 namespace {
@@ -15,6 +16,51 @@ namespace {
 [[noreturn]] void fail(const std::string& source, int line, const std::string& what) {
   throw RecordingError(source + ":" + std::to_string(line) + ": " + what);
 }
+
+// A left-to-right scanner over one line of evtest's output. (Hand-written rather than
+// std::regex: a log has one line per event, and regex matching was most of the reading time.)
+class Scan {
+ public:
+  explicit Scan(std::string_view s) : s_(s) {}
+  bool literal(std::string_view word) {
+    if (s_.substr(0, word.size()) != word) return false;
+    s_.remove_prefix(word.size());
+    return true;
+  }
+  bool spaces() {  // one or more
+    std::size_t n = 0;
+    while (n < s_.size() && std::isspace(static_cast<unsigned char>(s_[n]))) ++n;
+    s_.remove_prefix(n);
+    return n > 0;
+  }
+  // A run of digits (hex digits when `hex`), with a leading '-' when `sign`.
+  bool number(std::string& out, bool hex = false, bool sign = false) {
+    std::size_t n = sign && !s_.empty() && s_[0] == '-' ? 1 : 0;
+    const std::size_t first = n;
+    while (n < s_.size() && (hex ? std::isxdigit(static_cast<unsigned char>(s_[n])) : std::isdigit(static_cast<unsigned char>(s_[n])))) ++n;
+    if (n == first) return false;
+    out.assign(s_.substr(0, n));
+    s_.remove_prefix(n);
+    return true;
+  }
+  // "(...)" with no ')' inside.
+  bool parenthesised() {
+    if (s_.empty() || s_[0] != '(') return false;
+    const auto close = s_.find(')');
+    if (close == std::string_view::npos) return false;
+    s_.remove_prefix(close + 1);
+    return true;
+  }
+  bool only_spaces_left() const {
+    for (char c : s_)
+      if (!std::isspace(static_cast<unsigned char>(c))) return false;
+    return true;
+  }
+  std::string_view rest() const { return s_; }
+
+ private:
+  std::string_view s_;
+};
 
 long long to_int(const std::string& text, int base, const std::string& source, int line) {
   errno = 0;
@@ -33,65 +79,94 @@ std::int64_t to_time_us(const std::string& sec, const std::string& usec, const s
   return *t;
 }
 
+// "Event: time S.U, type T (NAME), code C (NAME), value V" or "Event: time S.U, ---- SYN_... ----".
+void read_event_line(std::string_view line, EvdevRecording& rec, const std::string& source, int line_no) {
+  Scan s(line);
+  std::string sec, usec, type, code, value;
+  if (!(s.literal("Event: time ") && s.number(sec) && s.literal(".") && s.number(usec) && s.literal(", ")))
+    fail(source, line_no, "not an evtest event line");
+  if (s.literal("type ")) {
+    if (!(s.number(type) && s.spaces() && s.parenthesised() && s.literal(", code ") && s.number(code) && s.spaces() &&
+          s.parenthesised() && s.literal(", value ") && s.number(value, false, true) && s.only_spaces_left()))
+      fail(source, line_no, "not an evtest event line");
+    const auto t = to_int(type, 10, source, line_no), c = to_int(code, 10, source, line_no);
+    const auto v = to_int(value, 10, source, line_no);
+    if (t > EV_MAX || c > KEY_MAX || v < INT32_MIN || v > INT32_MAX)
+      fail(source, line_no, "event type, code or value out of range");
+    rec.events.push_back({to_time_us(sec, usec, source, line_no), static_cast<std::uint16_t>(t),
+                          static_cast<std::uint16_t>(c), static_cast<std::int32_t>(v)});
+    if (t == EV_KEY) rec.device.keys.insert(static_cast<std::uint16_t>(c));
+    return;
+  }
+  if (!s.literal("-")) fail(source, line_no, "not an evtest event line");
+  while (s.literal("-")) {
+  }
+  s.literal(" ");
+  const std::string_view name = s.rest();
+  const std::uint16_t sync = name.substr(0, 11) == "SYN_DROPPED" ? SYN_DROPPED
+                             : name.substr(0, 11) == "Config Sync" ? SYN_CONFIG
+                                                                   : SYN_REPORT;
+  rec.events.push_back({to_time_us(sec, usec, source, line_no), EV_SYN, sync, 0});
+}
+
 }  // namespace
 
 EvdevRecording read_evtest(std::istream& in, const std::string& source) {
-  static const std::regex kEvent(
-      R"re(^Event: time (\d+)\.(\d+), type (\d+) \([^)]*\), code (\d+) \([^)]*\), value (-?\d+)\s*$)re");
-  static const std::regex kSync(R"re(^Event: time (\d+)\.(\d+), -+ ?(SYN_REPORT|Report Sync|SYN_DROPPED|Config Sync)?.*$)re");
-  static const std::regex kId(R"re(^Input device ID: bus 0x([0-9a-fA-F]+) vendor 0x([0-9a-fA-F]+) product 0x([0-9a-fA-F]+) version 0x([0-9a-fA-F]+))re");
-  static const std::regex kName(R"re(^Input device name: "(.*)"\s*$)re");
-  static const std::regex kType(R"re(^\s+Event type (\d+) )re");
-  static const std::regex kCode(R"re(^\s+Event code (\d+) )re");
-  static const std::regex kAbsValue(R"re(^\s+(Value|Min|Max|Fuzz|Flat|Resolution)\s+(-?\d+)\s*$)re");
-
   EvdevRecording rec;
   int type = -1, code = -1;
   int line_no = 0;
-  std::smatch m;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.rfind("Event:", 0) == 0) {
-      if (std::regex_match(line, m, kEvent)) {
-        auto t = to_int(m[3], 10, source, line_no), c = to_int(m[4], 10, source, line_no);
-        auto v = to_int(m[5], 10, source, line_no);
-        if (t > EV_MAX || c > KEY_MAX || v < INT32_MIN || v > INT32_MAX)
-          fail(source, line_no, "event type, code or value out of range");
-        rec.events.push_back({to_time_us(m[1], m[2], source, line_no), static_cast<std::uint16_t>(t),
-                              static_cast<std::uint16_t>(c), static_cast<std::int32_t>(v)});
-        if (t == EV_KEY) rec.device.keys.insert(static_cast<std::uint16_t>(c));
-      } else if (std::regex_match(line, m, kSync)) {
-        std::uint16_t sync = m[3] == "SYN_DROPPED" ? SYN_DROPPED : m[3] == "Config Sync" ? SYN_CONFIG : SYN_REPORT;
-        rec.events.push_back({to_time_us(m[1], m[2], source, line_no), EV_SYN, sync, 0});
-      } else {
-        fail(source, line_no, "not an evtest event line");
+      read_event_line(line, rec, source, line_no);
+      continue;
+    }
+    Scan s(line);
+    std::string a, b, c, d;
+    if (s.literal("Input device ID: bus 0x")) {
+      if (s.number(a, true) && s.literal(" vendor 0x") && s.number(b, true) && s.literal(" product 0x") &&
+          s.number(c, true) && s.literal(" version 0x") && s.number(d, true)) {
+        rec.device.bustype = static_cast<std::uint16_t>(to_int(a, 16, source, line_no));
+        rec.device.vendor = static_cast<std::uint16_t>(to_int(b, 16, source, line_no));
+        rec.device.product = static_cast<std::uint16_t>(to_int(c, 16, source, line_no));
+        rec.device.version = static_cast<std::uint16_t>(to_int(d, 16, source, line_no));
       }
-    } else if (std::regex_search(line, m, kId)) {
-      rec.device.bustype = static_cast<std::uint16_t>(to_int(m[1], 16, source, line_no));
-      rec.device.vendor = static_cast<std::uint16_t>(to_int(m[2], 16, source, line_no));
-      rec.device.product = static_cast<std::uint16_t>(to_int(m[3], 16, source, line_no));
-      rec.device.version = static_cast<std::uint16_t>(to_int(m[4], 16, source, line_no));
-    } else if (std::regex_match(line, m, kName)) {
-      rec.device.name = m[1];
-    } else if (std::regex_search(line, m, kType)) {
-      type = static_cast<int>(to_int(m[1], 10, source, line_no));
-      code = -1;
-    } else if (std::regex_search(line, m, kCode)) {
-      code = static_cast<int>(to_int(m[1], 10, source, line_no));
+      continue;
+    }
+    if (s.literal("Input device name: \"")) {
+      std::string_view rest = s.rest();
+      while (!rest.empty() && std::isspace(static_cast<unsigned char>(rest.back()))) rest.remove_suffix(1);
+      if (!rest.empty() && rest.back() == '"') rec.device.name.assign(rest.substr(0, rest.size() - 1));
+      continue;
+    }
+    if (!s.spaces()) continue;  // the capability tree is indented
+    if (s.literal("Event type ")) {
+      if (s.number(a) && s.literal(" ")) type = static_cast<int>(to_int(a, 10, source, line_no)), code = -1;
+      continue;
+    }
+    if (s.literal("Event code ")) {
+      if (!(s.number(a) && s.literal(" "))) continue;
+      code = static_cast<int>(to_int(a, 10, source, line_no));
       if (code < 0 || code > KEY_MAX) fail(source, line_no, "event code out of range");
       if (type == EV_KEY) rec.device.keys.insert(static_cast<std::uint16_t>(code));
       if (type == EV_ABS) rec.device.abs[static_cast<std::uint16_t>(code)] = {};
-    } else if (std::regex_match(line, m, kAbsValue) && type == EV_ABS && code >= 0) {
-      auto v = to_int(m[2], 10, source, line_no);
+      continue;
+    }
+    if (type != EV_ABS || code < 0) continue;
+    for (const char* key : {"Value", "Min", "Max", "Fuzz", "Flat", "Resolution"}) {
+      Scan k = s;
+      if (!(k.literal(key) && k.spaces() && k.number(a, false, true) && k.only_spaces_left())) continue;
+      const auto v = to_int(a, 10, source, line_no);
       if (v < INT32_MIN || v > INT32_MAX) fail(source, line_no, "value out of range");
       AbsInfo& info = rec.device.abs[static_cast<std::uint16_t>(code)];
-      const std::string key = m[1];
-      if (key == "Min") info.minimum = static_cast<int>(v);
-      else if (key == "Max") info.maximum = static_cast<int>(v);
-      else if (key == "Fuzz") info.fuzz = static_cast<int>(v);
-      else if (key == "Flat") info.flat = static_cast<int>(v);
-      else if (key == "Resolution") info.resolution = static_cast<int>(v);
+      const std::string_view name = key;
+      if (name == "Min") info.minimum = static_cast<int>(v);
+      else if (name == "Max") info.maximum = static_cast<int>(v);
+      else if (name == "Fuzz") info.fuzz = static_cast<int>(v);
+      else if (name == "Flat") info.flat = static_cast<int>(v);
+      else if (name == "Resolution") info.resolution = static_cast<int>(v);
+      break;
     }
   }
   if (in.bad()) throw RecordingError(source + ": read error");
