@@ -50,22 +50,46 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     }
     return m;
   };
+  auto total = [&](int node) {
+    double sum = 0;
+    for (int qi : around[node]) {
+      const auto& q = quads[qi];
+      sum += quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
+    }
+    return sum;
+  };
   int accepted = 0;
   for (int pass = 0; pass < passes; ++pass) {
     int moved = 0;
     for (int i = 0; i < int(nodes.size()); ++i) {
       if (fixed[i] || neighbours[i].empty()) continue;
-      MeshPoint mean{0, 0, 0};
+      // Candidates: the mean of the edge neighbours (Laplacian), the mean of the corners of the
+      // quads around (which pulls towards square quads at irregular nodes), and halfway to each.
+      MeshPoint mean{0, 0, 0}, corners{0, 0, 0};
       for (int j : neighbours[i])
         for (int c = 0; c < 3; ++c) mean[c] += nodes[j][c] / neighbours[i].size();
+      int count = 0;
+      for (int qi : around[i])
+        for (int j : quads[qi])
+          if (j != i) {
+            for (int c = 0; c < 3; ++c) corners[c] += nodes[j][c];
+            ++count;
+          }
+      for (int c = 0; c < 3; ++c) corners[c] /= std::max(1, count);
       const MeshPoint old = nodes[i];
-      const double before = worst(i);
-      nodes[i] = mean;
-      if (worst(i) < before) {
-        nodes[i] = old;
-      } else if (std::abs(mean[0] - old[0]) + std::abs(mean[1] - old[1]) + std::abs(mean[2] - old[2]) > 0) {
-        ++moved;
+      const double worst_before = worst(i), sum_before = total(i);
+      MeshPoint best = old;
+      double best_sum = sum_before;
+      for (const MeshPoint& target : {mean, corners}) {
+        for (double step : {1.0, 0.5}) {
+          nodes[i] = {old[0] + step * (target[0] - old[0]), old[1] + step * (target[1] - old[1]),
+                      old[2] + step * (target[2] - old[2])};
+          const double sum = total(i);
+          if (worst(i) >= worst_before && sum > best_sum + 1e-12) best = nodes[i], best_sum = sum;
+        }
       }
+      nodes[i] = best;
+      moved += best != old;
     }
     accepted += moved;
     if (moved == 0) break;

@@ -1,7 +1,8 @@
 #pragma once
-// Smoothing of a planar quad mesh that never lowers its minimum quality: each free node moves
-// to the mean of its neighbours (Laplacian) only when the worst corner of the quads around it
-// does not get worse. Swept along the plane's normal, a quad's corners are its hexes' corners,
+// Smoothing of a planar quad mesh that never lowers its minimum quality: each free node tries the
+// mean of its edge neighbours (Laplacian), the mean of the corners of the quads around it, and
+// halfway to each, and takes the one that raises the quads' summed quality most without making
+// their worst corner worse. Swept along the plane's normal, a quad's corners are its hexes' corners,
 // so this is what raises the swept mesh's scaled Jacobian.
 #include <array>
 #include <vector>
