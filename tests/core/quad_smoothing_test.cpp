@@ -1,0 +1,65 @@
+#include "core/quad_smoothing.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hexpen::core {
+namespace {
+
+// A 4 x 4 grid of unit quads in the xy plane with its inner nodes pushed off their places.
+struct Grid {
+  std::vector<MeshPoint> nodes;
+  std::vector<std::array<int, 4>> quads;
+  std::vector<bool> fixed;
+};
+
+Grid distorted_grid() {
+  Grid g;
+  for (int j = 0; j <= 4; ++j)
+    for (int i = 0; i <= 4; ++i) {
+      const bool inner = i > 0 && i < 4 && j > 0 && j < 4;
+      g.nodes.push_back({i + (inner ? 0.35 * ((i * 7 + j * 3) % 3 - 1) : 0.0), j + (inner ? 0.3 * ((i + j) % 2) : 0.0), 0});
+      g.fixed.push_back(!inner);
+    }
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) g.quads.push_back({j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i});
+  return g;
+}
+
+double worst(const Grid& g) {
+  double m = 1;
+  for (const auto& q : g.quads) m = std::min(m, quad_scaled_jacobian({g.nodes[q[0]], g.nodes[q[1]], g.nodes[q[2]], g.nodes[q[3]]}, {0, 0, 1}));
+  return m;
+}
+
+TEST(QuadScaledJacobian, IsOneForASquareAndNegativeWhenTurnedOver) {
+  EXPECT_DOUBLE_EQ(quad_scaled_jacobian({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}}, {0, 0, 1}), 1);
+  EXPECT_DOUBLE_EQ(quad_scaled_jacobian({{{0, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}}}, {0, 0, 1}), -1);
+}
+
+TEST(SmoothPlanarQuads, RestoresADistortedGridWithoutMovingItsBoundary) {
+  Grid g = distorted_grid();
+  const double before = worst(g);
+  const auto boundary = g.nodes[0];
+  EXPECT_GT(smooth_planar_quads(g.nodes, g.quads, g.fixed, {0, 0, 1}, 50), 0);
+  EXPECT_GT(worst(g), before);
+  EXPECT_GT(worst(g), 0.99);  // the regular grid is the optimum
+  EXPECT_EQ(g.nodes[0], boundary);
+}
+
+TEST(SmoothPlanarQuads, NeverLowersTheWorstCorner) {
+  // A fan of quads around a node of valence 3, where plain Laplacian smoothing can fold a quad.
+  std::vector<MeshPoint> nodes{{0, 0, 0}, {2, 0, 0}, {1.2, 1.7, 0}, {-1, 1.7, 0}, {-2, 0, 0}, {-1, -1.7, 0}, {1, -1.7, 0}};
+  std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {0, 3, 4, 5}, {0, 5, 6, 1}};
+  std::vector<bool> fixed{false, true, true, true, true, true, true};
+  auto q = [&] {
+    double m = 1;
+    for (const auto& f : quads) m = std::min(m, quad_scaled_jacobian({nodes[f[0]], nodes[f[1]], nodes[f[2]], nodes[f[3]]}, {0, 0, 1}));
+    return m;
+  };
+  const double before = q();
+  smooth_planar_quads(nodes, quads, fixed, {0, 0, 1});
+  EXPECT_GE(q(), before);
+}
+
+}  // namespace
+}  // namespace hexpen::core
