@@ -19,10 +19,12 @@ hexpen_library(hexpen_core
   pick.cpp
   smart_cut.cpp
   snap_line.cpp
+  medial_voronoi.cpp
+  medial_object.cpp
   hex_quality.cpp
   quad_mesher.cpp
   quad_smoothing.cpp
   sweep_mesher.cpp
   mesh_export.cpp
-  PRIVATE hexpen_occt ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
+  PRIVATE hexpen_occt CGAL::CGAL ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
 )

@@ -14,7 +14,9 @@
 #include "tests/shared_data.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
-#include <sanitizer/allocator_interface.h>
+// From ASan's runtime (GCC ships no header declaring it): the heap in use, without the
+// quarantine of freed blocks that makes the process's RSS meaningless under ASan.
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
 #endif
 
 namespace hexpen::input {

@@ -1,0 +1,258 @@
+#include "core/medial_object.hpp"
+
+#include <BRepAdaptor_Curve.hxx>
+#include <BRepAdaptor_Curve2d.hxx>
+#include <BRepAdaptor_Surface.hxx>
+#include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_Copy.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <BRepGProp.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GCPnts_UniformAbscissa.hxx>
+#include <GProp_GProps.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopoDS.hxx>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "core/medial_voronoi.hpp"
+#include "core/model_impl.hpp"
+
+namespace hexpen::core {
+namespace {
+
+constexpr int kEdgeLabel = 1000000;  // labels of concave curves: kEdgeLabel + curve ID
+
+std::array<double, 3> arr(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
+
+// The outward normal of a face at (u, v).
+bool normal_at(const BRepAdaptor_Surface& s, const TopoDS_Face& face, double u, double v, gp_Pnt& p, gp_Dir& n) {
+  gp_Vec du, dv;
+  s.D1(u, v, p, du, dv);
+  const gp_Vec c = du.Crossed(dv);
+  if (c.Magnitude() < 1e-12) return false;
+  n = gp_Dir(c);
+  if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+  return true;
+}
+
+// Whether the edge between face1 and face2 is concave (the solid's inside angle there is over
+// 180 degrees): face2's outward normal points along face1 away from the edge.
+bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f2) {
+  BRepAdaptor_Curve c(edge);
+  const double t = (c.FirstParameter() + c.LastParameter()) / 2;
+  gp_Pnt p;
+  gp_Vec tangent;
+  c.D1(t, p, tangent);
+  if (tangent.Magnitude() < 1e-12) return false;
+  gp_Dir n[2];
+  const TopoDS_Face faces[2] = {f1, f2};
+  gp_Pnt2d uv[2];
+  for (int i = 0; i < 2; ++i) {
+    BRepAdaptor_Curve2d pc(edge, faces[i]);
+    uv[i] = pc.Value(t);
+    BRepAdaptor_Surface s(faces[i], false);
+    gp_Pnt q;
+    if (!normal_at(s, faces[i], uv[i].X(), uv[i].Y(), q, n[i])) return false;
+  }
+  // Into face1 from the edge: along n1 x T or against it, whichever stays on face1.
+  BRepAdaptor_Surface s1(f1, false);
+  gp_Vec into = gp_Vec(n[0]).Crossed(tangent).Normalized();
+  const double eps = 1e-3 * std::max(1.0, GCPnts_AbscissaPoint::Length(c));
+  // The step in UV that moves the point by `into * eps`, approximately.
+  gp_Pnt q;
+  gp_Vec du, dv;
+  s1.D1(uv[0].X(), uv[0].Y(), q, du, dv);
+  const double a = du.Dot(du), b = du.Dot(dv), d = dv.Dot(dv), det = a * d - b * b;
+  if (std::abs(det) > 1e-18) {
+    const gp_Vec w = into * eps;
+    const double x = (d * w.Dot(du) - b * w.Dot(dv)) / det, y = (a * w.Dot(dv) - b * w.Dot(du)) / det;
+    BRepClass_FaceClassifier inside(f1, gp_Pnt2d(uv[0].X() + x, uv[0].Y() + y), 1e-9);
+    if (inside.State() != TopAbs_IN) into.Reverse();
+  }
+  return gp_Vec(n[1]).Dot(into) > 1e-6;
+}
+
+// An estimate of the thinnest wall: the nearest pair of facing parallel planes (outward normals
+// opposite, each in front of the other), the smallest curved diameter, the box's thinnest side.
+double thinnest_wall(const TopoDS_Shape& solid, const Bnd_Box& box) {
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  double t = std::min({x1 - x0, y1 - y0, z1 - z0});
+  std::vector<std::pair<gp_Pnt, gp_Dir>> planes;
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
+    const TopoDS_Face face = TopoDS::Face(ex.Current());
+    BRepAdaptor_Surface s(face, false);
+    if (s.GetType() == GeomAbs_Plane) {
+      gp_Dir n = s.Plane().Axis().Direction();
+      if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
+      planes.push_back({s.Plane().Location(), n});
+    } else if (s.GetType() == GeomAbs_Cylinder) {
+      t = std::min(t, 2 * s.Cylinder().Radius());
+    } else if (s.GetType() == GeomAbs_Sphere) {
+      t = std::min(t, 2 * s.Sphere().Radius());
+    }
+  }
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = i + 1; j < planes.size(); ++j) {
+      const auto& [p, n] = planes[i];
+      const auto& [q, m] = planes[j];
+      if (n.Dot(m) > -1 + 1e-9) continue;
+      const double d = gp_Vec(p, q).Dot(gp_Vec(n.Reversed()));  // q behind p's outside
+      if (d > 1e-9) t = std::min(t, d);
+    }
+  return t;
+}
+
+// The smallest radius of curvature of the analytic curved faces (fillets, holes, rods).
+double smallest_radius(const TopoDS_Shape& solid) {
+  double r = 1e300;
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
+    BRepAdaptor_Surface s(TopoDS::Face(ex.Current()), false);
+    if (s.GetType() == GeomAbs_Cylinder) r = std::min(r, s.Cylinder().Radius());
+    if (s.GetType() == GeomAbs_Sphere) r = std::min(r, s.Sphere().Radius());
+    if (s.GetType() == GeomAbs_Torus) r = std::min(r, s.Torus().MinorRadius());
+    if (s.GetType() == GeomAbs_Cone) continue;
+  }
+  return r;
+}
+
+}  // namespace
+
+int MedialSummary::flaps() const {
+  int n = 0;
+  for (const auto& s : sheets) n += s.flap;
+  return n;
+}
+
+int MedialSummary::trimmed_sheets() const { return int(sheets.size()) - flaps(); }
+
+std::map<int, int> MedialSummary::curves_by_valence() const {
+  std::map<int, int> m;
+  for (const auto& c : curves) ++m[c.valence];
+  return m;
+}
+
+MedialSummary medial_object(const Model& model, int volume_id, const MedialOptions& options) {
+  const auto& impl = model.impl();
+  const auto* volume = impl.find_volume(volume_id);
+  if (!volume) throw ModelError("volume " + std::to_string(volume_id) + " does not exist");
+  const auto start = std::chrono::steady_clock::now();
+  MedialSummary summary;
+  summary.volume_id = volume_id;
+
+  // The spacing: an eighth of the thinnest box side, or coarser if the boundary would need too many samples.
+  Bnd_Box box;
+  BRepBndLib::Add(volume->solid, box);
+  double x0, y0, z0, x1, y1, z1;
+  box.Get(x0, y0, z0, x1, y1, z1);
+  GProp_GProps area_props;
+  BRepGProp::SurfaceProperties(volume->solid, area_props);
+  double h = options.spacing > 0 ? options.spacing : std::min(thinnest_wall(volume->solid, box) / 8, smallest_radius(volume->solid) / 5);
+  h = std::max(h, std::sqrt(area_props.Mass() / double(std::max<std::size_t>(options.max_samples, 100))));
+  summary.spacing = h;
+
+  // Face samples on the exact surfaces, spread over a fine triangulation by area.
+  TopoDS_Shape copy = BRepBuilderAPI_Copy(volume->solid, false).Shape();
+  BRepMesh_IncrementalMesh mesher(copy, h / 4, false, 0.3);
+  std::vector<BoundarySample> samples;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  // The copy shares no shapes with the model but keeps their order: the n-th face of the copy is
+  // the n-th face of the volume, whose ID labels the samples.
+  std::vector<int> face_ids;
+  for (TopExp_Explorer ex(volume->solid, TopAbs_FACE); ex.More(); ex.Next())
+    face_ids.push_back(impl.ids.id(EntityKind::Surface, ex.Current()));
+  std::size_t face_index = 0;
+  for (TopExp_Explorer ex(copy, TopAbs_FACE); ex.More(); ex.Next(), ++face_index) {
+    const TopoDS_Face face = TopoDS::Face(ex.Current());
+    const int label = face_index < face_ids.size() ? face_ids[face_index] : 0;
+    TopLoc_Location loc;
+    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+    if (tri.IsNull() || !tri->HasUVNodes()) continue;
+    BRepAdaptor_Surface surface(face, false);
+    for (int t = 1; t <= tri->NbTriangles(); ++t) {
+      int i1, i2, i3;
+      tri->Triangle(t).Get(i1, i2, i3);
+      const gp_Pnt a = tri->Node(i1).Transformed(loc), b = tri->Node(i2).Transformed(loc), c = tri->Node(i3).Transformed(loc);
+      const double area = gp_Vec(a, b).Crossed(gp_Vec(a, c)).Magnitude() / 2;
+      const int count = int(area / (h * h) + unit(rng));
+      const gp_Pnt2d ua = tri->UVNode(i1), ub = tri->UVNode(i2), uc = tri->UVNode(i3);
+      for (int k = 0; k < count; ++k) {
+        double r1 = std::sqrt(unit(rng)), r2 = unit(rng);
+        const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
+        gp_Pnt p;
+        gp_Dir n;
+        if (!normal_at(surface, face, wa * ua.X() + wb * ub.X() + wc * uc.X(), wa * ua.Y() + wb * ub.Y() + wc * uc.Y(), p, n))
+          continue;
+        samples.push_back({arr(p.XYZ()), {n.X(), n.Y(), n.Z()}, label, false});
+      }
+    }
+  }
+  // Concave curves: their own samples at h/2, and the face samples near them relabelled to them.
+  TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
+  TopExp::MapShapesAndAncestors(volume->solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  std::map<int, std::vector<int>> faces_of_edge;
+  std::vector<std::pair<int, std::vector<gp_Pnt>>> concave_edges;
+  for (int i = 1; i <= edge_faces.Extent(); ++i) {
+    const TopoDS_Edge edge = TopoDS::Edge(edge_faces.FindKey(i));
+    if (BRep_Tool::Degenerated(edge)) continue;
+    std::vector<TopoDS_Face> faces;
+    for (const auto& f : edge_faces(i))
+      if (std::none_of(faces.begin(), faces.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); })) faces.push_back(TopoDS::Face(f));
+    if (faces.size() != 2 || !concave(edge, faces[0], faces[1])) continue;
+    const int label = kEdgeLabel + impl.ids.id(EntityKind::Curve, edge);
+    faces_of_edge[label] = {impl.ids.id(EntityKind::Surface, faces[0]), impl.ids.id(EntityKind::Surface, faces[1])};
+    BRepAdaptor_Curve c(edge);
+    const int n = std::max(2, int(GCPnts_AbscissaPoint::Length(c) / (h / 2)) + 1);
+    GCPnts_UniformAbscissa ua(c, n);
+    std::vector<gp_Pnt> pts;
+    for (int k = 1; ua.IsDone() && k <= ua.NbPoints(); ++k) {
+      pts.push_back(c.Value(ua.Parameter(k)));
+      samples.push_back({arr(pts.back().XYZ()), {0, 0, 0}, label, true});
+    }
+    concave_edges.push_back({label, pts});
+  }
+  for (auto& s : samples) {
+    if (s.on_edge) continue;
+    for (const auto& [label, pts] : concave_edges) {
+      const auto& faces = faces_of_edge[label];
+      if (std::find(faces.begin(), faces.end(), s.label) == faces.end()) continue;
+      const gp_Pnt p(s.point[0], s.point[1], s.point[2]);
+      for (const auto& q : pts)
+        if (p.Distance(q) < h / 2) {
+          s.label = label;
+          break;
+        }
+    }
+  }
+  summary.samples = samples.size();
+  const auto sampled = std::chrono::steady_clock::now();
+  summary.seconds_sampling = std::chrono::duration<double>(sampled - start).count();
+
+  const MedialResult mo = medial_from_samples(samples, faces_of_edge, h);
+  auto entity = [](int label) {
+    return label >= kEdgeLabel ? "curve " + std::to_string(label - kEdgeLabel) : "surface " + std::to_string(label);
+  };
+  for (const auto& s : mo.sheets)
+    summary.sheets.push_back({entity(s.label_a), entity(s.label_b), s.area, s.min_radius, s.max_radius, s.centre, s.flap});
+  for (const auto& c : mo.curves) {
+    MedialCurveInfo info{{}, c.valence, c.length};
+    for (int l : c.labels) info.entities.push_back(entity(l));
+    summary.curves.push_back(info);
+  }
+  summary.vertices = int(mo.vertices.size());
+  summary.seconds_medial = std::chrono::duration<double>(std::chrono::steady_clock::now() - sampled).count();
+  return summary;
+}
+
+}  // namespace hexpen::core

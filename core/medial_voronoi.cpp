@@ -1,0 +1,247 @@
+#include "core/medial_voronoi.hpp"
+
+// CGAL only here (and never with OpenCASCADE in the same translation unit).
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+namespace hexpen::core {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
+using Cb = CGAL::Triangulation_cell_base_with_info_3<int, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
+using Point = K::Point_3;
+using Vec = K::Vector_3;
+
+constexpr double kInscribed = 0.8;  // (p - c) . n_p >= 0.8 r at each face sample of a kept ball
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
+  int find(int x) {
+    while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(int a, int b) { parent_[find(a)] = find(b); }
+
+ private:
+  std::vector<int> parent_;
+};
+
+std::uint64_t pair_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
+}
+
+}  // namespace
+
+MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
+                                 const std::map<int, std::vector<int>>& faces_of_edge, double h) {
+  MedialResult result;
+  result.samples = samples.size();
+  std::vector<std::pair<Point, int>> points;
+  points.reserve(samples.size());
+  for (int i = 0; i < int(samples.size()); ++i)
+    points.push_back({Point(samples[i].point[0], samples[i].point[1], samples[i].point[2]), i});
+  Delaunay dt(points.begin(), points.end());
+
+  // Cells whose circumscribed ball is (nearly) inscribed in the solid: the medial balls.
+  struct Ball {
+    Point centre;
+    double radius = 0;
+  };
+  std::vector<Ball> balls;
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    ++result.cells;
+    const Point centre = dt.dual(c);
+    const double r = std::sqrt(CGAL::squared_distance(centre, c->vertex(0)->point()));
+    bool inscribed = true;
+    for (int i = 0; i < 4 && inscribed; ++i) {
+      const auto& s = samples[c->vertex(i)->info()];
+      if (s.on_edge) continue;
+      const Vec d = c->vertex(i)->point() - centre;
+      inscribed = d.x() * s.normal[0] + d.y() * s.normal[1] + d.z() * s.normal[2] >= kInscribed * r;
+    }
+    c->info() = inscribed ? int(balls.size()) : -1;
+    if (inscribed) balls.push_back({centre, r});
+  }
+  result.kept_cells = balls.size();
+  auto kept = [&](Delaunay::Cell_handle c) { return !dt.is_infinite(c) && c->info() >= 0; };
+  auto label = [&](Delaunay::Vertex_handle v) { return samples[v->info()].label; };
+  auto own_edge = [&](int a, int b) {  // a face and one of its own edges
+    for (auto [e, f] : {std::pair{a, b}, std::pair{b, a}}) {
+      const auto it = faces_of_edge.find(e);
+      if (it != faces_of_edge.end() && std::count(it->second.begin(), it->second.end(), f)) return true;
+    }
+    return false;
+  };
+
+  // Medial facets: Delaunay edges between different entities (or opposite sides of one curved
+  // face) whose whole ring of cells is kept. Each is the polygon of its ring's centres.
+  struct Facet {
+    int a, b;             // labels
+    double area = 0, rmin = 0, rmax = 0;
+    Point centre;
+  };
+  std::vector<Facet> facets;
+  std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
+  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
+    const auto v0 = e->first->vertex(e->second), v1 = e->first->vertex(e->third);
+    const int la = label(v0), lb = label(v1);
+    const auto &s0 = samples[v0->info()], &s1 = samples[v1->info()];
+    if (la == lb) {
+      if (s0.on_edge || s1.on_edge) continue;
+      const double dot = s0.normal[0] * s1.normal[0] + s0.normal[1] * s1.normal[1] + s0.normal[2] * s1.normal[2];
+      if (dot >= -0.5) continue;
+    } else if (own_edge(la, lb)) {
+      continue;
+    }
+    std::vector<Point> ring;
+    double rmin = 1e300, rmax = 0;
+    bool all = true;
+    auto circ = dt.incident_cells(*e), done = circ;
+    do {
+      if (!kept(circ)) {
+        all = false;
+        break;
+      }
+      const auto& ball = balls[circ->info()];
+      ring.push_back(ball.centre);
+      rmin = std::min(rmin, ball.radius), rmax = std::max(rmax, ball.radius);
+    } while (++circ != done);
+    if (!all || ring.size() < 3) continue;
+    Vec area(0, 0, 0), mid(0, 0, 0);
+    for (std::size_t i = 1; i + 1 < ring.size(); ++i) area = area + CGAL::cross_product(ring[i] - ring[0], ring[i + 1] - ring[0]);
+    for (const auto& p : ring) mid = mid + (p - CGAL::ORIGIN);
+    Facet f{std::min(la, lb), std::max(la, lb), 0.5 * std::sqrt(area.squared_length()), rmin, rmax,
+            CGAL::ORIGIN + mid / double(ring.size())};
+    facet_of_edge[pair_key(v0->info(), v1->info())] = int(facets.size());
+    facets.push_back(f);
+  }
+
+  // Sheets: facets of one label pair joined across the Voronoi edges they share (a Delaunay
+  // triangle holding both edges, between two kept cells).
+  UnionFind sheets(facets.size());
+  struct Junction {
+    std::array<int, 3> facets;  // -1 where the triangle's edge is no medial facet
+    std::array<int, 3> labels;
+    Delaunay::Cell_handle cells[2];
+  };
+  std::vector<Junction> junctions;
+  for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f) {
+    const auto cell = f->first;
+    const auto other = cell->neighbor(f->second);
+    if (!kept(cell) || !kept(other)) continue;
+    std::array<Delaunay::Vertex_handle, 3> v;
+    for (int i = 0, k = 0; i < 4; ++i)
+      if (i != f->second) v[k++] = cell->vertex(i);
+    std::array<int, 3> e;
+    for (int i = 0; i < 3; ++i) {
+      const auto it = facet_of_edge.find(pair_key(v[i]->info(), v[(i + 1) % 3]->info()));
+      e[i] = it == facet_of_edge.end() ? -1 : it->second;
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j)
+        if (e[i] >= 0 && e[j] >= 0 && facets[e[i]].a == facets[e[j]].a && facets[e[i]].b == facets[e[j]].b)
+          sheets.unite(e[i], e[j]);
+    std::array<int, 3> l{label(v[0]), label(v[1]), label(v[2])};
+    if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2]) junctions.push_back({e, l, {cell, other}});
+  }
+  std::map<int, int> sheet_index;
+  std::vector<MedialSheet> all_sheets;
+  for (int i = 0; i < int(facets.size()); ++i) {
+    const int root = sheets.find(i);
+    auto [it, fresh] = sheet_index.try_emplace(root, int(all_sheets.size()));
+    if (fresh) all_sheets.push_back({facets[i].a, facets[i].b, 0, 0, 1e300, 0, {0, 0, 0}, false});
+    auto& s = all_sheets[it->second];
+    s.facets += 1;
+    s.area += facets[i].area;
+    s.min_radius = std::min(s.min_radius, facets[i].rmin), s.max_radius = std::max(s.max_radius, facets[i].rmax);
+    for (int c = 0; c < 3; ++c) s.centre[c] += facets[i].area * (facets[i].centre[c]);
+  }
+  // Sheets smaller than a few h^2 are sampling noise. A sheet whose balls shrink towards nothing
+  // reaches the boundary (a convex edge): a flap. Sampled, "nothing" is the sampling scale, or
+  // well under the sheet's largest ball when the solid is coarsely sampled for its size.
+  std::vector<int> final_index(all_sheets.size(), -1);
+  for (std::size_t i = 0; i < all_sheets.size(); ++i) {
+    auto& s = all_sheets[i];
+    if (s.area < 4 * h * h) continue;
+    for (auto& c : s.centre) c /= s.area;
+    s.flap = s.min_radius < std::max(1.5 * h, 0.5 * s.max_radius);
+    final_index[i] = int(result.sheets.size());
+    result.sheets.push_back(s);
+  }
+  auto sheet_of_facet = [&](int facet) { return facet < 0 ? -1 : final_index[sheet_index.at(sheets.find(facet))]; };
+
+  // Junction curves: Voronoi edges of three-label triangles, joined through the cells they share.
+  std::map<std::pair<std::array<int, 3>, int>, int> curve_of;  // (labels, cell) -> junction
+  UnionFind curves(junctions.size());
+  for (int j = 0; j < int(junctions.size()); ++j) {
+    auto labels = junctions[j].labels;
+    std::sort(labels.begin(), labels.end());
+    for (auto c : junctions[j].cells) {
+      auto [it, fresh] = curve_of.try_emplace({labels, c->info()}, j);
+      if (!fresh) curves.unite(j, it->second);
+    }
+  }
+  std::map<int, MedialCurve> by_root;
+  std::map<int, std::set<int>> sheets_around;
+  for (int j = 0; j < int(junctions.size()); ++j) {
+    auto& c = by_root[curves.find(j)];
+    if (c.labels.empty()) {
+      c.labels.assign(junctions[j].labels.begin(), junctions[j].labels.end());
+      std::sort(c.labels.begin(), c.labels.end());
+    }
+    ++c.segments;
+    const auto& b0 = balls[junctions[j].cells[0]->info()], &b1 = balls[junctions[j].cells[1]->info()];
+    c.length += std::sqrt(CGAL::squared_distance(b0.centre, b1.centre));
+    for (int f : junctions[j].facets)
+      if (int s = sheet_of_facet(f); s >= 0) sheets_around[curves.find(j)].insert(s);
+  }
+  for (auto& [root, c] : by_root) {
+    c.valence = int(sheets_around[root].size());
+    if (c.length >= 2 * h && c.valence >= 2) result.curves.push_back(c);
+  }
+
+  // Medial vertices: kept cells touching four entities, clustered by their labels and adjacency.
+  std::vector<Delaunay::Cell_handle> four;
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
+    if (c->info() < 0) continue;
+    std::set<int> l;
+    for (int i = 0; i < 4; ++i) l.insert(label(c->vertex(i)));
+    if (l.size() == 4) four.push_back(c);
+  }
+  std::map<Delaunay::Cell_handle, int> index_of;
+  for (int i = 0; i < int(four.size()); ++i) index_of[four[i]] = i;
+  UnionFind vertex_sets(four.size());
+  for (int i = 0; i < int(four.size()); ++i)
+    for (int k = 0; k < 4; ++k) {
+      const auto it = index_of.find(four[i]->neighbor(k));
+      if (it != index_of.end()) vertex_sets.unite(i, it->second);
+    }
+  std::map<int, MedialVertexCluster> clusters;
+  std::map<int, int> members;
+  for (int i = 0; i < int(four.size()); ++i) {
+    auto& v = clusters[vertex_sets.find(i)];
+    std::set<int> l(v.labels.begin(), v.labels.end());
+    for (int k = 0; k < 4; ++k) l.insert(label(four[i]->vertex(k)));
+    v.labels.assign(l.begin(), l.end());
+    const auto& b = balls[four[i]->info()].centre;
+    const int n = ++members[vertex_sets.find(i)];
+    for (int c = 0; c < 3; ++c) v.point[c] += (b[c] - v.point[c]) / n;
+  }
+  for (auto& [root, v] : clusters) result.vertices.push_back(v);
+  return result;
+}
+
+}  // namespace hexpen::core
