@@ -36,7 +36,9 @@ TEST(MedialObject, BoxHasACentreSheetAndTwelveFlaps) {
   EXPECT_EQ(m.curves_by_valence()[3], 12);
   EXPECT_EQ(m.vertices, 4);
   for (const auto& s : m.sheets) {
-    if (!s.flap) EXPECT_NEAR(s.area, 6, 0.1);  // the centre rectangle, 3 x 2
+    if (!s.flap) {
+      EXPECT_NEAR(s.area, 6, 0.1);  // the centre rectangle, 3 x 2
+    }
   }
 }
 
@@ -48,7 +50,9 @@ TEST(MedialObject, DiscHasItsCentreDiscAndTwoFlaps) {
   EXPECT_EQ(m.curves_by_valence()[3], 1);  // one closed circle
   EXPECT_EQ(m.vertices, 0);
   for (const auto& s : m.sheets) {
-    if (!s.flap) EXPECT_NEAR(s.area, 19.635, 0.2);  // the disc of radius R - H/2
+    if (!s.flap) {
+      EXPECT_NEAR(s.area, 19.635, 0.2);  // the disc of radius R - H/2
+    }
   }
 }
 
