@@ -10,6 +10,7 @@ add_executable(hexpen
   pen_strokes.cpp
   mesh_command.cpp
   session_command.cpp
+  analyze_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
   HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -31,5 +31,6 @@ void add_strokes_commands(CLI::App& app);
 void add_gestures_commands(CLI::App& app);
 void add_mesh_command(CLI::App& app);
 void add_session_command(CLI::App& app);
+void add_analyze_command(CLI::App& app);
 
 }  // namespace hexpen::app

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   hexpen::app::add_gestures_commands(app);
   hexpen::app::add_mesh_command(app);
   hexpen::app::add_session_command(app);
+  hexpen::app::add_analyze_command(app);
 
   try {
     app.parse(argc, argv);

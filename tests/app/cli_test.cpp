@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/app/run_hexpen.hpp"
+#include "tests/shared_data.hpp"
 
 namespace hexpen::test {
 namespace {
@@ -252,6 +253,25 @@ TEST(Cli, SessionReplaysTheProjectsPenCaptureToAMergedMeshedBlock) {
   ASSERT_EQ(r.exit_code, 0) << r.out;
   EXPECT_EQ(nlohmann::json::parse(r.out)["volumes"].size(), 2u);
   EXPECT_EQ(run_hexpen("session '" + (dir / "two_hole_block.step").string() + "' --replay /nonexistent.evemu", true).exit_code, 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, AnalyzeWritesTheMedialObjectsCounts) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_analyze";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "brick.jou") << "brick x 4 y 3 z 1\nexport brep \"brick.brep\"\n";
+  ASSERT_EQ(run_hexpen("run '" + (dir / "brick.jou").string() + "'").exit_code, 0);
+  auto r = run_hexpen("analyze '" + (dir / "brick.brep").string() + "' --json '" + (dir / "mo.json").string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(test::file_text(dir / "mo.json"));
+  EXPECT_EQ(j["mo"]["sheets"], 13);
+  EXPECT_EQ(j["mo"]["flaps"], 12);
+  EXPECT_EQ(j["mo"]["trimmed_sheets"], 1);
+  EXPECT_EQ(j["mo"]["curves_by_valence"]["3"], 12);
+  EXPECT_EQ(j["mo"]["vertices"], 4);
+  for (const char* key : {"sampling", "medial", "total"}) EXPECT_TRUE(j["seconds"].contains(key)) << key;
+  EXPECT_EQ(run_hexpen("analyze /nonexistent.step", true).exit_code, 1);
   std::filesystem::remove_all(dir);
 }
 
