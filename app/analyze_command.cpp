@@ -1,6 +1,6 @@
 // `hexpen analyze MODEL [--json OUT]`: the medial object of each volume (core/medial_object.hpp),
-// its sheets, flaps, junction curves by valence and vertices. Sweepable-region grouping, junction
-// kinds and cut suggestions are not built yet and are not printed.
+// its sheets, flaps, junction curves by valence and vertices, and the two-manifold sweepable
+// groups. Non-manifold grouping, junction kinds and cut suggestions are not built yet.
 #include <unistd.h>
 
 #include <chrono>
@@ -29,7 +29,8 @@ void analyze(const AnalyzeOptions& opt) {
   options.spacing = opt.spacing;
   int sheets = 0, flaps = 0, vertices = 0;
   std::map<int, int> by_valence;
-  double sampling = 0, medial = 0;
+  double sampling = 0, medial = 0, grouping = 0;
+  nlohmann::json groups = nlohmann::json::array();
   nlohmann::json volumes = nlohmann::json::array();
   const auto ids = model.volume_ids();
   for (std::size_t i = 0; i < ids.size(); ++i) {
@@ -37,7 +38,11 @@ void analyze(const AnalyzeOptions& opt) {
     const auto m = core::medial_object(model, ids[i], options);
     sheets += int(m.sheets.size()), flaps += m.flaps(), vertices += m.vertices;
     for (auto [v, n] : m.curves_by_valence()) by_valence[v] += n;
-    sampling += m.seconds_sampling, medial += m.seconds_medial;
+    sampling += m.seconds_sampling, medial += m.seconds_medial, grouping += m.seconds_grouping;
+    for (const auto& g : m.groups)
+      groups.push_back({{"id", int(groups.size()) + 1}, {"volume", ids[i]}, {"kind", g.kind}, {"sheets", g.sheets},
+                        {"source_faces", g.source_faces}, {"target_faces", g.target_faces},
+                        {"sweep_direction", g.sweep_direction}});
     nlohmann::json list = nlohmann::json::array();
     for (const auto& s : m.sheets)
       list.push_back({{"entities", {s.entity_a, s.entity_b}}, {"area", s.area}, {"centre", s.centre},
@@ -55,11 +60,16 @@ void analyze(const AnalyzeOptions& opt) {
       {"mo",
        {{"sheets", sheets}, {"flaps", flaps}, {"trimmed_sheets", sheets - flaps}, {"curves_by_valence", valence},
         {"vertices", vertices}, {"degenerate", nlohmann::json::array()}}},
+      {"groups", {{"two_manifold", groups.size()}, {"list", groups}}},
       {"volumes", volumes},
-      {"not_built", {"groups", "junctions", "cut_suggestions"}},
-      {"seconds", {{"sampling", sampling}, {"medial", medial}, {"total", total}}}};
+      {"not_built", {"groups.non_manifold", "junctions", "cut_suggestions"}},
+      {"seconds", {{"sampling", sampling}, {"medial", medial}, {"grouping", grouping}, {"total", total}}}};
   std::cout << sheets << " sheets, " << flaps << " flaps, " << sheets - flaps << " trimmed; curves by valence "
-            << valence.dump() << "; " << vertices << " vertices; " << total << " s\n";
+            << valence.dump() << "; " << vertices << " vertices; " << groups.size() << " two-manifold groups; " << total
+            << " s\n";
+  for (const auto& g : groups)
+    std::cout << "  group " << g["id"] << " (volume " << g["volume"] << "): from " << g["source_faces"].dump() << " to "
+              << g["target_faces"].dump() << " along " << g["sweep_direction"].dump() << "\n";
   if (!opt.json_out.empty()) {
     std::ofstream out(opt.json_out);
     if (!(out << j.dump(2) << "\n")) throw UserError(opt.json_out + ": cannot write");

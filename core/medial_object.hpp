@@ -27,7 +27,19 @@ struct MedialSheetInfo {
 struct MedialCurveInfo {
   std::vector<std::string> entities;
   int valence = 0;
+  std::vector<int> sheets;  // indices into MedialSummary::sheets
   double length = 0;
+};
+
+// A sweepable region found on the medial object: trimmed sheets joined across valence-2 curves
+// (Algorithm 1 of seed 000, largest sheet first). Swept between the two sides of its defining
+// entities: from the source faces to the target faces.
+struct MedialGroup {
+  int id = 0;
+  std::string kind = "two_manifold";
+  std::vector<int> sheets;
+  std::vector<std::string> source_faces, target_faces;
+  std::array<double, 3> sweep_direction{};  // unit; from the sources towards the targets
 };
 
 struct MedialSummary {
@@ -37,10 +49,11 @@ struct MedialSummary {
   std::vector<MedialSheetInfo> sheets;
   std::vector<MedialCurveInfo> curves;
   int vertices = 0;
+  std::vector<MedialGroup> groups;
   int flaps() const;
   int trimmed_sheets() const;
   std::map<int, int> curves_by_valence() const;
-  double seconds_sampling = 0, seconds_medial = 0;
+  double seconds_sampling = 0, seconds_medial = 0, seconds_grouping = 0;
 };
 
 // Throws ModelError for an unknown volume.

@@ -210,6 +210,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   }
   for (auto& [root, c] : by_root) {
     c.valence = int(sheets_around[root].size());
+    c.sheets.assign(sheets_around[root].begin(), sheets_around[root].end());
     if (c.length >= 2 * h && c.valence >= 2) result.curves.push_back(c);
   }
 

@@ -29,6 +29,7 @@ struct MedialSheet {
 struct MedialCurve {
   std::vector<int> labels;  // the defining entities around it (three or more)
   int valence = 0;          // the number of sheets around it
+  std::vector<int> sheets;  // indices into MedialResult::sheets
   int segments = 0;
   double length = 0;
 };

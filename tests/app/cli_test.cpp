@@ -270,7 +270,11 @@ TEST(Cli, AnalyzeWritesTheMedialObjectsCounts) {
   EXPECT_EQ(j["mo"]["trimmed_sheets"], 1);
   EXPECT_EQ(j["mo"]["curves_by_valence"]["3"], 12);
   EXPECT_EQ(j["mo"]["vertices"], 4);
-  for (const char* key : {"sampling", "medial", "total"}) EXPECT_TRUE(j["seconds"].contains(key)) << key;
+  for (const char* key : {"sampling", "medial", "grouping", "total"}) EXPECT_TRUE(j["seconds"].contains(key)) << key;
+  EXPECT_EQ(j["groups"]["two_manifold"], 1);
+  ASSERT_EQ(j["groups"]["list"].size(), 1u);
+  for (const char* key : {"id", "kind", "source_faces", "target_faces", "sweep_direction"})
+    EXPECT_TRUE(j["groups"]["list"][0].contains(key)) << key;
   EXPECT_EQ(run_hexpen("analyze /nonexistent.step", true).exit_code, 1);
   std::filesystem::remove_all(dir);
 }

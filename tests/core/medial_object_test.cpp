@@ -40,6 +40,11 @@ TEST(MedialObject, BoxHasACentreSheetAndTwelveFlaps) {
       EXPECT_NEAR(s.area, 6, 0.1);  // the centre rectangle, 3 x 2
     }
   }
+  // One sweepable group: the centre sheet, swept through the thickness between the big faces.
+  ASSERT_EQ(m.groups.size(), 1u);
+  EXPECT_EQ(m.groups[0].source_faces.size(), 1u);
+  EXPECT_EQ(m.groups[0].target_faces.size(), 1u);
+  EXPECT_NEAR(std::abs(m.groups[0].sweep_direction[2]), 1, 1e-9);
 }
 
 TEST(MedialObject, DiscHasItsCentreDiscAndTwoFlaps) {
