@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   hexpen::app::add_mesh_command(app);
   hexpen::app::add_session_command(app);
   hexpen::app::add_analyze_command(app);
+  hexpen::app::add_snapshot_command(app);
 
   try {
     app.parse(argc, argv);

@@ -9,9 +9,11 @@
 #include <Geom_Surface.hxx>
 #include <Precision.hxx>
 #include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 
+#include <algorithm>
 #include <limits>
 
 #include "core/model_impl.hpp"
@@ -47,6 +49,16 @@ int volume_of_surface(const Model& model, int surface_id) {
   for (const auto& v : model.impl().volumes)
     if (!model.impl().ids.find(EntityKind::Surface, surface_id, v.solid).IsNull()) return v.id;
   return 0;
+}
+
+std::vector<int> surfaces_of_volume(const Model& model, int volume_id) {
+  std::vector<int> ids;
+  if (const auto* v = model.impl().find_volume(volume_id))
+    for (TopExp_Explorer ex(v->solid, TopAbs_FACE); ex.More(); ex.Next()) {
+      const int id = model.impl().ids.id(EntityKind::Surface, ex.Current());
+      if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+    }
+  return ids;
 }
 
 std::array<double, 3> surface_normal_at(const Model& model, int surface_id, const std::array<double, 3>& p) {

@@ -2,6 +2,8 @@
 
 #include <epoxy/gl.h>
 
+#include "core/pick.hpp"
+#include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "pen/camera.hpp"
 #include "render/gl_context.hpp"
@@ -46,7 +48,7 @@ Image snapshot(const core::Model& model, const SnapshotOptions& options) {
     camera.fit({summary.bbox[0], summary.bbox[1], summary.bbox[2]},
                {summary.bbox[3], summary.bbox[4], summary.bbox[5]});
   {
-    SurfacePainter painter(mesh);
+    SurfacePainter painter(mesh, options.surface_colours);
     painter.draw(camera);
   }
   glFinish();
@@ -62,6 +64,23 @@ Image snapshot(const core::Model& model, const SnapshotOptions& options) {
   glDeleteRenderbuffers(1, &colour);
   glDeleteFramebuffers(1, &fbo);
   return image;
+}
+
+std::map<int, std::array<float, 3>> sweep_region_colours(const core::Model& model) {
+  constexpr std::array<float, 3> kSource{0.25f, 0.45f, 0.9f}, kTarget{0.9f, 0.3f, 0.25f}, kLinking{0.35f, 0.75f, 0.4f},
+      kNotSweepable{0.6f, 0.6f, 0.6f};
+  std::map<int, std::array<float, 3>> colours;
+  for (int id : model.volume_ids()) {
+    const auto verdict = core::sweep_verdict(model, id);
+    for (int surface : core::surfaces_of_volume(model, id)) {
+      auto& c = colours[surface];
+      if (!verdict.sweepable) c = kNotSweepable;
+      else if (surface == verdict.source_surface) c = kSource;
+      else if (surface == verdict.target_surface) c = kTarget;
+      else c = kLinking;
+    }
+  }
+  return colours;
 }
 
 }  // namespace hexpen::render

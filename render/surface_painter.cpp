@@ -58,12 +58,13 @@ std::array<float, 3> surface_colour(int id) {
   return {soften(r), soften(g), soften(b)};
 }
 
-SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh)
+SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh, const std::map<int, std::array<float, 3>>& colours)
     : program_(std::make_unique<ShaderProgram>(kVertexShader, kFragmentShader)) {
   std::vector<Vertex> vertices;
   vertices.reserve(mesh.triangles.size() * 3);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    auto colour = surface_colour(mesh.triangle_surface[t]);
+    const auto own = colours.find(mesh.triangle_surface[t]);
+    const auto colour = own != colours.end() ? own->second : surface_colour(mesh.triangle_surface[t]);
     for (auto index : mesh.triangles[t]) {
       const auto& p = mesh.positions[index];
       const auto& n = mesh.normals[index];

@@ -1,6 +1,7 @@
 #pragma once
 // Draws the model's triangulated surfaces, each surface in its own colour, lit from the eye.
 #include <array>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -16,7 +17,8 @@ std::array<float, 3> surface_colour(int id);
 
 class SurfacePainter {
  public:
-  explicit SurfacePainter(const core::TriangleMesh& mesh);  // needs a current GL context
+  // Needs a current GL context. `colours` overrides the palette for the surfaces it names.
+  explicit SurfacePainter(const core::TriangleMesh& mesh, const std::map<int, std::array<float, 3>>& colours = {});
   ~SurfacePainter();
   SurfacePainter(const SurfacePainter&) = delete;
   SurfacePainter& operator=(const SurfacePainter&) = delete;

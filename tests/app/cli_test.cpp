@@ -279,6 +279,20 @@ TEST(Cli, AnalyzeWritesTheMedialObjectsCounts) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(Cli, SnapshotWritesAPngOfTheSweepRegions) {
+  const auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_snapshot";
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run_hexpen("demo --no-picture --out '" + dir.string() + "'").exit_code, 0);
+  const auto png = dir / "regions.png";
+  auto r = run_hexpen("snapshot '" + (dir / "two_hole_block_decomposed.step").string() + "' --regions --size 320x240 --out '" +
+                      png.string() + "'", true);
+  if (r.out.find("cannot start GLFW") != std::string::npos) GTEST_SKIP() << "no display: " << r.out;
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+  EXPECT_EQ(run_hexpen("snapshot x.step --size 3x3 --out y.png", true).exit_code, 1);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
   auto path = std::filesystem::temp_directory_path() / "hexpen_strokes.tsv";
   std::ofstream(path) << "# class\tsubject\tcondition\tindex\tstrokes\n"

@@ -17,7 +17,7 @@ bool is_background(const Image& img, int x, int y) {
 }
 
 TEST(Snapshot, DrawsTheModelInTheMiddleOnAPlainBackground) {
-  Image img = snapshot(core::make_two_hole_block(), {320, 240, 30, 25});
+  Image img = snapshot(core::make_two_hole_block(), {320, 240, 30, 25, {}});
   ASSERT_EQ(img.width, 320);
   ASSERT_EQ(img.height, 240);
   EXPECT_TRUE(is_background(img, 0, 0));
@@ -31,7 +31,7 @@ TEST(Snapshot, DrawsTheModelInTheMiddleOnAPlainBackground) {
 }
 
 TEST(Snapshot, WritesAPng) {
-  Image img = snapshot(core::make_two_hole_block(), {64, 48, 30, 25});
+  Image img = snapshot(core::make_two_hole_block(), {64, 48, 30, 25, {}});
   auto path = std::filesystem::temp_directory_path() / "hexpen_snapshot_test.png";
   write_png(img, path.string());
   EXPECT_GT(std::filesystem::file_size(path), 100u);
@@ -40,7 +40,7 @@ TEST(Snapshot, WritesAPng) {
 }
 
 TEST(Snapshot, RejectsAnImpossibleSize) {
-  EXPECT_THROW(snapshot(core::make_two_hole_block(), {0, 10, 0, 0}), RenderError);
+  EXPECT_THROW(snapshot(core::make_two_hole_block(), {0, 10, 0, 0, {}}), RenderError);
 }
 
 }  // namespace

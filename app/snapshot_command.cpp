@@ -1,0 +1,49 @@
+// `hexpen snapshot MODEL --out PNG [--regions] [--size WxH] [--view iso|top|front]`: the model
+// rendered offscreen (a hidden GLFW window; works under Xvfb with Mesa's llvmpipe). With
+// --regions each volume's surfaces show its sweep verdict: source blue, target red, linking
+// green, a volume that cannot be swept grey.
+#include <cstdio>
+#include <iostream>
+
+#include "app/cli.hpp"
+#include "core/cad_io.hpp"
+#include "render/image.hpp"
+#include "render/snapshot.hpp"
+
+namespace hexpen::app {
+namespace {
+
+struct SnapshotCommandOptions {
+  std::string model, out, size = "800x600", view = "iso", mesh;
+  bool regions = false;
+};
+
+void take_snapshot(const SnapshotCommandOptions& opt) {
+  render::SnapshotOptions options;
+  if (std::sscanf(opt.size.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 16 ||
+      options.height < 16 || options.width > 8192 || options.height > 8192)
+    throw UserError("--size '" + opt.size + "': expected WxH, e.g. 800x600");
+  if (opt.view == "top") options.yaw_deg = 0, options.pitch_deg = 89.9;
+  if (opt.view == "front") options.yaw_deg = 0, options.pitch_deg = 0;
+  if (!opt.mesh.empty()) throw UserError("--mesh: drawing a mesh is not built yet");
+  const core::Model model = core::import_cad(opt.model);
+  if (opt.regions) options.surface_colours = render::sweep_region_colours(model);
+  render::write_png(render::snapshot(model, options), opt.out);
+  std::cout << "wrote " << opt.out << " (" << options.width << "x" << options.height << ")\n";
+}
+
+}  // namespace
+
+void add_snapshot_command(CLI::App& app) {
+  auto opt = std::make_shared<SnapshotCommandOptions>();
+  CLI::App* cmd = app.add_subcommand("snapshot", "Render the model offscreen to a PNG");
+  cmd->add_option("model", opt->model, "CAD file (STEP, IGES, BREP)")->required();
+  cmd->add_option("--out", opt->out, "PNG to write")->required();
+  cmd->add_option("--size", opt->size, "Image size WxH")->capture_default_str();
+  cmd->add_option("--view", opt->view, "View")->check(CLI::IsMember({"iso", "top", "front"}))->capture_default_str();
+  cmd->add_flag("--regions", opt->regions, "Colour the surfaces by each volume's sweep verdict");
+  cmd->add_option("--mesh", opt->mesh, "Mesh to draw (not built yet)");
+  cmd->callback([opt] { take_snapshot(*opt); });
+}
+
+}  // namespace hexpen::app
