@@ -1,6 +1,7 @@
 #include "pen/pen_session.hpp"
 
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 
 #include "core/command.hpp"
@@ -36,7 +37,7 @@ gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures:
     case PrimitiveKind::Arc:
     case PrimitiveKind::Circle: {
       const double a0 = p.kind == PrimitiveKind::Circle ? 0 : p.start_angle;
-      const double a1 = p.kind == PrimitiveKind::Circle ? 2 * M_PI : p.end_angle;
+      const double a1 = p.kind == PrimitiveKind::Circle ? 2 * std::numbers::pi : p.end_angle;
       for (int i = 0; i <= 64; ++i) {
         const double a = a0 + (a1 - a0) * i / 64;
         path.push_back({p.cx + p.radius * std::cos(a), p.cy + p.radius * std::sin(a)});
