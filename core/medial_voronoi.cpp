@@ -238,6 +238,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (int k = 0; k < 4; ++k) l.insert(label(four[i]->vertex(k)));
     v.labels.assign(l.begin(), l.end());
     const auto& b = balls[four[i]->info()].centre;
+    v.radius = std::max(v.radius, balls[four[i]->info()].radius);
     const int n = ++members[vertex_sets.find(i)];
     for (int c = 0; c < 3; ++c) v.point[c] += (b[c] - v.point[c]) / n;
   }

@@ -37,6 +37,7 @@ struct MedialCurve {
 struct MedialVertexCluster {
   std::vector<int> labels;  // four or more defining entities
   std::array<double, 3> point{};
+  double radius = 0;        // the largest ball of the cluster
 };
 
 struct MedialResult {
