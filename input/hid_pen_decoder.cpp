@@ -47,7 +47,7 @@ double degrees_per_unit(const HidField& f) {
 
 double normalised(const HidField* f, std::int32_t v) {
   if (!f || f->logical_max <= f->logical_min) return 0;
-  double t = double(v - f->logical_min) / (double(f->logical_max) - f->logical_min);
+  double t = (double(v) - f->logical_min) / (double(f->logical_max) - f->logical_min);
   return std::clamp(t, 0.0, 1.0);
 }
 
