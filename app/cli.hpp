@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace hexpen::app {
 
@@ -21,6 +22,14 @@ inline std::string usb_id(std::uint16_t vendor, std::uint16_t product) {
   char text[16];
   std::snprintf(text, sizeof text, "%04x:%04x", vendor, product);
   return text;
+}
+
+// "1200x900" as width and height, each 16..16384; UserError naming the option otherwise.
+inline std::pair<int, int> window_size(const std::string& text, const std::string& option = "--size") {
+  int w = 0, h = 0;
+  if (std::sscanf(text.c_str(), "%dx%d", &w, &h) != 2 || w < 16 || h < 16 || w > 16384 || h > 16384)
+    throw UserError(option + " '" + text + "': expected WxH, e.g. 1200x900");
+  return {w, h};
 }
 
 void add_demo_command(CLI::App& app);

@@ -27,17 +27,11 @@ struct SessionOptions {
   bool json = false;
 };
 
-pen::Viewport parse_size(const std::string& text) {
-  pen::Viewport v;
-  if (std::sscanf(text.c_str(), "%dx%d", &v.width, &v.height) != 2 || v.width < 16 || v.height < 16 ||
-      v.width > 16384 || v.height > 16384)
-    throw UserError("--size '" + text + "': expected WxH, e.g. 1200x900");
-  return v;
-}
 
 void run_session(const SessionOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
-  const pen::Viewport viewport = parse_size(opt.size);
+  const auto [width, height] = window_size(opt.size);
+  const pen::Viewport viewport{width, height};
   if (!opt.journal_out.empty()) std::filesystem::remove(opt.journal_out);
   core::Session session(opt.journal_out);
   session.execute("import \"" + std::filesystem::absolute(opt.model).string() + "\"");

@@ -2,11 +2,12 @@
 // rendered offscreen (a hidden GLFW window; works under Xvfb with Mesa's llvmpipe). With
 // --regions each volume's surfaces show its sweep verdict: source blue, target red, linking
 // green, a volume that cannot be swept grey.
-#include <cstdio>
 #include <iostream>
+#include <tuple>
 
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
+#include "pen/camera.hpp"
 #include "render/image.hpp"
 #include "render/snapshot.hpp"
 
@@ -20,11 +21,9 @@ struct SnapshotCommandOptions {
 
 void take_snapshot(const SnapshotCommandOptions& opt) {
   render::SnapshotOptions options;
-  if (std::sscanf(opt.size.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 16 ||
-      options.height < 16 || options.width > 8192 || options.height > 8192)
-    throw UserError("--size '" + opt.size + "': expected WxH, e.g. 800x600");
-  if (opt.view == "top") options.yaw_deg = 0, options.pitch_deg = 89.9;
-  if (opt.view == "front") options.yaw_deg = 0, options.pitch_deg = 0;
+  std::tie(options.width, options.height) = window_size(opt.size);
+  const pen::ViewAngles angles = pen::view_angles(opt.view);
+  options.yaw_deg = angles.yaw_deg, options.pitch_deg = angles.pitch_deg;
   if (!opt.mesh.empty()) throw UserError("--mesh: drawing a mesh is not built yet");
   const core::Model model = core::import_cad(opt.model);
   if (opt.regions) options.surface_colours = render::sweep_region_colours(model);

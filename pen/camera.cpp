@@ -67,10 +67,16 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& world, int width, int hei
   return {(ndc.x() + 1) / 2 * width, (1 - ndc.y()) / 2 * height, (ndc.z() + 1) / 2};
 }
 
+ViewAngles view_angles(const std::string& view) {
+  if (view == "top") return {0, 89.9};
+  if (view == "front") return {0, 0};
+  return {};
+}
+
 Camera framed_view(const std::string& view, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect) {
   Camera cam;
-  if (view == "top") cam.yaw_deg = 0, cam.pitch_deg = 89.9;
-  if (view == "front") cam.yaw_deg = 0, cam.pitch_deg = 0;
+  const ViewAngles angles = view_angles(view);
+  cam.yaw_deg = angles.yaw_deg, cam.pitch_deg = angles.pitch_deg;
   cam.aspect = aspect;
   cam.fit(lo, hi);
   return cam;

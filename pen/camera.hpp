@@ -36,8 +36,14 @@ class Camera {
   double far_plane() const { return distance * 10; }
 };
 
-// A named view ("iso", "top" looking down -z, "front" looking along +y) framing the box, for a
-// window of the given aspect. Unknown names are the iso view.
+// The orbit angles of a named view: "iso" (the default), "top" looking down -z, "front"
+// looking along +y. Unknown names are the iso view.
+struct ViewAngles {
+  double yaw_deg = 30, pitch_deg = 25;
+};
+ViewAngles view_angles(const std::string& view);
+
+// That view framing the box, for a window of the given aspect.
 Camera framed_view(const std::string& view, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, double aspect);
 
 }  // namespace hexpen::pen
