@@ -122,7 +122,6 @@ double smallest_radius(const TopoDS_Shape& solid) {
     if (s.GetType() == GeomAbs_Cylinder) r = std::min(r, s.Cylinder().Radius());
     if (s.GetType() == GeomAbs_Sphere) r = std::min(r, s.Sphere().Radius());
     if (s.GetType() == GeomAbs_Torus) r = std::min(r, s.Torus().MinorRadius());
-    if (s.GetType() == GeomAbs_Cone) continue;
   }
   return r;
 }
