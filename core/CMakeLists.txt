@@ -23,6 +23,8 @@ hexpen_library(hexpen_core
   medial_object.cpp
   hex_quality.cpp
   quad_mesher.cpp
+  gmsh_runtime.cpp
+  mesh_import.cpp
   quad_smoothing.cpp
   sweep_mesher.cpp
   mesh_export.cpp

@@ -10,27 +10,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
-#include <mutex>
 
+#include "core/gmsh_runtime.hpp"
 #include "core/model.hpp"
 
 namespace hexpen::core {
 namespace {
-
-// Gmsh keeps one global model: initialise it once and mesh one face at a time.
-std::mutex& gmsh_mutex() {
-  static std::mutex m;
-  return m;
-}
-
-void ensure_gmsh() {
-  static bool ready = false;
-  if (ready) return;
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::option::setNumber("General.NumThreads", 1);
-  ready = true;
-}
 
 gp_Pnt edge_midpoint(const TopoDS_Edge& e) {
   BRepAdaptor_Curve c(e);
@@ -45,8 +30,7 @@ int edge_intervals(double length, double size) {
 }
 
 QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name) {
-  std::lock_guard lock(gmsh_mutex());
-  ensure_gmsh();
+  const auto lock = lock_gmsh();
   gmsh::clear();
   gmsh::model::add("face");
   QuadMesh result;

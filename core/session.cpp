@@ -93,6 +93,20 @@ CommandOutcome Session::execute(const std::string& line, const std::string& wher
   }
 }
 
+Model Session::preview(const std::string& line) const {
+  try {
+    const Command command = parse_command(line);
+    if (const auto* c = std::get_if<WebcutPlaneCommand>(&command))
+      return webcut_with_plane(model_, c->volumes.ids, c->plane).model;
+    if (is_cutting_tool(command)) return run_cutting_tool(model_, command).model;
+    throw CommandError("only cuts can be previewed");
+  } catch (const CommandError& e) {
+    throw CommandError("'" + line + "': " + e.what());
+  } catch (const ModelError& e) {
+    throw CommandError("'" + line + "': " + e.what());
+  }
+}
+
 CommandOutcome Session::run(const Command& command, const std::string& text) {
   CommandOutcome out{text, "", 0};
   // Each branch computes the next model without touching model_, then commits it at the end.

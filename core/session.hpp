@@ -32,6 +32,10 @@ class Session {
   // `where` (e.g. "cut.jou:7") when given, and the model, undo history and journal are as before.
   CommandOutcome execute(const std::string& line, const std::string& where = "");
 
+  // The model a cutting command (webcut of any kind) would make, without running it: no
+  // journal, no history. For the viewer's preview of the sub-volumes before the user commits.
+  // Throws CommandError as execute() would, and for commands that are not cuts.
+  Model preview(const std::string& line) const;
   const Model& model() const { return model_; }
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }

@@ -1,12 +1,16 @@
 #include "core/tessellate.hpp"
 
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
+#include <GCPnts_TangentialDeflection.hxx>
 #include <BRep_Tool.hxx>
 #include <Poly_Triangulation.hxx>
 #include <TopExp.hxx>
 #include <TopLoc_Location.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <Standard_Failure.hxx>
+#include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 
 #include "core/model_impl.hpp"
@@ -42,6 +46,24 @@ TriangleMesh tessellate(const Model& model, double deflection) {
       if (reversed) std::swap(b, c);
       mesh.triangles.push_back({base + a - 1, base + b - 1, base + c - 1});
       mesh.triangle_surface.push_back(model.impl().ids.id(EntityKind::Surface, face));
+    }
+  }
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(shape, TopAbs_EDGE, edges);
+  for (int e = 1; e <= edges.Extent(); ++e) {
+    const TopoDS_Edge& edge = TopoDS::Edge(edges(e));
+    if (BRep_Tool::Degenerated(edge)) continue;
+    try {
+      BRepAdaptor_Curve curve(edge);
+      GCPnts_TangentialDeflection points(curve, /*angular=*/0.3, deflection);
+      TriangleMesh::CurveLine line{model.impl().ids.id(EntityKind::Curve, edge), {}};
+      for (int i = 1; i <= points.NbPoints(); ++i) {
+        const gp_Pnt p = points.Value(i);
+        line.points.push_back({float(p.X()), float(p.Y()), float(p.Z())});
+      }
+      if (line.points.size() >= 2) mesh.curves.push_back(std::move(line));
+    } catch (const Standard_Failure&) {
+      // An edge without a usable 3D curve is left undrawn; its faces still are.
     }
   }
   return mesh;

@@ -5,7 +5,7 @@
 namespace hexpen::core {
 
 // Triangulates every face with OCCT's incremental mesher. `deflection` is the largest distance
-// between the triangles and the true surface, in mm.
+// between the triangles and the true surface, in mm; the curves are polylines within it too.
 TriangleMesh tessellate(const Model& model, double deflection = 0.1);
 
 }  // namespace hexpen::core

@@ -8,6 +8,7 @@
 #include "input/evdev_device.hpp"
 #include "input/evdev_pen_decoder.hpp"
 #include "input/pen_report_decoder.hpp"
+#include "input/replay_summary.hpp"
 #include "input/wacom_models.hpp"
 
 namespace hexpen::input {
@@ -34,6 +35,7 @@ class EvdevSource : public PenSource {
     return Status::Samples;
   }
   std::string describe() const override { return device_.device().name + " (" + device_.path() + ")"; }
+  std::pair<double, double> area_mm() const override { return evdev_area_mm(device_.device()); }
 
  private:
   LiveEvdevDevice device_;
@@ -90,6 +92,7 @@ class RecordingSource : public PenSource {
     if (device >= r.devices.size())
       throw RecordingError(path + ": has no device " + std::to_string(device));
     samples_ = std::move(r.devices[device].samples);
+    area_ = {r.devices[device].width_mm, r.devices[device].height_mm};
   }
 
   Status read(std::vector<PenSample>& out, int timeout_ms) override {
@@ -116,10 +119,12 @@ class RecordingSource : public PenSource {
     return Status::Samples;
   }
   std::string describe() const override { return path_; }
+  std::pair<double, double> area_mm() const override { return area_; }
 
  private:
   std::string path_;
   bool paced_;
+  std::pair<double, double> area_{};
   std::vector<PenSample> samples_;
   std::size_t next_ = 0;
   std::chrono::steady_clock::time_point start_;

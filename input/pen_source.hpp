@@ -4,6 +4,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "input/pen_sample.hpp"
@@ -18,6 +19,9 @@ class PenSource {
   // Appends the samples available within `timeout_ms` (-1 waits).
   virtual Status read(std::vector<PenSample>& out, int timeout_ms) = 0;
   virtual std::string describe() const = 0;
+  // The tablet's active area in mm, to map it onto the window; zeros when the device or
+  // recording does not give its resolution.
+  virtual std::pair<double, double> area_mm() const { return {0, 0}; }
 };
 
 // /dev/input/eventN through libevdev and EvdevPenDecoder (with its proximity timeout).

@@ -7,6 +7,7 @@
 #include <linux/input-event-codes.h>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 #include "input/evdev_pen_decoder.hpp"
 #include "input/evemu_reader.hpp"
@@ -50,6 +51,15 @@ RecordingFormat parse_recording_format(const std::string& name) {
   throw std::invalid_argument("unknown recording format '" + name + "'");
 }
 
+std::pair<double, double> evdev_area_mm(const EvdevDevice& device) {
+  auto size = [&](int code) {
+    if (!device.has_abs(code) || device.abs.at(code).resolution <= 0) return 0.0;
+    const auto& a = device.abs.at(code);
+    return double(a.maximum - a.minimum) / a.resolution;
+  };
+  return {size(ABS_X), size(ABS_Y)};
+}
+
 namespace {
 
 RecordingFormat sniff(const std::string& path) {
@@ -82,9 +92,7 @@ DeviceReplaySummary replay_evdev(const EvdevRecording& rec, bool keep) {
   d.vendor = rec.device.vendor;
   d.product = rec.device.product;
   d.tilt = rec.device.has_abs(ABS_TILT_X) || rec.device.has_abs(ABS_TILT_Y);
-  for (auto [code, size] : {std::pair{ABS_X, &d.width_mm}, std::pair{ABS_Y, &d.height_mm}})
-    if (rec.device.has_abs(code) && rec.device.abs.at(code).resolution > 0)
-      *size = double(rec.device.abs.at(code).maximum - rec.device.abs.at(code).minimum) / rec.device.abs.at(code).resolution;
+  std::tie(d.width_mm, d.height_mm) = evdev_area_mm(rec.device);
   for (const auto& e : rec.events)
     if (e.type == EV_ABS && (e.code == ABS_TILT_X || e.code == ABS_TILT_Y)) d.tilt = true;
   EvdevPenDecoder decoder(rec.device);

@@ -4,8 +4,10 @@
 #include <cstdint>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "input/evdev_recording.hpp"
 #include "input/pen_sample.hpp"
 #include "input/stroke.hpp"
 
@@ -36,6 +38,10 @@ struct DeviceReplaySummary {
   bool was_in_proximity_ = false;
   StrokeBuilder strokes_builder_;
 };
+
+// An evdev device's active area in mm from its ABS_X/ABS_Y ranges and resolutions (zeros for
+// an axis without a resolution).
+std::pair<double, double> evdev_area_mm(const EvdevDevice& device);
 
 enum class RecordingFormat { Auto, Evemu, LibinputRecord, Evtest, HidRecorder };
 

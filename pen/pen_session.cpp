@@ -137,19 +137,42 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
   return outcome;
 }
 
+core::Point3 PenSession::sweep_direction() const {
+  const auto& pts = stroke_->points;
+  const auto n = core::surface_normal_at(session_.model(), stroke_->surface, pts[pts.size() / 2]);
+  return {-n[0], -n[1], -n[2]};
+}
+
 std::optional<std::string> PenSession::sweep_command() const {
   if (!stroke_ || stroke_->points.size() < 2 || stroke_->volume == 0) return std::nullopt;
   const auto& pts = stroke_->points;
-  const auto mid = pts[pts.size() / 2];
-  const auto n = core::surface_normal_at(session_.model(), stroke_->surface, mid);
+  const auto d = sweep_direction();
   std::string cmd = "webcut volume " + std::to_string(stroke_->volume) + " with sheet swept from polyline";
   const std::size_t step = std::max<std::size_t>(1, (pts.size() + kMaxSweepPoints - 1) / kMaxSweepPoints);
   for (std::size_t i = 0; i < pts.size(); i += step)
     for (double c : pts[i]) cmd += " " + number(c);
   if ((pts.size() - 1) % step != 0)
     for (double c : pts.back()) cmd += " " + number(c);
-  cmd += " along " + number(-n[0]) + " " + number(-n[1]) + " " + number(-n[2]);
+  cmd += " along " + number(d[0]) + " " + number(d[1]) + " " + number(d[2]);
   return cmd;
+}
+
+std::optional<PenSession::SheetPreview> PenSession::sheet_preview() const {
+  if (!stroke_ || stroke_->points.size() < 2 || stroke_->volume == 0) return std::nullopt;
+  const auto box = session_.model().summary().bbox;
+  return SheetPreview{stroke_->points, sweep_direction(), std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2])};
+}
+
+StrokeOutcome PenSession::perform(gestures::GestureAction action) {
+  StrokeOutcome outcome;
+  outcome.role = "command";
+  outcome.action = std::string(gestures::action_name(action));
+  return act(action, std::move(outcome));
+}
+
+void PenSession::set_view(const Camera& camera, Viewport viewport) {
+  camera_ = camera;
+  viewport_ = viewport;
 }
 
 void PenSession::run(const std::string& command, StrokeOutcome& outcome) {

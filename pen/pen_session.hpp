@@ -50,7 +50,26 @@ class PenSession {
   // One gesture or geometry stroke (several strokes for a multistroke gesture), in pixels.
   StrokeOutcome handle(const gestures::MultiStroke& strokes, bool barrel);
 
+  // A keyboard shortcut or menu entry: the same as drawing the action's gesture.
+  StrokeOutcome perform(gestures::GestureAction action);
+  // The viewer orbits, pans, zooms and resizes: strokes are cast through the new view.
+  void set_view(const Camera& camera, Viewport viewport);
+
   const Camera& camera() const { return camera_; }
+  const Viewport& viewport() const { return viewport_; }
+  const core::Session& session() const { return session_; }
+  // The current stroke on the model (beautified, snapped), if any.
+  const core::Polyline* current_stroke() const { return stroke_ ? &stroke_->points : nullptr; }
+  // The command a webcut or accept would run now: the swept sheet, or the current stroke swept.
+  std::optional<std::string> cut_command() const { return pending_cut_ ? pending_cut_ : sweep_command(); }
+  // The sheet that command sweeps, for the preview: `path` moved along `direction` by `length`
+  // (the model's box diagonal; the cutting tool trims it to the volume).
+  struct SheetPreview {
+    core::Polyline path;
+    core::Point3 direction{};
+    double length = 0;
+  };
+  std::optional<SheetPreview> sheet_preview() const;
   bool snapping() const { return snapping_; }
   // The journal command the sheet would cut with, if there is one.
   const std::optional<std::string>& pending_cut() const { return pending_cut_; }
@@ -65,6 +84,7 @@ class PenSession {
   StrokeOutcome act(gestures::GestureAction action, StrokeOutcome outcome);
   void run(const std::string& command, StrokeOutcome& outcome);
   std::optional<std::string> sweep_command() const;
+  core::Point3 sweep_direction() const;  // into the volume at the stroke's midpoint
   const core::TriangleMesh& triangles();
 
   core::Session& session_;

@@ -5,6 +5,11 @@ hexpen_library(hexpen_render
   gl_context.cpp
   shader_program.cpp
   surface_painter.cpp
+  line_painter.cpp
+  flat_painter.cpp
+  ink.cpp
+  scene.cpp
+  scene_painter.cpp
   snapshot.cpp
   PUBLIC hexpen_pen hexpen_core Eigen3::Eigen
   PRIVATE glfw PkgConfig::EPOXY PkgConfig::STB

@@ -3,6 +3,8 @@
 #include <epoxy/gl.h>
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
+
 namespace hexpen::render {
 namespace {
 
@@ -40,6 +42,22 @@ GlContext::~GlContext() {
 std::string GlContext::renderer_name() const {
   const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
   return name ? name : "";
+}
+
+void clear_for_scene() {
+  glClearColor(0.97f, 0.97f, 0.98f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+}
+
+Image read_framebuffer(int width, int height) {
+  Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+  std::vector<std::uint8_t> bottom_up(image.rgba.size());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
+  for (int y = 0; y < height; ++y)
+    std::copy_n(&bottom_up[std::size_t(height - 1 - y) * width * 4], width * 4, &image.rgba[std::size_t(y) * width * 4]);
+  return image;
 }
 
 }  // namespace hexpen::render

@@ -3,6 +3,7 @@
 // xvfb-run with Mesa's llvmpipe), visible for the viewer.
 #include <string>
 
+#include "render/image.hpp"
 #include "render/render_error.hpp"
 
 struct GLFWwindow;
@@ -22,5 +23,11 @@ class GlContext {
  private:
   GLFWwindow* window_ = nullptr;
 };
+
+// Clears colour and depth to the background every view uses, with depth testing on.
+void clear_for_scene();
+
+// The bound framebuffer's pixels, rows top to bottom (GL's start at the bottom).
+Image read_framebuffer(int width, int height);
 
 }  // namespace hexpen::render

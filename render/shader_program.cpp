@@ -49,4 +49,13 @@ ShaderProgram::~ShaderProgram() { glDeleteProgram(id_); }
 
 int ShaderProgram::uniform(const char* name) const { return glGetUniformLocation(id_, name); }
 
+void ShaderProgram::use(const pen::Camera& camera) const {
+  glUseProgram(id_);
+  const Eigen::Matrix4f view = camera.view().cast<float>();
+  const Eigen::Matrix4f projection = camera.projection().cast<float>();
+  // Eigen is column-major, as GL expects.
+  glUniformMatrix4fv(uniform("view"), 1, GL_FALSE, view.data());
+  glUniformMatrix4fv(uniform("projection"), 1, GL_FALSE, projection.data());
+}
+
 }  // namespace hexpen::render

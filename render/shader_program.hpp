@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include "pen/camera.hpp"
+
 namespace hexpen::render {
 
 // A linked GLSL program; throws RenderError with the compiler's log when it does not build.
@@ -12,6 +14,8 @@ class ShaderProgram {
   ShaderProgram& operator=(const ShaderProgram&) = delete;
   unsigned id() const { return id_; }
   int uniform(const char* name) const;
+  // Makes the program current with the camera's `view` and `projection` matrices set.
+  void use(const pen::Camera& camera) const;
 
  private:
   unsigned id_ = 0;

@@ -2,22 +2,28 @@
 
 #include <epoxy/gl.h>
 
+#include <limits>
+
 #include "core/pick.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "pen/camera.hpp"
+#include "render/flat_painter.hpp"
 #include "render/gl_context.hpp"
-#include "render/surface_painter.hpp"
+#include "render/scene_painter.hpp"
 
 namespace hexpen::render {
 
 Image snapshot(const core::Model& model, const SnapshotOptions& options) {
+  Scene scene = model_scene(core::tessellate(model), options.surface_colours);
+  if (options.arrows) add_sweep_arrows(model, scene);
+  return snapshot(scene, {}, options);
+}
+
+Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const SnapshotOptions& options) {
   const int w = options.width, h = options.height;
-  if (w <= 0 || h <= 0 || w > 8192 || h > 8192)
-    throw RenderError("snapshot size " + std::to_string(w) + "x" + std::to_string(h) +
-                      " is outside 1..8192");
-  core::TriangleMesh mesh = core::tessellate(model);
-  auto summary = model.summary();
+  if (w <= 0 || h <= 0 || w > 16384 || h > 16384)
+    throw RenderError("snapshot size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1..16384");
 
   GlContext context(64, 64, /*visible=*/false);
   // Draw into our own framebuffer: a hidden window's default one may have no pixels.
@@ -36,40 +42,34 @@ Image snapshot(const core::Model& model, const SnapshotOptions& options) {
     throw RenderError("offscreen framebuffer is incomplete");
 
   glViewport(0, 0, w, h);
-  glClearColor(0.97f, 0.97f, 0.98f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
+  clear_for_scene();
 
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
+  for (const auto& p : scene.triangles.positions)
+    for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], double(p[k])), hi[k] = std::max(hi[k], double(p[k]));
   pen::Camera camera;
   camera.aspect = double(w) / h;
   camera.yaw_deg = options.yaw_deg;
   camera.pitch_deg = options.pitch_deg;
-  if (!model.empty())
-    camera.fit({summary.bbox[0], summary.bbox[1], summary.bbox[2]},
-               {summary.bbox[3], summary.bbox[4], summary.bbox[5]});
+  if (!scene.triangles.positions.empty()) camera.fit(lo, hi);
   {
-    SurfacePainter painter(mesh, options.surface_colours);
+    ScenePainter painter(scene);
     painter.draw(camera);
+    FlatPainter flat;
+    flat.draw(overlay, w, h);
   }
   glFinish();
-
-  Image image{w, h, std::vector<std::uint8_t>(std::size_t(w) * h * 4)};
-  std::vector<std::uint8_t> bottom_up(image.rgba.size());
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, bottom_up.data());
-  for (int y = 0; y < h; ++y)  // GL rows start at the bottom
-    std::copy_n(&bottom_up[std::size_t(h - 1 - y) * w * 4], w * 4, &image.rgba[std::size_t(y) * w * 4]);
-
+  Image image = read_framebuffer(w, h);
   glDeleteRenderbuffers(1, &depth);
   glDeleteRenderbuffers(1, &colour);
   glDeleteFramebuffers(1, &fbo);
   return image;
 }
 
-std::map<int, std::array<float, 3>> sweep_region_colours(const core::Model& model) {
-  constexpr std::array<float, 3> kSource{0.25f, 0.45f, 0.9f}, kTarget{0.9f, 0.3f, 0.25f}, kLinking{0.35f, 0.75f, 0.4f},
+std::map<int, Colour> sweep_region_colours(const core::Model& model) {
+  constexpr Colour kSource{0.25f, 0.45f, 0.9f}, kTarget{0.9f, 0.3f, 0.25f}, kLinking{0.35f, 0.75f, 0.4f},
       kNotSweepable{0.6f, 0.6f, 0.6f};
-  std::map<int, std::array<float, 3>> colours;
+  std::map<int, Colour> colours;
   for (int id : model.volume_ids()) {
     const auto verdict = core::sweep_verdict(model, id);
     for (int surface : core::surfaces_of_volume(model, id)) {

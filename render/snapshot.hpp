@@ -1,23 +1,32 @@
 #pragma once
-// Renders the model offscreen (hidden GLFW window + framebuffer object) into an Image.
+// Renders offscreen (hidden GLFW window + framebuffer object) into an Image: the model, a
+// mesh, anything a Scene holds, with a 2D overlay on top.
 #include <array>
 #include <map>
+#include <vector>
 
 #include "core/model.hpp"
 #include "render/image.hpp"
+#include "render/ink.hpp"
+#include "render/scene.hpp"
 
 namespace hexpen::render {
 
 struct SnapshotOptions {
   int width = 800, height = 600;
   double yaw_deg = 30, pitch_deg = 25;
-  std::map<int, std::array<float, 3>> surface_colours;  // by surface ID; others get the palette
+  std::map<int, Colour> surface_colours;  // by surface ID; others get the palette
+  bool arrows = false;                    // sweep-direction arrows
 };
 
 // Colours for the sweep verdict of each volume (core/sweep_mesher.hpp): a sweepable volume's
 // source surfaces blue, target surfaces red, the rest green; a volume that cannot be swept grey.
-std::map<int, std::array<float, 3>> sweep_region_colours(const core::Model& model);
+std::map<int, Colour> sweep_region_colours(const core::Model& model);
 
+// The model's surfaces and curves (and arrows when asked), framed in the view.
 Image snapshot(const core::Model& model, const SnapshotOptions& options = {});
+
+// A scene framed in the view, then `overlay` (window pixels) over it.
+Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const SnapshotOptions& options);
 
 }  // namespace hexpen::render

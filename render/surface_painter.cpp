@@ -2,8 +2,6 @@
 
 #include <epoxy/gl.h>
 
-#include <cmath>
-
 #include "render/shader_program.hpp"
 
 namespace hexpen::render {
@@ -41,30 +39,12 @@ struct Vertex {
 
 }  // namespace
 
-std::array<float, 3> surface_colour(int id) {
-  // Golden-angle hues keep neighbouring ids apart; soft saturation for a CAD look.
-  double hue = std::fmod(id * 137.508, 360.0) / 60.0;
-  double x = 1 - std::abs(std::fmod(hue, 2.0) - 1);
-  double r = 0, g = 0, b = 0;
-  switch (static_cast<int>(hue)) {
-    case 0: r = 1, g = x; break;
-    case 1: r = x, g = 1; break;
-    case 2: g = 1, b = x; break;
-    case 3: g = x, b = 1; break;
-    case 4: r = x, b = 1; break;
-    default: r = 1, b = x; break;
-  }
-  auto soften = [](double c) { return float(0.35 + 0.55 * c); };
-  return {soften(r), soften(g), soften(b)};
-}
-
-SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh, const std::map<int, std::array<float, 3>>& colours)
+SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh, const std::vector<std::array<float, 3>>& triangle_colours)
     : program_(std::make_unique<ShaderProgram>(kVertexShader, kFragmentShader)) {
   std::vector<Vertex> vertices;
   vertices.reserve(mesh.triangles.size() * 3);
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const auto own = colours.find(mesh.triangle_surface[t]);
-    const auto colour = own != colours.end() ? own->second : surface_colour(mesh.triangle_surface[t]);
+    const std::array<float, 3> colour = t < triangle_colours.size() ? triangle_colours[t] : std::array{0.7f, 0.7f, 0.7f};
     for (auto index : mesh.triangles[t]) {
       const auto& p = mesh.positions[index];
       const auto& n = mesh.normals[index];
@@ -91,12 +71,7 @@ SurfacePainter::~SurfacePainter() {
 }
 
 void SurfacePainter::draw(const pen::Camera& camera) const {
-  glUseProgram(program_->id());
-  Eigen::Matrix4f view = camera.view().cast<float>();
-  Eigen::Matrix4f projection = camera.projection().cast<float>();
-  // Eigen is column-major, as GL expects.
-  glUniformMatrix4fv(program_->uniform("view"), 1, GL_FALSE, view.data());
-  glUniformMatrix4fv(program_->uniform("projection"), 1, GL_FALSE, projection.data());
+  program_->use(camera);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
   glBindVertexArray(0);

@@ -1,7 +1,6 @@
 #pragma once
-// Draws the model's triangulated surfaces, each surface in its own colour, lit from the eye.
+// Draws lit triangles, each in its own colour, lit from the eye: the model's surfaces or a mesh's faces.
 #include <array>
-#include <map>
 #include <memory>
 #include <vector>
 
@@ -12,13 +11,10 @@ namespace hexpen::render {
 
 class ShaderProgram;
 
-// The colour of surface `id` (1-based): a fixed palette so a surface keeps its colour.
-std::array<float, 3> surface_colour(int id);
-
 class SurfacePainter {
  public:
-  // Needs a current GL context. `colours` overrides the palette for the surfaces it names.
-  explicit SurfacePainter(const core::TriangleMesh& mesh, const std::map<int, std::array<float, 3>>& colours = {});
+  // Needs a current GL context. One colour per triangle.
+  SurfacePainter(const core::TriangleMesh& mesh, const std::vector<std::array<float, 3>>& triangle_colours);
   ~SurfacePainter();
   SurfacePainter(const SurfacePainter&) = delete;
   SurfacePainter& operator=(const SurfacePainter&) = delete;

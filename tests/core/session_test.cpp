@@ -41,6 +41,17 @@ TEST(Session, WebcutsABrickIntoTwoVolumesThatShareTheCutFace) {
   EXPECT_EQ(s.model().unmerged_overlaps(), 0);
 }
 
+TEST(Session, PreviewsACutWithoutDoingIt) {
+  Session s;
+  s.execute("brick x 10 y 20 z 30");
+  const Model preview = s.preview("webcut volume 1 with plane xplane offset 2");
+  EXPECT_EQ(preview.volumes().size(), 2u);
+  EXPECT_EQ(s.model().volumes().size(), 1u);  // the model, history and undo are as they were
+  EXPECT_EQ(s.history().size(), 1u);
+  EXPECT_THROW(s.preview("undo"), CommandError);
+  EXPECT_THROW(s.preview("webcut volume 9 with plane xplane"), CommandError);
+}
+
 TEST(Session, CutsWithAGeneralPlaneAndConservesVolume) {
   Session s;
   s.execute("brick x 10");

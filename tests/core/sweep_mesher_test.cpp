@@ -6,10 +6,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "core/cad_io.hpp"
 #include "core/mesh_export.hpp"
+#include "core/mesh_import.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
 #include "tests/shared_data.hpp"
@@ -133,6 +135,36 @@ TEST(SweepMesher, GmshReadsTheMshFileAndAgreesOnTheScaledJacobian) {
   EXPECT_LE(ours_min, gmsh_min + 1e-9);  // ours adds the centre term to the corners
   EXPECT_NEAR(ours_min, gmsh_min, 0.05);
   gmsh::clear();
+  fs::remove(path);
+}
+
+TEST(SweepMesher, ReadsItsOwnMshBackWithTheSameHexesAndQuality) {
+  MeshOptions o;
+  o.size = 6;
+  const auto r = mesh_model(decomposed_two_hole_block(), o);
+  const auto path = temp_file("two_hole_back.msh");
+  write_mesh(r.mesh, r.scaled_jacobian, path.string());
+  const HexMesh back = read_hex_mesh(path.string());
+  EXPECT_EQ(back.nodes.size(), r.mesh.nodes.size());
+  ASSERT_EQ(back.hexes.size(), r.mesh.hexes.size());
+  EXPECT_EQ(back.blocks.size(), r.mesh.blocks.size());
+  double worst = 1;
+  for (std::size_t h = 0; h < back.hexes.size(); ++h) worst = std::min(worst, hex_scaled_jacobian(back, int(h)));
+  EXPECT_NEAR(worst, r.quality.min, 1e-9);
+  fs::remove(path);
+}
+
+TEST(SweepMesher, ABadMeshFileIsNamedInTheError) {
+  const auto path = temp_file("garbage.msh");
+  std::ofstream(path) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2\n";
+  try {
+    read_hex_mesh(path.string());
+    FAIL() << "a truncated .msh was read";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("garbage.msh"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(read_hex_mesh("/nonexistent/x.msh"), ModelError);
+  EXPECT_THROW(read_hex_mesh(temp_file("mesh.vtu").string()), ModelError);
   fs::remove(path);
 }
 

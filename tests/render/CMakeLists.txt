@@ -7,3 +7,7 @@ hexpen_test(test_render_regions
   SOURCES sweep_regions_test.cpp
   LIBS hexpen_render
   LABEL sanitize)
+hexpen_test(test_render_scene
+  SOURCES scene_test.cpp
+  LIBS hexpen_render
+  LABEL sanitize)

@@ -1,0 +1,62 @@
+#pragma once
+// What the viewer and snapshots draw, as plain data built from the model, the pen session and
+// the mesh: lit triangles with a colour each (the model's surfaces, or a hex mesh's boundary
+// coloured by element quality) and 3D lines (curves, sweep arrows, the current stroke, the
+// cutting sheet's outline). The 2D overlay (ink, histogram) is render/ink.hpp's.
+#include <array>
+#include <map>
+#include <vector>
+
+#include "core/hex_mesh.hpp"
+#include "core/model.hpp"
+#include "core/triangle_mesh.hpp"
+#include "core/webcut.hpp"  // Polyline
+#include "render/ink.hpp"
+
+namespace hexpen::render {
+
+using Colour = std::array<float, 3>;
+
+struct SceneLine {
+  std::vector<std::array<float, 3>> points;
+  Colour colour{};
+};
+
+struct Scene {
+  core::TriangleMesh triangles;
+  std::vector<Colour> triangle_colours;  // one per triangle
+  std::vector<SceneLine> lines;
+  std::vector<SceneLine> top_lines;  // drawn over the surfaces: arrows inside the solid, strokes, sheets
+};
+
+// The colour of surface `id` (1-based): a fixed palette so a surface keeps its colour.
+Colour surface_colour(int id);
+
+// The model's surfaces, each in its `surface_colours` entry or else its palette colour, and its
+// curves in dark grey.
+Scene model_scene(const core::TriangleMesh& surfaces, const std::map<int, Colour>& surface_colours = {});
+
+// An arrow through each sweepable volume's centroid along its sweep direction (source to
+// target, core/sweep_mesher.hpp), as long as the sweep.
+void add_sweep_arrows(const core::Model& model, Scene& scene);
+
+// A polyline among the scene's top lines.
+void add_polyline(const core::Polyline& points, const Colour& colour, Scene& scene);
+
+// The sheet swept from `path` along `direction` by `length`: both ends of the sweep and a
+// ruling every few points, so the user sees where it will cut.
+void add_sheet_outline(const core::Polyline& path, const core::Point3& direction, double length, const Colour& colour,
+                       Scene& scene);
+
+// Red (scaled Jacobian 0 or below) through yellow (0.5) to green (1).
+Colour quality_colour(double scaled_jacobian);
+
+// The hex mesh's boundary faces, each in its hex's quality colour, with the quads' edges.
+Scene mesh_scene(const core::HexMesh& mesh, const std::vector<double>& scaled_jacobian);
+
+// Ten bars of the scaled Jacobian's histogram (0..1 in tenths, coloured by quality) in the
+// rectangle (x, y, width, height) of the window, tallest bar full height. Appends to `out`.
+void append_quality_histogram(const std::vector<double>& scaled_jacobian, float x, float y, float width, float height,
+                              std::vector<FlatVertex>& out);
+
+}  // namespace hexpen::render
