@@ -57,6 +57,7 @@ pkg_check_modules(LIBWACOM REQUIRED IMPORTED_TARGET libwacom)
 pkg_check_modules(LIBUDEV REQUIRED IMPORTED_TARGET libudev)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED CONFIG)
 # Gmsh (quad meshing of source faces) and Exodus II (mesh export) ship no CMake config in Debian.

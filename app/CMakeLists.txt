@@ -12,6 +12,7 @@ add_executable(hexpen
   session_command.cpp
   analyze_command.cpp
   snapshot_command.cpp
+  view_command.cpp
 )
 target_compile_definitions(hexpen PRIVATE HEXPEN_VERSION="${PROJECT_VERSION}"
   HEXPEN_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

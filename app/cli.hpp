@@ -42,5 +42,6 @@ void add_mesh_command(CLI::App& app);
 void add_session_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_snapshot_command(CLI::App& app);
+void add_view_command(CLI::App& app);
 
 }  // namespace hexpen::app

@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   hexpen::app::add_session_command(app);
   hexpen::app::add_analyze_command(app);
   hexpen::app::add_snapshot_command(app);
+  hexpen::app::add_view_command(app);
 
   try {
     app.parse(argc, argv);

@@ -4,9 +4,12 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli.hpp"
 #include "gestures/stroke_dataset.hpp"
 #include "input/replay_summary.hpp"
+#include "pen/pen_session.hpp"
 
 namespace hexpen::app {
 namespace {
@@ -21,9 +24,11 @@ std::filesystem::path user_config_dir() {
 
 CaptureStrokes drawn_strokes(const std::string& capture) {
   const auto replay = input::replay_recording(capture, input::RecordingFormat::Auto, true);
-  for (const auto& device : replay.devices) {
+  for (std::size_t d = 0; d < replay.devices.size(); ++d) {
+    const auto& device = replay.devices[d];
     if (device.stroke_list.empty()) continue;
     CaptureStrokes c;
+    c.device_index = d;
     for (const auto& s : device.stroke_list) c.strokes.push_back(drawn_stroke(s));
     c.width_mm = device.width_mm, c.height_mm = device.height_mm;
     if (c.width_mm <= 0 || c.height_mm <= 0)
@@ -32,6 +37,12 @@ CaptureStrokes drawn_strokes(const std::string& capture) {
     return c;
   }
   throw UserError(capture + ": no pen strokes in this capture");
+}
+
+nlohmann::json outcome_json(const pen::StrokeOutcome& o) {
+  return {{"role", o.role},       {"gesture", o.gesture}, {"score", o.score},
+          {"action", o.action},   {"primitive", o.primitive}, {"surface", o.surface},
+          {"volume", o.volume},   {"commands", o.commands},  {"message", o.message}};
 }
 
 std::string GestureFiles::templates_path() const {

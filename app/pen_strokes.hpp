@@ -4,10 +4,16 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "gestures/gesture_bindings.hpp"
 #include "gestures/recogniser.hpp"
 #include "gestures/stroke_role.hpp"
 #include "input/stroke.hpp"
+
+namespace hexpen::pen {
+struct StrokeOutcome;
+}
 
 namespace hexpen::app {
 
@@ -22,6 +28,7 @@ inline gestures::DrawnStroke drawn_stroke(const input::Stroke& s) {
 }
 
 struct CaptureStrokes {
+  std::size_t device_index = 0;                // the capture's device they come from
   std::vector<gestures::DrawnStroke> strokes;  // in tablet mm
   double width_mm = 0, height_mm = 0;          // the tablet's area (from the device, else the strokes' extent)
 };
@@ -40,5 +47,8 @@ struct GestureFiles {
   gestures::GestureBindings bindings() const;
   gestures::Recogniser recogniser(const gestures::GestureBindings& bindings) const;
 };
+
+// One stroke's outcome as `hexpen session --json` and `hexpen view --json` print it.
+nlohmann::json outcome_json(const pen::StrokeOutcome& o);
 
 }  // namespace hexpen::app

@@ -49,9 +49,9 @@ void run_session(const SessionOptions& opt) {
   nlohmann::json outcomes = nlohmann::json::array();
   for (const auto& g : pen::captured_gestures(capture.strokes, mapping)) {
     const auto o = pen.handle(g.pixels, g.barrel);
-    outcomes.push_back({{"first_stroke", g.first_stroke}, {"strokes", g.strokes}, {"role", o.role},
-                        {"gesture", o.gesture}, {"score", o.score}, {"action", o.action}, {"primitive", o.primitive},
-                        {"surface", o.surface}, {"volume", o.volume}, {"commands", o.commands}, {"message", o.message}});
+    auto entry = outcome_json(o);
+    entry["first_stroke"] = g.first_stroke, entry["strokes"] = g.strokes;
+    outcomes.push_back(std::move(entry));
     if (!opt.json)
       std::cout << "stroke " << g.first_stroke << ": " << o.role << (o.action.empty() ? "" : " " + o.action) << " — "
                 << o.message << "\n";

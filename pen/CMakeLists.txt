@@ -5,5 +5,6 @@ hexpen_library(hexpen_pen
   SOURCES
   camera.cpp
   pen_session.cpp
+  pointer_strokes.cpp
   PUBLIC hexpen_core hexpen_gestures hexpen_input Eigen3::Eigen
 )

@@ -67,6 +67,23 @@ Eigen::Vector3d Camera::project(const Eigen::Vector3d& world, int width, int hei
   return {(ndc.x() + 1) / 2 * width, (1 - ndc.y()) / 2 * height, (ndc.z() + 1) / 2};
 }
 
+void Camera::orbit(double dx_px, double dy_px) {
+  yaw_deg = std::fmod(yaw_deg - 0.4 * dx_px, 360.0);
+  pitch_deg = std::clamp(pitch_deg + 0.4 * dy_px, -89.9, 89.9);
+}
+
+void Camera::pan(double dx_px, double dy_px, int height) {
+  // At the target's depth one pixel spans this many mm.
+  const double mm_per_px = 2 * distance * std::tan(rad(fov_y_deg) / 2) / std::max(height, 1);
+  const Eigen::Matrix4d v = view();
+  const Eigen::Vector3d right = v.block<1, 3>(0, 0).transpose(), up = v.block<1, 3>(1, 0).transpose();
+  target += mm_per_px * (-dx_px * right + dy_px * up);
+}
+
+void Camera::zoom(double factor) {
+  if (std::isfinite(factor) && factor > 0) distance = std::clamp(distance / factor, 1e-6, 1e9);
+}
+
 ViewAngles view_angles(const std::string& view) {
   if (view == "top") return {0, 89.9};
   if (view == "front") return {0, 0};

@@ -32,6 +32,13 @@ class Camera {
   // Pixel of a world point (x right, y down), and its depth in 0..1; inverse of ray_through.
   Eigen::Vector3d project(const Eigen::Vector3d& world, int width, int height) const;
 
+  // Navigation, as the viewer's mouse and pen buttons drive it. A drag of (dx, dy) pixels:
+  // orbit turns 0.4 degrees per pixel (pitch kept within +-89.9); pan moves the target so the
+  // point under the cursor follows it; zoom divides the distance by `factor`.
+  void orbit(double dx_px, double dy_px);
+  void pan(double dx_px, double dy_px, int height);
+  void zoom(double factor);
+
   double near_plane() const { return distance * 0.01; }
   double far_plane() const { return distance * 10; }
 };

@@ -10,7 +10,9 @@ hexpen_library(hexpen_render
   ink.cpp
   scene.cpp
   scene_painter.cpp
+  hud.cpp
+  viewer.cpp
   snapshot.cpp
   PUBLIC hexpen_pen hexpen_core Eigen3::Eigen
-  PRIVATE glfw PkgConfig::EPOXY PkgConfig::STB
+  PRIVATE PkgConfig::IMGUI glfw PkgConfig::EPOXY PkgConfig::STB
 )

@@ -1,0 +1,379 @@
+#include "render/viewer.hpp"
+
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+
+#include "core/sweep_mesher.hpp"
+#include "core/tessellate.hpp"
+#include "input/tablet_mapping.hpp"
+#include "pen/pointer_strokes.hpp"
+#include "render/flat_painter.hpp"
+#include "render/gl_context.hpp"
+#include "render/hud.hpp"
+#include "render/scene_painter.hpp"
+#include "render/snapshot.hpp"
+
+namespace hexpen::render {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using gestures::GestureAction;
+
+constexpr std::pair<double, double> kDefaultTabletMm{216, 135};  // a medium tablet's active area
+constexpr Colour kStrokeColour{0.05f, 0.1f, 0.45f}, kSheetColour{0.95f, 0.55f, 0.05f};
+
+enum class Navigation { None, Orbit, Pan, Zoom };
+
+std::string verdict_text(const core::SweepVerdict& v) {
+  std::string t = "volume " + std::to_string(v.volume_id) + ": ";
+  if (!v.sweepable) return t + "not sweepable: " + v.reason;
+  return t + v.scheme + " from surface " + std::to_string(v.source_surface) + " to surface " +
+         std::to_string(v.target_surface);
+}
+
+class Viewer {
+ public:
+  Viewer(core::Session& session, gestures::Recogniser recogniser, gestures::GestureBindings bindings,
+         input::PenSource* pen, std::pair<double, double> tablet_area_mm, const ViewerOptions& options)
+      : options_(options),
+        context_(options.width, options.height, options.visible),
+        session_(session),
+        pen_session_(session, start_camera(session, options), {options.width, options.height}, std::move(recogniser),
+                     std::move(bindings)),
+        camera_(pen_session_.camera()),
+        source_(pen),
+        tablet_mm_(tablet_area_mm.first > 0 && tablet_area_mm.second > 0 ? tablet_area_mm : kDefaultTabletMm) {
+    GLFWwindow* w = context_.window();
+    glfwSetWindowUserPointer(w, this);
+    // Ours first: the HUD chains to them.
+    glfwSetMouseButtonCallback(w, [](GLFWwindow* w, int b, int a, int m) { self(w).mouse_button(b, a, m); });
+    glfwSetCursorPosCallback(w, [](GLFWwindow* w, double x, double y) { self(w).cursor(x, y); });
+    glfwSetScrollCallback(w, [](GLFWwindow* w, double, double dy) { self(w).scroll(dy); });
+    glfwSetKeyCallback(w, [](GLFWwindow* w, int k, int, int a, int m) { self(w).key(k, a, m); });
+    glfwSwapInterval(options.vsync ? 1 : 0);
+    if (options.hud) hud_ = std::make_unique<Hud>(w);
+    flat_ = std::make_unique<FlatPainter>();
+    state_.input = pen ? pen->describe() : "mouse";
+    state_.message = "draw on the model; gestures with the barrel button or the right mouse button";
+  }
+
+  ViewerReport run() {
+    const auto start = Clock::now();
+    std::vector<double> frame_ms;
+    bool last = false;
+    while (!last) {
+      const auto frame_start = Clock::now();
+      glfwPollEvents();
+      read_pen();
+      while (auto ready = strokes_.take(now_ms())) handle(*ready);
+      resize_if_needed();
+      const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+      last = glfwWindowShouldClose(context_.window()) ||
+             (options_.max_frames > 0 && report_.frames + 1 >= options_.max_frames) ||
+             (options_.max_seconds > 0 && elapsed >= options_.max_seconds) ||
+             (options_.exit_after_replay && source_ended_ && !strokes_.pressed() && strokes_.ink().empty());
+      if (scene_dirty_) rebuild_scene();
+      draw();
+      if (last && !options_.screenshot.empty()) write_png(read_framebuffer(fb_width_, fb_height_), options_.screenshot);
+      glfwSwapBuffers(context_.window());
+      glFinish();
+      const auto drawn = Clock::now();
+      for (const auto& arrival : undrawn_) {
+        const double ms = std::chrono::duration<double, std::milli>(drawn - arrival.time).count();
+        report_.ink_latency_ms_mean += ms;
+        report_.ink_latency_ms_max = std::max(report_.ink_latency_ms_max, ms);
+        if (report_.frames > arrival.frame + 1) ++report_.ink_frames_late;
+      }
+      report_.ink_samples += undrawn_.size();
+      undrawn_.clear();
+      frame_ms.push_back(std::chrono::duration<double, std::milli>(drawn - frame_start).count());
+      state_.frame_ms = frame_ms.back();
+      ++report_.frames;
+    }
+    if (report_.ink_samples) report_.ink_latency_ms_mean /= double(report_.ink_samples);
+    if (!frame_ms.empty()) {
+      double sum = 0;
+      for (double m : frame_ms) sum += m;
+      report_.frame_ms_mean = sum / double(frame_ms.size());
+      std::sort(frame_ms.begin(), frame_ms.end());
+      report_.frame_ms_p95 = frame_ms[std::min(frame_ms.size() - 1, std::size_t(0.95 * double(frame_ms.size())))];
+      report_.frame_ms_max = frame_ms.back();
+    }
+    return report_;
+  }
+
+ private:
+  struct Arrival {
+    Clock::time_point time;
+    int frame = 0;
+  };
+
+  static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
+
+  static pen::Camera start_camera(const core::Session& session, const ViewerOptions& o) {
+    const auto box = session.model().summary().bbox;
+    return pen::framed_view(o.view, {box[0], box[1], box[2]}, {box[3], box[4], box[5]}, double(o.width) / o.height);
+  }
+
+  double now_ms() const { return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count(); }
+
+  void inked_sample() { undrawn_.push_back({Clock::now(), report_.frames}); }
+
+  void view_changed() {
+    camera_.aspect = double(width_) / std::max(height_, 1);
+    pen_session_.set_view(camera_, {width_, height_});
+  }
+
+  void resize_if_needed() {
+    int w = 0, h = 0;
+    glfwGetWindowSize(context_.window(), &w, &h);
+    glfwGetFramebufferSize(context_.window(), &fb_width_, &fb_height_);
+    if (w > 0 && h > 0 && (w != width_ || h != height_)) {
+      width_ = w, height_ = h;
+      view_changed();
+    }
+  }
+
+  // --- pointer input: the mouse ---
+  void mouse_button(int button, int action, int mods) {
+    double x = 0, y = 0;
+    glfwGetCursorPos(context_.window(), &x, &y);
+    if (action == GLFW_RELEASE) {
+      if (strokes_.pressed() && !pen_down_) strokes_.release(now_ms());
+      navigation_ = Navigation::None;
+      state_.mode = "";
+      return;
+    }
+    if (hud_ && hud_->wants_pointer()) return;
+    last_x_ = x, last_y_ = y;
+    const bool shift = mods & GLFW_MOD_SHIFT;
+    if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
+      navigation_ = shift ? Navigation::Pan : Navigation::Orbit;
+      state_.mode = shift ? "pan" : "orbit";
+    } else if (button == GLFW_MOUSE_BUTTON_LEFT || button == GLFW_MOUSE_BUTTON_RIGHT) {
+      const bool gesture = button == GLFW_MOUSE_BUTTON_RIGHT || shift;
+      strokes_.press(x, y, 1.0, now_ms(), gesture);
+      inked_sample();
+      state_.mode = gesture ? "gesture (mouse)" : "draw (mouse)";
+    }
+  }
+
+  void cursor(double x, double y) {
+    if (strokes_.pressed() && !pen_down_) {
+      strokes_.move(x, y, 1.0, now_ms());
+      inked_sample();
+    }
+    navigate(x, y);
+  }
+
+  void navigate(double x, double y) {
+    const double dx = x - last_x_, dy = y - last_y_;
+    last_x_ = x, last_y_ = y;
+    switch (navigation_) {
+      case Navigation::None: return;
+      case Navigation::Orbit: camera_.orbit(dx, dy); break;
+      case Navigation::Pan: camera_.pan(dx, dy, height_); break;
+      case Navigation::Zoom: camera_.zoom(std::pow(1.01, -dy)); break;
+    }
+    view_changed();
+  }
+
+  void scroll(double dy) {
+    if (hud_ && hud_->wants_pointer()) return;
+    camera_.zoom(std::pow(1.1, dy));
+    view_changed();
+  }
+
+  void key(int key, int action, int mods) {
+    if (action != GLFW_PRESS) return;
+    if (hud_ && hud_->wants_keyboard()) return;
+    const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+    if (ctrl && key == GLFW_KEY_Z) perform(shift ? GestureAction::Redo : GestureAction::Undo);
+    else if (ctrl && key == GLFW_KEY_Y) perform(GestureAction::Redo);
+    else if (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER) perform(GestureAction::Accept);
+    else if (key == GLFW_KEY_ESCAPE) perform(GestureAction::Cancel);
+    else if (key == GLFW_KEY_I) perform(GestureAction::ImprintMerge);
+    else if (key == GLFW_KEY_M) perform(GestureAction::Mesh);
+    else if (key == GLFW_KEY_S) perform(GestureAction::ToggleSnapping);
+    else if (key == GLFW_KEY_R) regions_ = !regions_, scene_dirty_ = true;
+    else if (key == GLFW_KEY_H) show_mesh_ = !show_mesh_, scene_dirty_ = true;
+    else if (key == GLFW_KEY_F) fit();
+    else if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(context_.window(), GLFW_TRUE);
+  }
+
+  // --- pointer input: the tablet ---
+  void read_pen() {
+    if (!source_ || source_ended_) return;
+    samples_.clear();
+    const auto status = source_->read(samples_, 0);
+    const input::TabletMapping mapping(tablet_mm_.first, tablet_mm_.second, {0, 0, double(width_), double(height_)});
+    for (const auto& s : samples_) pen_sample(s, mapping.map(s.x_mm, s.y_mm));
+    if (status == input::PenSource::Status::Ended) {
+      source_ended_ = true;
+      if (pen_down_) pen_up();
+      report_.source_end = source_->describe() + ": ended";
+    }
+  }
+
+  void pen_sample(const input::PenSample& s, input::ScreenPoint p) {
+    const double t = double(s.time_us) / 1000.0;
+    const bool barrel1 = s.buttons & input::kBarrel1, barrel2 = s.buttons & input::kBarrel2;
+    if (s.contact && !pen_down_) {
+      pen_down_ = true;
+      last_x_ = p.x, last_y_ = p.y;
+      if (s.tool == input::Tool::Eraser) navigation_ = Navigation::Zoom, state_.mode = "zoom (eraser)";
+      else if (barrel1 && barrel2) navigation_ = Navigation::Pan, state_.mode = "pan (pen)";
+      else if (barrel2) navigation_ = Navigation::Orbit, state_.mode = "orbit (pen)";
+      else {
+        strokes_.press(p.x, p.y, s.pressure, t, barrel1);
+        inked_sample();
+        state_.mode = barrel1 ? "gesture (pen)" : "draw (pen)";
+      }
+    } else if (s.contact) {
+      if (navigation_ != Navigation::None) {
+        navigate(p.x, p.y);
+      } else {
+        if (barrel1) strokes_.hold_barrel();
+        strokes_.move(p.x, p.y, s.pressure, t);
+        inked_sample();
+      }
+    } else if (pen_down_) {
+      pen_up();
+    }
+  }
+
+  void pen_up() {
+    pen_down_ = false;
+    if (navigation_ == Navigation::None) strokes_.release(now_ms());
+    navigation_ = Navigation::None;
+    state_.mode = "";
+  }
+
+  // --- what strokes, keys and buttons do ---
+  void handle(const pen::ReadyStrokes& ready) { record(pen_session_.handle(ready.strokes, ready.barrel)); }
+  void perform(GestureAction action) { record(pen_session_.perform(action)); }
+
+  void record(const pen::StrokeOutcome& o) {
+    if (o.role == "command")
+      state_.last_gesture = (o.gesture.empty() ? std::string("key") : o.gesture) + " -> " + o.action;
+    state_.message = o.message;
+    report_.outcomes.push_back(o);
+    if (o.action == "mesh" && pen_session_.last_mesh()) show_mesh_ = true;
+    scene_dirty_ = true;
+  }
+
+  void fit() {
+    const auto box = session_.model().summary().bbox;
+    camera_.fit({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
+    view_changed();
+  }
+
+  void rebuild_scene() {
+    scene_dirty_ = false;
+    const core::Model* shown = &session_.model();
+    std::optional<core::Model> preview;
+    state_.previewing = false;
+    if (regions_)
+      if (const auto cut = pen_session_.cut_command()) {
+        try {
+          preview = session_.preview(*cut);
+          shown = &*preview;
+          state_.previewing = true;
+        } catch (const core::CommandError& e) {
+          state_.message += std::string(" (the cut cannot be previewed: ") + e.what() + ")";
+        }
+      }
+    Scene scene;
+    const auto& mesh = pen_session_.last_mesh();
+    if (show_mesh_ && mesh) {
+      scene = mesh_scene(mesh->mesh, mesh->scaled_jacobian);
+    } else {
+      scene = model_scene(core::tessellate(*shown), regions_ ? sweep_region_colours(*shown) : std::map<int, Colour>{});
+      if (regions_) add_sweep_arrows(*shown, scene);
+    }
+    if (const auto* stroke = pen_session_.current_stroke()) add_polyline(*stroke, kStrokeColour, scene);
+    if (const auto sheet = pen_session_.sheet_preview())
+      add_sheet_outline(sheet->path, sheet->direction, sheet->length, kSheetColour, scene);
+    report_.triangles = scene.triangles.triangles.size();
+    painter_ = std::make_unique<ScenePainter>(scene);
+
+    state_.verdicts.clear();
+    for (int id : shown->volume_ids()) state_.verdicts.push_back(verdict_text(core::sweep_verdict(*shown, id)));
+    state_.log = session_.history();
+    state_.can_undo = session_.can_undo(), state_.can_redo = session_.can_redo();
+    state_.snapping = pen_session_.snapping(), state_.regions = regions_, state_.showing_mesh = show_mesh_ && mesh;
+    if (mesh) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%zu hexes; scaled Jacobian min %.3f, mean %.3f", mesh->mesh.hexes.size(),
+                    mesh->quality.min, mesh->quality.mean);
+      state_.mesh_summary = text;
+      state_.histogram.assign(10, 0);
+      for (double q : mesh->scaled_jacobian) state_.histogram[std::size_t(std::clamp(q, 0.0, 0.999) * 10)] += 1;
+    }
+  }
+
+  void draw() {
+    glViewport(0, 0, fb_width_, fb_height_);
+    clear_for_scene();
+    if (painter_) painter_->draw(camera_);
+    ink_.clear();
+    for (const auto* stroke : strokes_.ink()) {
+      std::vector<InkPoint> points;
+      for (const auto& p : *stroke) points.push_back({float(p.x), float(p.y), float(p.pressure)});
+      append_ink_ribbon(points, {}, ink_);
+    }
+    flat_->draw(ink_, width_, height_);
+    if (hud_) {
+      switch (hud_->draw(state_)) {
+        case HudRequest::None: break;
+        case HudRequest::Undo: perform(GestureAction::Undo); break;
+        case HudRequest::Redo: perform(GestureAction::Redo); break;
+        case HudRequest::Accept: perform(GestureAction::Accept); break;
+        case HudRequest::Cancel: perform(GestureAction::Cancel); break;
+        case HudRequest::ImprintMerge: perform(GestureAction::ImprintMerge); break;
+        case HudRequest::Mesh: perform(GestureAction::Mesh); break;
+        case HudRequest::ToggleSnapping: perform(GestureAction::ToggleSnapping); break;
+        case HudRequest::ToggleRegions: regions_ = !regions_, scene_dirty_ = true; break;
+        case HudRequest::ToggleMesh: show_mesh_ = !show_mesh_, scene_dirty_ = true; break;
+        case HudRequest::Fit: fit(); break;
+      }
+    }
+  }
+
+  ViewerOptions options_;
+  GlContext context_;
+  core::Session& session_;
+  pen::PenSession pen_session_;
+  pen::Camera camera_;
+  input::PenSource* source_;
+  std::pair<double, double> tablet_mm_;
+  std::unique_ptr<Hud> hud_;
+  std::unique_ptr<FlatPainter> flat_;
+  std::unique_ptr<ScenePainter> painter_;
+  pen::PointerStrokes strokes_;
+  std::vector<input::PenSample> samples_;
+  std::vector<FlatVertex> ink_;
+  std::vector<Arrival> undrawn_;
+  HudState state_;
+  ViewerReport report_;
+  Navigation navigation_ = Navigation::None;
+  double last_x_ = 0, last_y_ = 0;
+  int width_ = options_.width, height_ = options_.height, fb_width_ = options_.width, fb_height_ = options_.height;
+  bool pen_down_ = false, source_ended_ = false, regions_ = true, show_mesh_ = false, scene_dirty_ = true;
+};
+
+}  // namespace
+
+ViewerReport run_viewer(core::Session& session, gestures::Recogniser recogniser, gestures::GestureBindings bindings,
+                        input::PenSource* pen, std::pair<double, double> tablet_area_mm, const ViewerOptions& options) {
+  Viewer viewer(session, std::move(recogniser), std::move(bindings), pen, tablet_area_mm, options);
+  return viewer.run();
+}
+
+}  // namespace hexpen::render
