@@ -1,9 +1,11 @@
 // `hexpen demo`: the main job on the bundled default model. It builds the two-hole block, writes
-// it as STEP, runs the bundled decomposition journal on it through a Session (which records its
-// own journal), sweeps the pieces into one all-hex mesh, renders a picture, then replays the
-// bundled pen capture of the same decomposition through the pen session, and prints it all.
+// it as STEP, replays the bundled pen capture on it through the pen session (a stroke between
+// the holes, an alpha to cut, a triangle to imprint and merge, a rectangle to mesh), which
+// records its journal, then writes the decomposed STEP, the all-hex mesh and pictures before and
+// after, checks the same cut typed as a journal, and prints the quality.
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +16,6 @@
 #include "core/sweep_mesher.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
-#include "input/tablet_mapping.hpp"
 #include "pen/pen_session.hpp"
 #include "render/render_error.hpp"
 #include "render/snapshot.hpp"
@@ -23,7 +24,7 @@ namespace hexpen::app {
 namespace {
 
 struct DemoOptions {
-  std::string out_dir = "out/demo";
+  std::string out_dir = "hexpen-demo";
   std::string journal = HEXPEN_DATA_DIR "/demo/cut_between_holes.jou";
   std::string capture = HEXPEN_DATA_DIR "/demo/two_hole_block_session.evemu";
   bool json = false;
@@ -41,106 +42,123 @@ void run_demo(const DemoOptions& opt) {
   std::error_code ec;
   fs::create_directories(opt.out_dir, ec);
   if (ec) throw UserError(opt.out_dir + ": cannot create directory: " + ec.message());
+  auto out = [&](const std::string& name) { return (fs::path(opt.out_dir) / name).string(); };
 
-  core::Model model = core::make_two_hole_block();
-  const std::string step_path = (fs::path(opt.out_dir) / "two_hole_block.step").string();
+  // The bundled model, written and read back.
+  const core::Model model = core::make_two_hole_block();
+  const std::string step_path = out("two_hole_block.step");
   core::export_step(model, step_path);
-  core::ModelSummary written = model.summary();
-  core::ModelSummary reread = core::import_cad(step_path).summary();
+  const core::ModelSummary written = model.summary();
+  const core::ModelSummary reread = core::import_cad(step_path).summary();
 
-  // The decomposition, as a user's session would record it.
-  const std::string session_journal = (fs::path(opt.out_dir) / "session.jou").string();
-  fs::remove(session_journal, ec);
-  core::Session session(session_journal, opt.out_dir);
-  const std::vector<core::CommandOutcome> outcomes = core::run_journal(session, opt.journal);
-  const core::Model& decomposed = session.model();
-  const core::TopologyReport topo = decomposed.topology();
-
-  // The all-hex mesh of the pieces, and its quality.
-  const core::MeshResult mesh = core::mesh_model(decomposed, {});
-  const std::string mesh_path = (fs::path(opt.out_dir) / "two_hole_block.msh").string();
-  core::write_mesh(mesh.mesh, mesh.scaled_jacobian, mesh_path);
-
-  // The same decomposition drawn with the pen: the bundled capture, seen from the top.
-  const std::string pen_journal = (fs::path(opt.out_dir) / "pen_session.jou").string();
-  fs::remove(pen_journal, ec);
-  core::Session pen_core(pen_journal);
-  pen_core.execute("import \"" + fs::absolute(step_path).string() + "\"");
+  // The main job: the bundled pen capture replayed through the pen session, seen from the top
+  // (a stroke between the holes, alpha to cut, triangle to imprint and merge, rectangle to mesh).
+  const std::string journal = out("session.jou");
+  fs::remove(journal, ec);
+  core::Session session(journal, opt.out_dir);
+  session.execute("import \"" + fs::absolute(step_path).string() + "\"");
   const pen::Viewport viewport;
   const GestureFiles files;
   const auto bindings = files.bindings();
-  pen::PenSession pen_session(pen_core, pen::framed_view("top", {0, 0, 0}, {100, 60, 40}, double(viewport.width) / viewport.height),
-                              viewport, files.recogniser(bindings), bindings);
-  const auto strokes = drawn_strokes(opt.capture);
-  const input::TabletMapping mapping(strokes.width_mm, strokes.height_mm,
-                                     {0, 0, double(viewport.width), double(viewport.height)});
-  std::vector<pen::StrokeOutcome> pen_outcomes;
-  for (const auto& g : pen::captured_gestures(strokes.strokes, mapping))
-    pen_outcomes.push_back(pen_session.handle(g.pixels, g.barrel));
+  pen::PenSession pen(session, pen::framed_model_view(session.model(), "top", viewport), viewport,
+                      files.recogniser(bindings), bindings);
+  std::optional<render::Scene> before;  // the uncut model's regions with the first stroke and its sheet
+  const auto replayed = replay_capture(pen, drawn_strokes(opt.capture), [&](const ReplayedGesture& r) {
+    if (!before && r.outcome.role == "geometry") {
+      before = render::region_scene(session.model());
+      render::add_pen_state(pen, *before);
+    }
+  });
+  const std::string decomposed_path = out("two_hole_block_decomposed.step");
+  session.execute("export step \"" + fs::absolute(decomposed_path).string() + "\"");
+  const core::Model& decomposed = session.model();
+  const core::TopologyReport topo = decomposed.topology();
+  const core::MeshResult mesh = pen.last_mesh() ? *pen.last_mesh() : core::mesh_model(decomposed, {});
+  const std::string mesh_path = out("two_hole_block.msh");
+  core::write_mesh(mesh.mesh, mesh.scaled_jacobian, mesh_path);
 
-  std::string png_path, picture_note;
+  // The same cut typed as a journal must give the same pieces; it runs in typed/ beside a copy
+  // of the model, so its export does not replace the pen session's.
+  const fs::path typed_dir = fs::path(opt.out_dir) / "typed";
+  fs::create_directories(typed_dir, ec);
+  fs::copy_file(step_path, typed_dir / "two_hole_block.step", fs::copy_options::overwrite_existing, ec);
+  core::Session typed_session("", typed_dir.string());
+  std::size_t typed_volumes = 0;
+  std::string typed_note;
+  try {
+    core::run_journal(typed_session, opt.journal);
+    typed_volumes = typed_session.model().volumes().size();
+  } catch (const core::CommandError& e) {
+    typed_note = e.what();
+  }
+
+  std::vector<std::string> pngs;
+  std::string picture_note;
   if (opt.picture) {
     try {
-      png_path = (fs::path(opt.out_dir) / "two_hole_block_decomposed.png").string();
-      render::write_png(render::snapshot(decomposed), png_path);
+      render::SnapshotOptions view;
+      if (before) render::write_png(render::snapshot(*before, {}, view), out("before.png")), pngs.push_back(out("before.png"));
+      render::write_png(render::snapshot(render::region_scene(decomposed), {}, view), out("after.png"));
+      pngs.push_back(out("after.png"));
+      render::write_png(render::mesh_snapshot(mesh.mesh, mesh.scaled_jacobian, decomposed, view), out("mesh.png"));
+      pngs.push_back(out("mesh.png"));
     } catch (const render::RenderError& e) {
-      png_path.clear();
       picture_note = e.what();
     }
   }
 
   if (opt.json) {
+    nlohmann::json strokes = nlohmann::json::array();
+    for (const auto& r : replayed) strokes.push_back(outcome_json(r.outcome));
+    nlohmann::json volumes = nlohmann::json::array();
+    for (const auto& v : decomposed.volumes())
+      volumes.push_back({{"id", v.id}, {"volume", v.volume}, {"faces", v.surfaces}});
     nlohmann::json j = {{"model", "two-hole block 100 x 60 x 40 mm"},
                         {"step", step_path},
                         {"summary", summary_json(written)},
                         {"step_reread", summary_json(reread)},
-                        {"journal", session_journal},
+                        {"capture", opt.capture},
+                        {"strokes", strokes},
+                        {"journal", journal},
+                        {"commands", session.history()},
                         {"decomposed", summary_json(decomposed.summary())},
+                        {"decomposed_step", decomposed_path},
+                        {"volumes", volumes},
                         {"shared_surfaces", topo.shared_surfaces},
                         {"free_surfaces", topo.free_surfaces},
-                        {"png", png_path},
+                        {"png", pngs},
                         {"mesh", {{"path", mesh_path}, {"hexes", mesh.mesh.hexes.size()}, {"nodes", mesh.mesh.nodes.size()},
                                   {"sj_min", mesh.quality.min}, {"sj_mean", mesh.quality.mean},
-                                  {"nonconformal_surfaces", mesh.nonconformal_surfaces}}}};
-    nlohmann::json volumes = nlohmann::json::array();
-    for (const auto& v : decomposed.volumes())
-      volumes.push_back({{"id", v.id}, {"volume", v.volume}, {"faces", v.surfaces}});
-    j["volumes"] = volumes;
+                                  {"sj_below_0_5", mesh.quality.below_0_5},
+                                  {"nonconformal_surfaces", mesh.nonconformal_surfaces}}},
+                        {"typed_journal", {{"path", opt.journal}, {"volumes", typed_volumes}, {"error", typed_note}}}};
     if (!picture_note.empty()) j["png_skipped"] = picture_note;
-    nlohmann::json pen_json = nlohmann::json::array();
-    for (const auto& o : pen_outcomes) pen_json.push_back({{"role", o.role}, {"action", o.action}, {"message", o.message}});
-    j["pen_session"] = {{"capture", opt.capture}, {"journal", pen_journal}, {"strokes", pen_json},
-                        {"volumes", pen_core.model().volumes().size()},
-                        {"sj_min", pen_session.last_mesh() ? pen_session.last_mesh()->quality.min : 0.0}};
     std::cout << j.dump(2) << "\n";
     return;
   }
   std::cout << "hexpen demo: two-hole block 100 x 60 x 40 mm, holes along z and y\n"
-            << "  volumes " << written.volumes << ", surfaces " << written.surfaces << ", curves "
-            << written.curves << ", vertices " << written.vertices << "\n"
-            << "  volume " << written.volume << " mm^3, area " << written.area << " mm^2\n"
-            << "  bbox (" << written.bbox[0] << ", " << written.bbox[1] << ", " << written.bbox[2]
-            << ") - (" << written.bbox[3] << ", " << written.bbox[4] << ", " << written.bbox[5]
-            << ")\n"
-            << "  wrote " << step_path << " (read back: " << reread.volumes << " volume, "
-            << reread.surfaces << " surfaces, volume " << reread.volume << " mm^3)\n"
-            << "  decomposition (" << opt.journal << "):\n";
-  for (const auto& o : outcomes) std::cout << "    " << o.text << "  -> " << o.message << "\n";
+            << "  wrote " << step_path << " (" << written.surfaces << " surfaces, " << written.volume
+            << " mm^3; read back: " << reread.surfaces << " surfaces, " << reread.volume << " mm^3)\n"
+            << "  pen session (" << opt.capture << ", drawn in the top view):\n";
+  for (const auto& r : replayed)
+    std::cout << "    " << r.outcome.role << (r.outcome.action.empty() ? "" : " " + r.outcome.action) << ": "
+              << r.outcome.message << "\n";
+  std::cout << "  journal " << journal << ":\n";
+  for (const auto& line : session.history()) std::cout << "    " << line << "\n";
   for (const auto& v : decomposed.volumes())
     std::cout << "  volume " << v.id << ": " << v.volume << " mm^3, " << v.surfaces << " surfaces\n";
-  std::cout << "  " << topo.shared_surfaces << " shared surface(s), " << topo.free_surfaces
-            << " free; journal " << session_journal << "\n";
+  std::cout << "  " << topo.shared_surfaces << " shared surface(s), " << topo.free_surfaces << " free; wrote "
+            << decomposed_path << "\n";
   for (const auto& v : mesh.volumes)
     std::cout << "  mesh of volume " << v.verdict.volume_id << ": " << v.verdict.scheme << ", " << v.hexes
               << " hexes, scaled Jacobian min " << v.sj_min << " mean " << v.sj_mean << "\n";
-  std::cout << "  wrote " << mesh_path << ": " << mesh.mesh.hexes.size() << " hexes, " << mesh.mesh.nodes.size()
-            << " nodes, " << mesh.nonconformal_surfaces << " nonconformal surfaces\n";
-  if (!png_path.empty()) std::cout << "  wrote " << png_path << "\n";
-  std::cout << "  pen session (" << opt.capture << ", the same cut drawn with the pen):\n";
-  for (const auto& o : pen_outcomes)
-    std::cout << "    " << o.role << (o.action.empty() ? "" : " " + o.action) << ": " << o.message << "\n";
-  std::cout << "  " << pen_core.model().volumes().size() << " volumes; journal " << pen_journal << "\n";
-  if (!picture_note.empty()) std::cout << "  picture skipped: " << picture_note << "\n";
+  std::cout << "  quality: " << mesh.mesh.hexes.size() << " hexes, scaled Jacobian min " << mesh.quality.min
+            << ", mean " << mesh.quality.mean << ", below 0.5: " << mesh.quality.below_0_5 << "; "
+            << mesh.nonconformal_surfaces << " nonconformal surfaces; wrote " << mesh_path << "\n";
+  for (const auto& png : pngs) std::cout << "  wrote " << png << "\n";
+  if (!picture_note.empty()) std::cout << "  pictures skipped: " << picture_note << "\n";
+  std::cout << "  the same cut typed (" << opt.journal << "): "
+            << (typed_note.empty() ? std::to_string(typed_volumes) + " volumes" : typed_note) << "\n";
 }
 
 }  // namespace

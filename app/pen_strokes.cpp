@@ -9,7 +9,7 @@
 #include "app/cli.hpp"
 #include "gestures/stroke_dataset.hpp"
 #include "input/replay_summary.hpp"
-#include "pen/pen_session.hpp"
+#include "input/tablet_mapping.hpp"
 
 namespace hexpen::app {
 namespace {
@@ -37,6 +37,19 @@ CaptureStrokes drawn_strokes(const std::string& capture) {
     return c;
   }
   throw UserError(capture + ": no pen strokes in this capture");
+}
+
+std::vector<ReplayedGesture> replay_capture(pen::PenSession& pen, const CaptureStrokes& capture,
+                                            const std::function<void(const ReplayedGesture&)>& after_each) {
+  const auto& view = pen.viewport();
+  const input::TabletMapping mapping(capture.width_mm, capture.height_mm, {0, 0, double(view.width), double(view.height)});
+  std::vector<ReplayedGesture> done;
+  for (auto& g : pen::captured_gestures(capture.strokes, mapping)) {
+    auto outcome = pen.handle(g.pixels, g.barrel);
+    done.push_back({std::move(g), std::move(outcome)});
+    if (after_each) after_each(done.back());
+  }
+  return done;
 }
 
 nlohmann::json outcome_json(const pen::StrokeOutcome& o) {

@@ -1,6 +1,7 @@
 #pragma once
 // Where the app turns the input layer's strokes into the gestures layer's, and finds the
 // gesture templates and bindings: shared by `hexpen gestures` and `hexpen session`.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,9 +12,7 @@
 #include "gestures/stroke_role.hpp"
 #include "input/stroke.hpp"
 
-namespace hexpen::pen {
-struct StrokeOutcome;
-}
+#include "pen/pen_session.hpp"
 
 namespace hexpen::app {
 
@@ -47,6 +46,16 @@ struct GestureFiles {
   gestures::GestureBindings bindings() const;
   gestures::Recogniser recogniser(const gestures::GestureBindings& bindings) const;
 };
+
+// A capture's gestures run through a pen session, the tablet's area mapped onto the session's
+// viewport keeping proportions (as a tablet driver does): what `hexpen session` and the demo
+// do. `after_each`, when given, is called after each gesture or stroke.
+struct ReplayedGesture {
+  pen::CapturedGesture gesture;
+  pen::StrokeOutcome outcome;
+};
+std::vector<ReplayedGesture> replay_capture(pen::PenSession& pen, const CaptureStrokes& capture,
+                                            const std::function<void(const ReplayedGesture&)>& after_each = {});
 
 // One stroke's outcome as `hexpen session --json` and `hexpen view --json` print it.
 nlohmann::json outcome_json(const pen::StrokeOutcome& o);

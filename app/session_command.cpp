@@ -11,7 +11,6 @@
 #include "app/pen_strokes.hpp"
 #include "core/mesh_export.hpp"
 #include "core/session.hpp"
-#include "input/tablet_mapping.hpp"
 #include "pen/pen_session.hpp"
 #include "render/render_error.hpp"
 #include "render/snapshot.hpp"
@@ -36,26 +35,17 @@ void run_session(const SessionOptions& opt) {
   core::Session session(opt.journal_out);
   session.execute("import \"" + std::filesystem::absolute(opt.model).string() + "\"");
   const auto bindings = opt.files.bindings();
-  const auto box = session.model().summary().bbox;
-  const auto camera = pen::framed_view(opt.view, {box[0], box[1], box[2]}, {box[3], box[4], box[5]},
-                                       double(viewport.width) / viewport.height);
-  pen::PenSession pen(session, camera, viewport,
+  pen::PenSession pen(session, pen::framed_model_view(session.model(), opt.view, viewport), viewport,
                       opt.files.recogniser(bindings), bindings);
-
-  const auto capture = drawn_strokes(opt.capture);
-  // The tablet's area mapped onto the window, keeping proportions, as a tablet driver does.
-  const input::TabletMapping mapping(capture.width_mm, capture.height_mm,
-                                     {0, 0, double(viewport.width), double(viewport.height)});
   nlohmann::json outcomes = nlohmann::json::array();
-  for (const auto& g : pen::captured_gestures(capture.strokes, mapping)) {
-    const auto o = pen.handle(g.pixels, g.barrel);
-    auto entry = outcome_json(o);
-    entry["first_stroke"] = g.first_stroke, entry["strokes"] = g.strokes;
+  replay_capture(pen, drawn_strokes(opt.capture), [&](const ReplayedGesture& r) {
+    auto entry = outcome_json(r.outcome);
+    entry["first_stroke"] = r.gesture.first_stroke, entry["strokes"] = r.gesture.strokes;
     outcomes.push_back(std::move(entry));
     if (!opt.json)
-      std::cout << "stroke " << g.first_stroke << ": " << o.role << (o.action.empty() ? "" : " " + o.action) << " — "
-                << o.message << "\n";
-  }
+      std::cout << "stroke " << r.gesture.first_stroke << ": " << r.outcome.role
+                << (r.outcome.action.empty() ? "" : " " + r.outcome.action) << " — " << r.outcome.message << "\n";
+  });
 
   // The mesh: the session's own if it ended with one, else made now when one is asked for.
   std::optional<core::MeshResult> mesh = pen.last_mesh();

@@ -11,7 +11,6 @@
 #include "core/cad_io.hpp"
 #include "core/hex_quality.hpp"
 #include "core/mesh_import.hpp"
-#include "core/tessellate.hpp"
 #include "pen/camera.hpp"
 #include "render/image.hpp"
 #include "render/snapshot.hpp"
@@ -33,12 +32,7 @@ void take_snapshot(const SnapshotCommandOptions& opt) {
     const core::HexMesh mesh = core::read_hex_mesh(opt.mesh);
     std::vector<double> sj(mesh.hexes.size());
     for (std::size_t h = 0; h < sj.size(); ++h) sj[h] = core::hex_scaled_jacobian(mesh, int(h));
-    std::vector<render::FlatVertex> overlay;
-    render::append_quality_histogram(sj, 10, float(options.height - 90), 200, 80, overlay);
-    render::Scene scene = render::mesh_scene(mesh, sj);
-    for (auto& line : render::model_scene(core::tessellate(core::import_cad(opt.model))).lines)
-      scene.lines.push_back(std::move(line));  // the model's curves over the mesh
-    render::write_png(render::snapshot(scene, overlay, options), opt.out);
+    render::write_png(render::mesh_snapshot(mesh, sj, core::import_cad(opt.model), options), opt.out);
     const auto q = core::summarise_quality(sj);
     std::cout << "wrote " << opt.out << " (" << options.width << "x" << options.height << "): " << mesh.hexes.size()
               << " hexes, scaled Jacobian min " << q.min << " mean " << q.mean << "\n";

@@ -1,8 +1,11 @@
 #include "pen/pen_session.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <cstdio>
+#include <numbers>
+
+#include <Eigen/Core>
 
 #include "core/command.hpp"
 #include "core/pick.hpp"
@@ -160,7 +163,40 @@ std::optional<std::string> PenSession::sweep_command() const {
 std::optional<PenSession::SheetPreview> PenSession::sheet_preview() const {
   if (!stroke_ || stroke_->points.size() < 2 || stroke_->volume == 0) return std::nullopt;
   const auto box = session_.model().summary().bbox;
-  return SheetPreview{stroke_->points, sweep_direction(), std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2])};
+  const Eigen::Vector3d lo(box[0], box[1], box[2]), hi(box[3], box[4], box[5]);
+  const Eigen::Vector3d margin = 0.02 * (hi - lo) + Eigen::Vector3d::Constant(1e-6);
+  // The stroke as the cut will use it, within the model's box (a snapped line runs far past it).
+  SheetPreview sheet;
+  for (std::size_t i = 1; i < stroke_->points.size(); ++i) {
+    const auto& a = stroke_->points[i - 1];
+    const auto& b = stroke_->points[i];
+    const Eigen::Vector3d p(a[0], a[1], a[2]), d = Eigen::Vector3d(b[0], b[1], b[2]) - p;
+    double t0 = 0, t1 = 1;  // Liang-Barsky against the box
+    for (int k = 0; k < 3 && t0 <= t1; ++k) {
+      const double l = lo[k] - margin[k], h = hi[k] + margin[k];
+      if (std::abs(d[k]) < 1e-12) {
+        if (p[k] < l || p[k] > h) t0 = 2;
+        continue;
+      }
+      double u = (l - p[k]) / d[k], v = (h - p[k]) / d[k];
+      if (u > v) std::swap(u, v);
+      t0 = std::max(t0, u), t1 = std::min(t1, v);
+    }
+    if (t0 > t1) continue;
+    const Eigen::Vector3d q0 = p + t0 * d, q1 = p + t1 * d;
+    if (sheet.path.empty()) sheet.path.push_back({q0.x(), q0.y(), q0.z()});
+    sheet.path.push_back({q1.x(), q1.y(), q1.z()});
+  }
+  if (sheet.path.size() < 2) return std::nullopt;
+  sheet.direction = sweep_direction();
+  // As far along the direction as the box reaches from the stroke.
+  const Eigen::Vector3d dir(sheet.direction[0], sheet.direction[1], sheet.direction[2]);
+  const Eigen::Vector3d start(sheet.path.front()[0], sheet.path.front()[1], sheet.path.front()[2]);
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner((c & 1) ? hi.x() : lo.x(), (c & 2) ? hi.y() : lo.y(), (c & 4) ? hi.z() : lo.z());
+    sheet.length = std::max(sheet.length, (corner - start).dot(dir));
+  }
+  return sheet;
 }
 
 StrokeOutcome PenSession::perform(gestures::GestureAction action) {
@@ -247,6 +283,12 @@ StrokeOutcome PenSession::act(gestures::GestureAction action, StrokeOutcome outc
     outcome.message = e.what();
   }
   return outcome;
+}
+
+Camera framed_model_view(const core::Model& model, const std::string& view, Viewport viewport) {
+  const auto box = model.summary().bbox;
+  return framed_view(view, {box[0], box[1], box[2]}, {box[3], box[4], box[5]},
+                     double(viewport.width) / std::max(viewport.height, 1));
 }
 
 std::vector<CapturedGesture> captured_gestures(const std::vector<gestures::DrawnStroke>& strokes_mm,

@@ -62,8 +62,8 @@ class PenSession {
   const core::Polyline* current_stroke() const { return stroke_ ? &stroke_->points : nullptr; }
   // The command a webcut or accept would run now: the swept sheet, or the current stroke swept.
   std::optional<std::string> cut_command() const { return pending_cut_ ? pending_cut_ : sweep_command(); }
-  // The sheet that command sweeps, for the preview: `path` moved along `direction` by `length`
-  // (the model's box diagonal; the cutting tool trims it to the volume).
+  // The sheet that command sweeps, for the preview: `path` (the stroke within the model's box)
+  // moved along `direction` by `length` (as far as the box reaches; the cut trims it to the volume).
   struct SheetPreview {
     core::Polyline path;
     core::Point3 direction{};
@@ -99,6 +99,9 @@ class PenSession {
   core::TriangleMesh triangles_;
   std::size_t triangles_version_ = std::size_t(-1);  // history size the triangles were made at
 };
+
+// The camera a session starts with: the named view (pen/camera.hpp) framing the whole model.
+Camera framed_model_view(const core::Model& model, const std::string& view, Viewport viewport);
 
 // A capture's strokes (tablet mm) as the session's gestures: grouped into multistroke gestures
 // by the rule of gestures/stroke_role.hpp and mapped onto the window.

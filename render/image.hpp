@@ -15,4 +15,7 @@ struct Image {
 // Throws RenderError naming the path when the file cannot be written.
 void write_png(const Image& image, const std::string& path);
 
+// Any PNG as RGBA8. Throws RenderError naming the path when it cannot be read.
+Image read_png(const std::string& path);
+
 }  // namespace hexpen::render

@@ -8,6 +8,7 @@
 
 #include "core/pick.hpp"
 #include "core/sweep_mesher.hpp"
+#include "core/tessellate.hpp"
 
 namespace hexpen::render {
 namespace {
@@ -15,6 +16,7 @@ namespace {
 constexpr Colour kCurveColour{0.12f, 0.12f, 0.14f};
 constexpr Colour kArrowColour{0.85f, 0.1f, 0.6f};
 constexpr Colour kMeshEdgeColour{0.1f, 0.1f, 0.1f};
+constexpr Colour kStrokeColour{0.05f, 0.1f, 0.45f}, kSheetColour{0.95f, 0.55f, 0.05f};
 
 std::array<float, 3> to_float(const core::Point3& p) { return {float(p[0]), float(p[1]), float(p[2])}; }
 
@@ -47,6 +49,35 @@ Scene model_scene(const core::TriangleMesh& surfaces, const std::map<int, Colour
   }
   for (const auto& curve : surfaces.curves) scene.lines.push_back({curve.points, kCurveColour});
   return scene;
+}
+
+std::map<int, Colour> sweep_region_colours(const core::Model& model) {
+  constexpr Colour kSource{0.25f, 0.45f, 0.9f}, kTarget{0.9f, 0.3f, 0.25f}, kLinking{0.35f, 0.75f, 0.4f},
+      kNotSweepable{0.6f, 0.6f, 0.6f};
+  std::map<int, Colour> colours;
+  for (int id : model.volume_ids()) {
+    const auto verdict = core::sweep_verdict(model, id);
+    for (int surface : core::surfaces_of_volume(model, id)) {
+      auto& c = colours[surface];
+      if (!verdict.sweepable) c = kNotSweepable;
+      else if (surface == verdict.source_surface) c = kSource;
+      else if (surface == verdict.target_surface) c = kTarget;
+      else c = kLinking;
+    }
+  }
+  return colours;
+}
+
+Scene region_scene(const core::Model& model) {
+  Scene scene = model_scene(core::tessellate(model), sweep_region_colours(model));
+  add_sweep_arrows(model, scene);
+  return scene;
+}
+
+void add_pen_state(const pen::PenSession& pen, Scene& scene) {
+  if (const auto* stroke = pen.current_stroke()) add_polyline(*stroke, kStrokeColour, scene);
+  if (const auto sheet = pen.sheet_preview())
+    add_sheet_outline(sheet->path, sheet->direction, sheet->length, kSheetColour, scene);
 }
 
 void add_sweep_arrows(const core::Model& model, Scene& scene) {

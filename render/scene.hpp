@@ -11,6 +11,7 @@
 #include "core/model.hpp"
 #include "core/triangle_mesh.hpp"
 #include "core/webcut.hpp"  // Polyline
+#include "pen/pen_session.hpp"
 #include "render/ink.hpp"
 
 namespace hexpen::render {
@@ -35,6 +36,16 @@ Colour surface_colour(int id);
 // The model's surfaces, each in its `surface_colours` entry or else its palette colour, and its
 // curves in dark grey.
 Scene model_scene(const core::TriangleMesh& surfaces, const std::map<int, Colour>& surface_colours = {});
+
+// Colours for the sweep verdict of each volume (core/sweep_mesher.hpp): a sweepable volume's
+// source surfaces blue, target surfaces red, the rest green; a volume that cannot be swept grey.
+std::map<int, Colour> sweep_region_colours(const core::Model& model);
+
+// The model with its sweepable regions: surfaces in sweep_region_colours(), the sweep arrows.
+Scene region_scene(const core::Model& model);
+
+// The pen session's current stroke on the model and the sheet a cut would sweep from it.
+void add_pen_state(const pen::PenSession& pen, Scene& scene);
 
 // An arrow through each sweepable volume's centroid along its sweep direction (source to
 // target, core/sweep_mesher.hpp), as long as the sweep.

@@ -4,8 +4,6 @@
 
 #include <limits>
 
-#include "core/pick.hpp"
-#include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "pen/camera.hpp"
 #include "render/flat_painter.hpp"
@@ -66,21 +64,13 @@ Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const
   return image;
 }
 
-std::map<int, Colour> sweep_region_colours(const core::Model& model) {
-  constexpr Colour kSource{0.25f, 0.45f, 0.9f}, kTarget{0.9f, 0.3f, 0.25f}, kLinking{0.35f, 0.75f, 0.4f},
-      kNotSweepable{0.6f, 0.6f, 0.6f};
-  std::map<int, Colour> colours;
-  for (int id : model.volume_ids()) {
-    const auto verdict = core::sweep_verdict(model, id);
-    for (int surface : core::surfaces_of_volume(model, id)) {
-      auto& c = colours[surface];
-      if (!verdict.sweepable) c = kNotSweepable;
-      else if (surface == verdict.source_surface) c = kSource;
-      else if (surface == verdict.target_surface) c = kTarget;
-      else c = kLinking;
-    }
-  }
-  return colours;
+Image mesh_snapshot(const core::HexMesh& mesh, const std::vector<double>& sj, const core::Model& model,
+                    const SnapshotOptions& options) {
+  std::vector<FlatVertex> histogram;
+  append_quality_histogram(sj, 10, float(options.height - 90), 200, 80, histogram);
+  Scene scene = mesh_scene(mesh, sj);
+  for (auto& line : model_scene(core::tessellate(model)).lines) scene.lines.push_back(std::move(line));
+  return snapshot(scene, histogram, options);
 }
 
 }  // namespace hexpen::render

@@ -19,14 +19,15 @@ struct SnapshotOptions {
   bool arrows = false;                    // sweep-direction arrows
 };
 
-// Colours for the sweep verdict of each volume (core/sweep_mesher.hpp): a sweepable volume's
-// source surfaces blue, target surfaces red, the rest green; a volume that cannot be swept grey.
-std::map<int, Colour> sweep_region_colours(const core::Model& model);
-
 // The model's surfaces and curves (and arrows when asked), framed in the view.
 Image snapshot(const core::Model& model, const SnapshotOptions& options = {});
 
 // A scene framed in the view, then `overlay` (window pixels) over it.
 Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const SnapshotOptions& options);
+
+// A hex mesh in its quality colours under the model's curves, with the quality histogram in the
+// lower left corner.
+Image mesh_snapshot(const core::HexMesh& mesh, const std::vector<double>& scaled_jacobian, const core::Model& model,
+                    const SnapshotOptions& options);
 
 }  // namespace hexpen::render

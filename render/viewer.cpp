@@ -17,7 +17,7 @@
 #include "render/gl_context.hpp"
 #include "render/hud.hpp"
 #include "render/scene_painter.hpp"
-#include "render/snapshot.hpp"
+#include "render/image.hpp"
 
 namespace hexpen::render {
 namespace {
@@ -26,7 +26,6 @@ using Clock = std::chrono::steady_clock;
 using gestures::GestureAction;
 
 constexpr std::pair<double, double> kDefaultTabletMm{216, 135};  // a medium tablet's active area
-constexpr Colour kStrokeColour{0.05f, 0.1f, 0.45f}, kSheetColour{0.95f, 0.55f, 0.05f};
 
 enum class Navigation { None, Orbit, Pan, Zoom };
 
@@ -44,8 +43,8 @@ class Viewer {
       : options_(options),
         context_(options.width, options.height, options.visible),
         session_(session),
-        pen_session_(session, start_camera(session, options), {options.width, options.height}, std::move(recogniser),
-                     std::move(bindings)),
+        pen_session_(session, pen::framed_model_view(session.model(), options.view, {options.width, options.height}),
+                     {options.width, options.height}, std::move(recogniser), std::move(bindings)),
         camera_(pen_session_.camera()),
         source_(pen),
         tablet_mm_(tablet_area_mm.first > 0 && tablet_area_mm.second > 0 ? tablet_area_mm : kDefaultTabletMm) {
@@ -116,11 +115,6 @@ class Viewer {
 
   static Viewer& self(GLFWwindow* w) { return *static_cast<Viewer*>(glfwGetWindowUserPointer(w)); }
 
-  static pen::Camera start_camera(const core::Session& session, const ViewerOptions& o) {
-    const auto box = session.model().summary().bbox;
-    return pen::framed_view(o.view, {box[0], box[1], box[2]}, {box[3], box[4], box[5]}, double(o.width) / o.height);
-  }
-
   double now_ms() const { return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count(); }
 
   void inked_sample() { undrawn_.push_back({Clock::now(), report_.frames}); }
@@ -142,8 +136,9 @@ class Viewer {
 
   // --- pointer input: the mouse ---
   void mouse_button(int button, int action, int mods) {
-    double x = 0, y = 0;
-    glfwGetCursorPos(context_.window(), &x, &y);
+    // Where the cursor was when the button went down: events are handled after they happen, so
+    // glfwGetCursorPos (which asks the X server now) could already be somewhere else.
+    const double x = cursor_x_, y = cursor_y_;
     if (action == GLFW_RELEASE) {
       if (strokes_.pressed() && !pen_down_) strokes_.release(now_ms());
       navigation_ = Navigation::None;
@@ -165,6 +160,7 @@ class Viewer {
   }
 
   void cursor(double x, double y) {
+    cursor_x_ = x, cursor_y_ = y;
     if (strokes_.pressed() && !pen_down_) {
       strokes_.move(x, y, 1.0, now_ms());
       inked_sample();
@@ -294,12 +290,9 @@ class Viewer {
     if (show_mesh_ && mesh) {
       scene = mesh_scene(mesh->mesh, mesh->scaled_jacobian);
     } else {
-      scene = model_scene(core::tessellate(*shown), regions_ ? sweep_region_colours(*shown) : std::map<int, Colour>{});
-      if (regions_) add_sweep_arrows(*shown, scene);
+      scene = regions_ ? region_scene(*shown) : model_scene(core::tessellate(*shown));
     }
-    if (const auto* stroke = pen_session_.current_stroke()) add_polyline(*stroke, kStrokeColour, scene);
-    if (const auto sheet = pen_session_.sheet_preview())
-      add_sheet_outline(sheet->path, sheet->direction, sheet->length, kSheetColour, scene);
+    add_pen_state(pen_session_, scene);
     report_.triangles = scene.triangles.triangles.size();
     painter_ = std::make_unique<ScenePainter>(scene);
 
@@ -363,7 +356,8 @@ class Viewer {
   HudState state_;
   ViewerReport report_;
   Navigation navigation_ = Navigation::None;
-  double last_x_ = 0, last_y_ = 0;
+  double last_x_ = 0, last_y_ = 0;      // the previous pointer position, for navigation drags
+  double cursor_x_ = 0, cursor_y_ = 0;  // the mouse, as its motion events told
   int width_ = options_.width, height_ = options_.height, fb_width_ = options_.width, fb_height_ = options_.height;
   bool pen_down_ = false, source_ended_ = false, regions_ = true, show_mesh_ = false, scene_dirty_ = true;
 };

@@ -9,3 +9,8 @@ hexpen_test(test_crash_safety
   LIBS nlohmann_json::nlohmann_json
   LABEL cli)
 add_dependencies(test_crash_safety hexpen)
+hexpen_test(test_viewer
+  SOURCES viewer_test.cpp
+  LIBS hexpen_render nlohmann_json::nlohmann_json
+  LABEL cli)
+add_dependencies(test_viewer hexpen)

@@ -45,12 +45,39 @@ TEST(Cli, DemoWritesTheBlockAsStepAndPrintsItsSummary) {
   EXPECT_EQ(j["step_reread"]["surfaces"], 8);
   EXPECT_NEAR(j["step_reread"]["volume"].get<double>(), j["summary"]["volume"].get<double>(), 1e-3);
   EXPECT_TRUE(std::filesystem::exists(dir / "two_hole_block.step"));
-  // The bundled journal cuts it into two halves that share the cut face.
+  // The bundled pen capture: a line between the holes, then alpha (cut), triangle (imprint and
+  // merge), rectangle (mesh), into two halves that share the cut face.
+  ASSERT_EQ(j["strokes"].size(), 4u);
+  EXPECT_EQ(j["strokes"][0]["role"], "geometry");
+  EXPECT_EQ(j["strokes"][1]["action"], "webcut");
+  EXPECT_EQ(j["strokes"][2]["action"], "imprint-merge");
+  EXPECT_EQ(j["strokes"][3]["action"], "mesh");
   ASSERT_EQ(j["volumes"].size(), 2u);
   EXPECT_EQ(j["shared_surfaces"], 1);
   EXPECT_NEAR(j["decomposed"]["volume"].get<double>(), j["summary"]["volume"].get<double>(), 1e-3);
   EXPECT_TRUE(std::filesystem::exists(dir / "two_hole_block_decomposed.step"));
   EXPECT_TRUE(std::filesystem::exists(dir / "session.jou"));
+  EXPECT_EQ(test::file_text(dir / "session.jou").find("webcut volume 1 with sheet swept from polyline"),
+            test::file_text(dir / "session.jou").find('\n') + 1);
+  EXPECT_GT(j["mesh"]["hexes"].get<int>(), 1000);
+  EXPECT_GT(j["mesh"]["sj_min"].get<double>(), 0.5);
+  EXPECT_EQ(j["mesh"]["nonconformal_surfaces"], 0);
+  EXPECT_TRUE(std::filesystem::exists(dir / "two_hole_block.msh"));
+  EXPECT_EQ(j["typed_journal"]["volumes"], 2);  // the same cut typed
+  EXPECT_TRUE(j["png"].empty());                 // --no-picture
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, DemoDrawsThePicturesBeforeAndAfterTheCut) {
+  auto dir = std::filesystem::temp_directory_path() / "hexpen_cli_demo_pictures";
+  std::filesystem::remove_all(dir);
+  auto r = run_hexpen("demo --json --out '" + dir.string() + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  if (j.contains("png_skipped")) GTEST_SKIP() << "no display: " << j["png_skipped"];
+  ASSERT_EQ(j["png"].size(), 3u);
+  for (const char* name : {"before.png", "after.png", "mesh.png"})
+    EXPECT_GT(std::filesystem::file_size(dir / name), 5000u) << name;
   std::filesystem::remove_all(dir);
 }
 

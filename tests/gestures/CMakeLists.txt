@@ -7,5 +7,5 @@ hexpen_test(test_gestures
 # Across layers: the virtual pen's captures through the input layer into the recogniser.
 hexpen_test(test_builtin_gestures
   SOURCES builtin_gestures_test.cpp
-  LIBS hexpen_gestures hexpen_input
+  LIBS hexpen_gestures hexpen_input hexpen_pen
   LABEL sanitize)

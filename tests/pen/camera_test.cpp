@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hexpen::pen {
 namespace {
 
@@ -43,6 +45,40 @@ TEST(Camera, FitKeepsTheWholeBoxInView) {
     EXPECT_GT(p.z(), 0);
     EXPECT_LT(p.z(), 1);
   }
+}
+
+TEST(Camera, PanMovesTheTargetWithTheCursor) {
+  Camera cam;
+  cam.fit({0, 0, 0}, {100, 60, 40});
+  const Eigen::Vector3d point = cam.target;
+  const Eigen::Vector3d before = cam.project(point, 800, 600);
+  cam.pan(30, -20, 600);
+  const Eigen::Vector3d after = cam.project(point, 800, 600);
+  // The scene follows the cursor: a point at the target's depth moves by the drag.
+  EXPECT_NEAR(after.x() - before.x(), 30, 0.5);
+  EXPECT_NEAR(after.y() - before.y(), -20, 0.5);
+}
+
+TEST(Camera, OrbitTurnsAndKeepsThePitchShortOfThePoles) {
+  Camera cam;
+  cam.yaw_deg = 0, cam.pitch_deg = 0;
+  cam.orbit(-100, 0);
+  EXPECT_NEAR(cam.yaw_deg, 40, 1e-9);
+  cam.orbit(0, 1000);
+  EXPECT_NEAR(cam.pitch_deg, 89.9, 1e-9);
+  cam.orbit(0, -10000);
+  EXPECT_NEAR(cam.pitch_deg, -89.9, 1e-9);
+}
+
+TEST(Camera, ZoomDividesTheDistanceAndIgnoresNonsense) {
+  Camera cam;
+  cam.distance = 100;
+  cam.zoom(2);
+  EXPECT_DOUBLE_EQ(cam.distance, 50);
+  cam.zoom(0);
+  cam.zoom(-1);
+  cam.zoom(std::nan(""));
+  EXPECT_DOUBLE_EQ(cam.distance, 50);
 }
 
 }  // namespace
