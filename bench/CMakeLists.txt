@@ -19,3 +19,7 @@ target_link_libraries(bench_gestures PRIVATE hexpen_gestures benchmark::benchmar
 add_executable(bench_mesh bench_mesh.cpp)
 target_compile_options(bench_mesh PRIVATE ${HEXPEN_WARNINGS})
 target_link_libraries(bench_mesh PRIVATE hexpen_core benchmark::benchmark_main)
+
+add_executable(bench_render bench_render.cpp)
+target_compile_options(bench_render PRIVATE ${HEXPEN_WARNINGS})
+target_link_libraries(bench_render PRIVATE hexpen_render benchmark::benchmark_main)

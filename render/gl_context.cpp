@@ -44,11 +44,41 @@ std::string GlContext::renderer_name() const {
   return name ? name : "";
 }
 
+OffscreenTarget::OffscreenTarget(int width, int height) {
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glGenRenderbuffers(1, &colour_);
+  glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+    release();  // a throwing constructor runs no destructor
+    throw RenderError("offscreen framebuffer is incomplete");
+  }
+  glViewport(0, 0, width, height);
+}
+
+OffscreenTarget::~OffscreenTarget() { release(); }
+
+void OffscreenTarget::release() {
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteRenderbuffers(1, &depth_);
+  glDeleteRenderbuffers(1, &colour_);
+  glDeleteFramebuffers(1, &fbo_);
+  fbo_ = colour_ = depth_ = 0;
+}
+
 void clear_for_scene() {
   glClearColor(0.97f, 0.97f, 0.98f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
 }
+
+void finish_frame() { glFinish(); }
 
 Image read_framebuffer(int width, int height) {
   Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};

@@ -24,8 +24,25 @@ class GlContext {
   GLFWwindow* window_ = nullptr;
 };
 
+// A framebuffer object of its own (colour and depth) to draw into offscreen: a hidden window's
+// default framebuffer may have no pixels. Bound while it lives; needs a current context.
+class OffscreenTarget {
+ public:
+  OffscreenTarget(int width, int height);  // throws RenderError when incomplete
+  ~OffscreenTarget();
+  OffscreenTarget(const OffscreenTarget&) = delete;
+  OffscreenTarget& operator=(const OffscreenTarget&) = delete;
+
+ private:
+  void release();
+  unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+};
+
 // Clears colour and depth to the background every view uses, with depth testing on.
 void clear_for_scene();
+
+// Waits until everything drawn so far is done (glFinish): frame-time measurements.
+void finish_frame();
 
 // The bound framebuffer's pixels, rows top to bottom (GL's start at the bottom).
 Image read_framebuffer(int width, int height);

@@ -24,22 +24,7 @@ Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const
     throw RenderError("snapshot size " + std::to_string(w) + "x" + std::to_string(h) + " is outside 1..16384");
 
   GlContext context(64, 64, /*visible=*/false);
-  // Draw into our own framebuffer: a hidden window's default one may have no pixels.
-  GLuint fbo = 0, colour = 0, depth = 0;
-  glGenFramebuffers(1, &fbo);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-  glGenRenderbuffers(1, &colour);
-  glBindRenderbuffer(GL_RENDERBUFFER, colour);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
-  glGenRenderbuffers(1, &depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw RenderError("offscreen framebuffer is incomplete");
-
-  glViewport(0, 0, w, h);
+  OffscreenTarget target(w, h);
   clear_for_scene();
 
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::max()), hi = -lo;
@@ -57,11 +42,7 @@ Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const
     flat.draw(overlay, w, h);
   }
   glFinish();
-  Image image = read_framebuffer(w, h);
-  glDeleteRenderbuffers(1, &depth);
-  glDeleteRenderbuffers(1, &colour);
-  glDeleteFramebuffers(1, &fbo);
-  return image;
+  return read_framebuffer(w, h);
 }
 
 Image mesh_snapshot(const core::HexMesh& mesh, const std::vector<double>& sj, const core::Model& model,

@@ -2,6 +2,9 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
+#include <cstdint>
+
 #include "render/shader_program.hpp"
 
 namespace hexpen::render {
@@ -41,22 +44,31 @@ struct Vertex {
 
 SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh, const std::vector<std::array<float, 3>>& triangle_colours)
     : program_(std::make_unique<ShaderProgram>(kVertexShader, kFragmentShader)) {
-  std::vector<Vertex> vertices;
-  vertices.reserve(mesh.triangles.size() * 3);
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const std::array<float, 3> colour = t < triangle_colours.size() ? triangle_colours[t] : std::array{0.7f, 0.7f, 0.7f};
-    for (auto index : mesh.triangles[t]) {
-      const auto& p = mesh.positions[index];
-      const auto& n = mesh.normals[index];
-      vertices.push_back({{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {colour[0], colour[1], colour[2]}});
-    }
+  // Indexed: each vertex is shaded once, not once per triangle around it (three to six times
+  // fewer with Mesa's software rasteriser). A vertex takes its triangles' colour: vertices are
+  // never shared across surfaces (or mesh faces), so the triangles around one agree.
+  std::vector<Vertex> vertices(mesh.positions.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    const auto& p = mesh.positions[i];
+    const auto& n = mesh.normals[i];
+    vertices[i] = {{p[0], p[1], p[2]}, {n[0], n[1], n[2]}, {0.7f, 0.7f, 0.7f}};
   }
-  vertex_count_ = static_cast<int>(vertices.size());
+  std::vector<std::uint32_t> indices;
+  indices.reserve(mesh.triangles.size() * 3);
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    for (auto index : mesh.triangles[t]) {
+      if (t < triangle_colours.size()) std::copy_n(triangle_colours[t].begin(), 3, vertices[index].colour);
+      indices.push_back(index);
+    }
+  index_count_ = static_cast<int>(indices.size());
   glGenVertexArrays(1, &vao_);
   glGenBuffers(1, &vbo_);
+  glGenBuffers(1, &ebo_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, vertices.size() * sizeof(Vertex), vertices.data(), GL_STATIC_DRAW);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, indices.size() * sizeof(std::uint32_t), indices.data(), GL_STATIC_DRAW);
   for (int attr = 0; attr < 3; ++attr) {
     glEnableVertexAttribArray(attr);
     glVertexAttribPointer(attr, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex),
@@ -66,6 +78,7 @@ SurfacePainter::SurfacePainter(const core::TriangleMesh& mesh, const std::vector
 }
 
 SurfacePainter::~SurfacePainter() {
+  glDeleteBuffers(1, &ebo_);
   glDeleteBuffers(1, &vbo_);
   glDeleteVertexArrays(1, &vao_);
 }
@@ -73,7 +86,7 @@ SurfacePainter::~SurfacePainter() {
 void SurfacePainter::draw(const pen::Camera& camera) const {
   program_->use(camera);
   glBindVertexArray(vao_);
-  glDrawArrays(GL_TRIANGLES, 0, vertex_count_);
+  glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
   glBindVertexArray(0);
 }
 

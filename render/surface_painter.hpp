@@ -23,8 +23,8 @@ class SurfacePainter {
 
  private:
   std::unique_ptr<ShaderProgram> program_;
-  unsigned vao_ = 0, vbo_ = 0;
-  int vertex_count_ = 0;
+  unsigned vao_ = 0, vbo_ = 0, ebo_ = 0;
+  int index_count_ = 0;
 };
 
 }  // namespace hexpen::render
