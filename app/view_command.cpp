@@ -70,7 +70,8 @@ void run_view(ViewCommandOptions opt) {
                                 {"triangles", report.triangles}, {"ink_samples", report.ink_samples},
                                 {"ink_latency_ms_mean", report.ink_latency_ms_mean},
                                 {"ink_latency_ms_max", report.ink_latency_ms_max},
-                                {"ink_frames_late", report.ink_frames_late}, {"source_end", report.source_end}}
+                                {"ink_frames_late", report.ink_frames_late}, {"picks", report.picks},
+                                {"source_end", report.source_end}}
                      .dump(2)
               << "\n";
     return;

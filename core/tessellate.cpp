@@ -11,6 +11,7 @@
 #include <TopoDS.hxx>
 #include <Standard_Failure.hxx>
 #include <TopoDS_Edge.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <TopoDS_Face.hxx>
 
 #include "core/model_impl.hpp"
@@ -65,6 +66,12 @@ TriangleMesh tessellate(const Model& model, double deflection) {
     } catch (const Standard_Failure&) {
       // An edge without a usable 3D curve is left undrawn; its faces still are.
     }
+  }
+  TopTools_IndexedMapOfShape vertices;
+  TopExp::MapShapes(shape, TopAbs_VERTEX, vertices);
+  for (int v = 1; v <= vertices.Extent(); ++v) {
+    const gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(vertices(v)));
+    mesh.vertices.push_back({model.impl().ids.id(EntityKind::Vertex, vertices(v)), {float(p.X()), float(p.Y()), float(p.Z())}});
   }
   return mesh;
 }

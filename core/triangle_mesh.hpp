@@ -17,6 +17,11 @@ struct TriangleMesh {
     std::vector<std::array<float, 3>> points;
   };
   std::vector<CurveLine> curves;
+  struct VertexPoint {
+    int vertex_id = 0;
+    std::array<float, 3> point{};
+  };
+  std::vector<VertexPoint> vertices;
 };
 
 }  // namespace hexpen::core

@@ -6,5 +6,6 @@ hexpen_library(hexpen_pen
   camera.cpp
   pen_session.cpp
   pointer_strokes.cpp
+  pick_entity.cpp
   PUBLIC hexpen_core hexpen_gestures hexpen_input Eigen3::Eigen
 )

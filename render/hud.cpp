@@ -36,6 +36,7 @@ HudRequest Hud::draw(const HudState& s) {
   ImGui::Text("mode: %s", s.mode.c_str());
   ImGui::Text("input: %s", s.input.c_str());
   ImGui::Text("last gesture: %s", s.last_gesture.empty() ? "-" : s.last_gesture.c_str());
+  ImGui::Text("picked (Ctrl+click): %s", s.picked.empty() ? "-" : s.picked.c_str());
   ImGui::PushTextWrapPos(320);
   ImGui::TextWrapped("%s", s.message.c_str());
   ImGui::Separator();

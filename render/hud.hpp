@@ -21,6 +21,7 @@ struct HudState {
   std::vector<float> histogram;       // scaled Jacobian in tenths, counts
   double frame_ms = 0;
   std::string input;                  // the pen source, or "mouse"
+  std::string picked;                 // Ctrl + click: "curve 4"
 };
 
 enum class HudRequest { None, Undo, Redo, Accept, Cancel, ImprintMerge, Mesh, ToggleSnapping, ToggleRegions, ToggleMesh, Fit };

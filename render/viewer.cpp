@@ -12,6 +12,7 @@
 #include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "input/tablet_mapping.hpp"
+#include "pen/pick_entity.hpp"
 #include "pen/pointer_strokes.hpp"
 #include "render/flat_painter.hpp"
 #include "render/gl_context.hpp"
@@ -151,6 +152,8 @@ class Viewer {
     if (button == GLFW_MOUSE_BUTTON_MIDDLE) {
       navigation_ = shift ? Navigation::Pan : Navigation::Orbit;
       state_.mode = shift ? "pan" : "orbit";
+    } else if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_CONTROL)) {
+      pick(x, y);
     } else if (button == GLFW_MOUSE_BUTTON_LEFT || button == GLFW_MOUSE_BUTTON_RIGHT) {
       const bool gesture = button == GLFW_MOUSE_BUTTON_RIGHT || shift;
       strokes_.press(x, y, 1.0, now_ms(), gesture);
@@ -264,6 +267,37 @@ class Viewer {
     scene_dirty_ = true;
   }
 
+  // Ctrl + click: the vertex, curve or surface under the pointer, by ID, highlighted.
+  void pick(double x, double y) {
+    const auto picked = pen::pick_entity(pickable_, camera_, width_, height_, x, y);
+    picked_ = picked ? std::optional<pen::PickedEntity>(*picked) : std::nullopt;
+    state_.picked = picked ? picked->kind + " " + std::to_string(picked->id) : "nothing";
+    report_.picks.push_back(state_.picked);
+    scene_dirty_ = true;
+  }
+
+  void highlight_pick(Scene& scene) const {
+    if (!picked_) return;
+    constexpr Colour kPicked{1.0f, 0.85f, 0.0f};
+    if (picked_->kind == "curve")
+      for (const auto& c : pickable_.curves)
+        if (c.curve_id == picked_->id) scene.top_lines.push_back({c.points, kPicked});
+    if (picked_->kind == "vertex")
+      for (const auto& v : pickable_.vertices)
+        if (v.vertex_id == picked_->id) {
+          const float r = float(0.01 * camera_.distance);
+          const auto& p = v.point;
+          for (int k = 0; k < 3; ++k) {
+            auto a = p, b = p;
+            a[k] -= r, b[k] += r;
+            scene.top_lines.push_back({{a, b}, kPicked});
+          }
+        }
+    if (picked_->kind == "surface")
+      for (std::size_t t = 0; t < scene.triangles.triangle_surface.size() && t < scene.triangle_colours.size(); ++t)
+        if (scene.triangles.triangle_surface[t] == picked_->id) scene.triangle_colours[t] = kPicked;
+  }
+
   void fit() {
     const auto box = session_.model().summary().bbox;
     camera_.fit({box[0], box[1], box[2]}, {box[3], box[4], box[5]});
@@ -292,6 +326,8 @@ class Viewer {
     } else {
       scene = regions_ ? region_scene(*shown) : model_scene(core::tessellate(*shown));
     }
+    pickable_ = show_mesh_ && mesh ? core::tessellate(session_.model()) : scene.triangles;
+    highlight_pick(scene);
     add_pen_state(pen_session_, scene);
     report_.triangles = scene.triangles.triangles.size();
     painter_ = std::make_unique<ScenePainter>(scene);
@@ -349,6 +385,8 @@ class Viewer {
   std::unique_ptr<Hud> hud_;
   std::unique_ptr<FlatPainter> flat_;
   std::unique_ptr<ScenePainter> painter_;
+  core::TriangleMesh pickable_;  // what Ctrl + click picks from: the model shown
+  std::optional<pen::PickedEntity> picked_;
   pen::PointerStrokes strokes_;
   std::vector<input::PenSample> samples_;
   std::vector<FlatVertex> ink_;

@@ -3,7 +3,7 @@
 // and the HUD. Mouse and tablet strokes go to a pen::PenSession, the same code that
 // `hexpen session` runs headless, so a replayed capture does here what it does there.
 //   mouse: left drag draws; right drag (or shift + left) draws a gesture; middle drag orbits,
-//          shift + middle pans; the wheel zooms.
+//          shift + middle pans; the wheel zooms; Ctrl + click picks a vertex, curve or surface.
 //   pen:   the tip draws; with the lower barrel button held it draws a gesture; with the upper
 //          one it orbits, with both it pans; the eraser end dragged up or down zooms.
 //   keys:  Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Enter cut, Esc cancel, I imprint and merge,
@@ -40,6 +40,7 @@ struct ViewerReport {
   double ink_latency_ms_mean = 0, ink_latency_ms_max = 0;  // from a sample's arrival to its frame's swap
   int ink_frames_late = 0;         // samples first drawn later than the frame after their arrival
   std::vector<pen::StrokeOutcome> outcomes;
+  std::vector<std::string> picks;  // what each Ctrl + click picked: "surface 3", "nothing"
   std::string source_end;          // how the pen source ended, if it did
 };
 

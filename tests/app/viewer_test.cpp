@@ -101,6 +101,7 @@ TEST(Viewer, TheMouseDrawsCutsAndMeshes) {
   // Where the top face's line x = 50 crosses the window, from past one side to past the other.
   const auto cam = pen::framed_view("top", {0, 0, 0}, {100, 60, 40}, 800.0 / 600);
   const auto a = cam.project({50, 70, 40}, 800, 600), b = cam.project({50, -10, 40}, 800, 600);
+  const auto top = cam.project({75, 45, 40}, 800, 600);  // on the top face, right of the cut
   const std::string find = "W=$(xdotool search --sync --name '^hexpen$' | head -1)\n";
   const std::string line = moves_along({{int(a.x()), int(a.y())}, {int(b.x()), int(b.y())}}, 60);
   const std::string triangle = moves_along({{600, 330}, {690, 500}, {510, 500}, {600, 330}}, 15);
@@ -110,6 +111,8 @@ TEST(Viewer, TheMouseDrawsCutsAndMeshes) {
       "xdotool mousemove --window $W " + std::to_string(int(a.x())) + " " + std::to_string(int(a.y())) +
       " mousedown 1" + line + " mouseup 1\nsleep 2\n" +       // a stroke between the holes (left button)
       "xdotool windowfocus $W key Return\nsleep 2\n" +        // Enter: cut with it
+      "xdotool mousemove --window $W " + std::to_string(int(top.x())) + " " + std::to_string(int(top.y())) +
+      " keydown ctrl click 1 keyup ctrl\nsleep 1\n" +         // Ctrl + click picks the top face
       // The right button draws gestures: a triangle (imprint and merge), a rectangle (mesh).
       "xdotool mousemove --window $W 600 330 mousedown 3" + triangle + " mouseup 3\nsleep 2\n" +
       "xdotool mousemove --window $W 520 300 mousedown 3" + rectangle + " mouseup 3\nsleep 5\n" +
@@ -127,6 +130,8 @@ TEST(Viewer, TheMouseDrawsCutsAndMeshes) {
   EXPECT_EQ(j["strokes"][2]["action"], "imprint-merge");
   EXPECT_EQ(j["strokes"][3]["action"], "mesh");
   EXPECT_EQ(j["volumes"], 2);
+  ASSERT_EQ(j["picks"].size(), 1u);
+  EXPECT_EQ(j["picks"][0].get<std::string>().rfind("surface ", 0), 0u) << j["picks"];
   const auto jou = file_text(journal);
   EXPECT_NE(jou.find("webcut volume 1 with sheet swept from polyline"), std::string::npos) << jou;
   EXPECT_NE(jou.find("merge volume all"), std::string::npos) << jou;
