@@ -1,11 +1,12 @@
-// Frame time of the viewer's drawing: the model's lit triangles and curves, live ink and the
-// overlay, into an offscreen target the window's size, finished (glFinish) each frame. Needs an
+// Frame time of the viewer's drawing, into an offscreen target the window's size, finished
+// (glFinish) each frame: a frame that draws the model (lit triangles and curves) and the ink,
+// and a frame that only adds ink over the model drawn before. Needs an
 // X display: run it under xvfb-run (Mesa llvmpipe, no GPU here).
 //   xvfb-run -a build/bench/bench_render
-// The model is the two-hole block tessellated finely enough for the triangle count asked.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <map>
 
 #include "core/tessellate.hpp"
 #include "core/two_hole_block.hpp"
@@ -19,23 +20,43 @@ namespace {
 
 using namespace hexpen;
 
-// The two-hole block with about `triangles` triangles (the deflection made finer until it has).
-core::TriangleMesh block_with(std::size_t triangles) {
-  const core::Model block = core::make_two_hole_block();
-  double deflection = 0.1;
-  core::TriangleMesh mesh = core::tessellate(block, deflection);
-  while (mesh.triangles.size() < triangles && deflection > 1e-6) mesh = core::tessellate(block, deflection *= 0.8);
-  return mesh;
+// At least `triangles` triangles: copies of the tessellated two-hole block (10.7k triangles
+// each) side by side in rows of four. Made once per size (Google Benchmark runs each
+// benchmark several times).
+struct Blocks {
+  core::TriangleMesh mesh;
+  Eigen::Vector3d lo{0, 0, 0}, hi{0, 0, 0};
+};
+const Blocks& blocks_with(std::size_t triangles) {
+  static std::map<std::size_t, Blocks> made;
+  auto& b = made[triangles];
+  if (!b.mesh.triangles.empty()) return b;
+  const core::TriangleMesh one = core::tessellate(core::make_two_hole_block());
+  for (int copy = 0; b.mesh.triangles.size() < triangles; ++copy) {
+    const float dx = 110.0f * float(copy % 4), dy = 70.0f * float(copy / 4);
+    const auto base = std::uint32_t(b.mesh.positions.size());
+    for (auto p : one.positions) b.mesh.positions.push_back({p[0] + dx, p[1] + dy, p[2]});
+    b.mesh.normals.insert(b.mesh.normals.end(), one.normals.begin(), one.normals.end());
+    for (auto t : one.triangles) b.mesh.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
+    b.mesh.triangle_surface.insert(b.mesh.triangle_surface.end(), one.triangle_surface.begin(), one.triangle_surface.end());
+    for (auto c : one.curves) {
+      for (auto& p : c.points) p[0] += dx, p[1] += dy;
+      b.mesh.curves.push_back(std::move(c));
+    }
+    b.hi = b.hi.cwiseMax(Eigen::Vector3d(100 + dx, 60 + dy, 40));
+  }
+  return b;
 }
 
 void BM_ViewerFrame(benchmark::State& state) {
   const int w = 1200, h = 900;
   static render::GlContext context(64, 64, /*visible=*/false);  // one for the whole run
   render::OffscreenTarget target(w, h);
-  const auto mesh = block_with(std::size_t(state.range(0)));
+  const auto& blocks = blocks_with(std::size_t(state.range(0)));
+  const auto& mesh = blocks.mesh;
   render::ScenePainter painter(render::model_scene(mesh));
   render::FlatPainter flat;
-  const auto camera = pen::framed_view("iso", {0, 0, 0}, {100, 60, 40}, double(w) / h);
+  const auto camera = pen::framed_view("iso", blocks.lo, blocks.hi, double(w) / h);
   std::vector<render::InkPoint> ink;
   for (int i = 0; i < 200; ++i) ink.push_back({float(300 + 3 * i), float(450 + 100 * std::sin(i / 20.0)), float(i) / 200});
   std::vector<render::FlatVertex> overlay;
@@ -51,5 +72,34 @@ void BM_ViewerFrame(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_ViewerFrame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// A frame while the pen draws and the view stands still, as the viewer does it: the model drawn
+// once into its own image, then per frame that image copied to the window and the ink on top.
+void BM_InkFrameOverTheDrawnModel(benchmark::State& state) {
+  const int w = 1200, h = 900;
+  static render::GlContext context(64, 64, /*visible=*/false);
+  render::OffscreenTarget window(w, h), model_image(w, h);
+  const auto& blocks = blocks_with(std::size_t(state.range(0)));
+  const auto& mesh = blocks.mesh;
+  render::ScenePainter painter(render::model_scene(mesh));
+  render::FlatPainter flat;
+  const auto camera = pen::framed_view("iso", blocks.lo, blocks.hi, double(w) / h);
+  model_image.bind();
+  render::clear_for_scene();
+  painter.draw(camera);
+  std::vector<render::InkPoint> ink;
+  for (int i = 0; i < 200; ++i) ink.push_back({float(300 + 3 * i), float(450 + 100 * std::sin(i / 20.0)), float(i) / 200});
+  std::vector<render::FlatVertex> overlay;
+  for (auto _ : state) {
+    model_image.copy_to(&window);
+    overlay.clear();
+    render::append_ink_ribbon(ink, {}, overlay);
+    flat.draw(overlay, w, h);
+    render::finish_frame();
+  }
+  state.counters["triangles"] = double(mesh.triangles.size());
+  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_InkFrameOverTheDrawnModel)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -44,7 +44,7 @@ std::string GlContext::renderer_name() const {
   return name ? name : "";
 }
 
-OffscreenTarget::OffscreenTarget(int width, int height) {
+OffscreenTarget::OffscreenTarget(int width, int height) : width_(width), height_(height) {
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glGenRenderbuffers(1, &colour_);
@@ -63,6 +63,20 @@ OffscreenTarget::OffscreenTarget(int width, int height) {
 }
 
 OffscreenTarget::~OffscreenTarget() { release(); }
+
+void OffscreenTarget::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void OffscreenTarget::copy_to(const OffscreenTarget* target) const {
+  const GLuint to = target ? target->fbo_ : 0;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, to);
+  glBlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glBindFramebuffer(GL_FRAMEBUFFER, to);
+  glViewport(0, 0, width_, height_);
+}
 
 void OffscreenTarget::release() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

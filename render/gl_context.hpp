@@ -30,12 +30,18 @@ class OffscreenTarget {
  public:
   OffscreenTarget(int width, int height);  // throws RenderError when incomplete
   ~OffscreenTarget();
+  int width() const { return width_; }
+  int height() const { return height_; }
+  void bind() const;  // draw into it again
+  // Copies its pixels onto `target` (null: the window's framebuffer), which is then bound.
+  void copy_to(const OffscreenTarget* target = nullptr) const;
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
 
  private:
   void release();
   unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+  int width_ = 0, height_ = 0;
 };
 
 // Clears colour and depth to the background every view uses, with depth testing on.

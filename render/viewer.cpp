@@ -121,6 +121,7 @@ class Viewer {
   void inked_sample() { undrawn_.push_back({Clock::now(), report_.frames}); }
 
   void view_changed() {
+    model_image_stale_ = true;
     camera_.aspect = double(width_) / std::max(height_, 1);
     pen_session_.set_view(camera_, {width_, height_});
   }
@@ -331,6 +332,7 @@ class Viewer {
     add_pen_state(pen_session_, scene);
     report_.triangles = scene.triangles.triangles.size();
     painter_ = std::make_unique<ScenePainter>(scene);
+    model_image_stale_ = true;
 
     state_.verdicts.clear();
     for (int id : shown->volume_ids()) state_.verdicts.push_back(verdict_text(core::sweep_verdict(*shown, id)));
@@ -348,9 +350,17 @@ class Viewer {
   }
 
   void draw() {
-    glViewport(0, 0, fb_width_, fb_height_);
-    clear_for_scene();
-    if (painter_) painter_->draw(camera_);
+    // The model is drawn only when it or the view changed; other frames (ink, HUD) copy it. With
+    // Mesa's software rasteriser a 100k-triangle model takes ~100 ms, the copy ~2 ms.
+    if (!model_image_ || model_image_->width() != fb_width_ || model_image_->height() != fb_height_)
+      model_image_ = std::make_unique<OffscreenTarget>(fb_width_, fb_height_), model_image_stale_ = true;
+    if (model_image_stale_) {
+      model_image_->bind();
+      clear_for_scene();
+      if (painter_) painter_->draw(camera_);
+      model_image_stale_ = false;
+    }
+    model_image_->copy_to();
     ink_.clear();
     for (const auto* stroke : strokes_.ink()) {
       std::vector<InkPoint> points;
@@ -385,6 +395,8 @@ class Viewer {
   std::unique_ptr<Hud> hud_;
   std::unique_ptr<FlatPainter> flat_;
   std::unique_ptr<ScenePainter> painter_;
+  std::unique_ptr<OffscreenTarget> model_image_;  // the model drawn once per change of it or the view
+  bool model_image_stale_ = true;
   core::TriangleMesh pickable_;  // what Ctrl + click picks from: the model shown
   std::optional<pen::PickedEntity> picked_;
   pen::PointerStrokes strokes_;
