@@ -48,57 +48,64 @@ const Blocks& blocks_with(std::size_t triangles) {
   return b;
 }
 
-void BM_ViewerFrame(benchmark::State& state) {
-  const int w = 1200, h = 900;
-  static render::GlContext context(64, 64, /*visible=*/false);  // one for the whole run
-  render::OffscreenTarget target(w, h);
-  const auto& blocks = blocks_with(std::size_t(state.range(0)));
-  const auto& mesh = blocks.mesh;
-  render::ScenePainter painter(render::model_scene(mesh));
+// What both frames draw: the blocks' scene seen from the iso view, and a 200-point pen stroke
+// across the window with its pressure rising.
+struct Frame {
+  static constexpr int w = 1200, h = 900;
+  const Blocks& blocks;
+  render::ScenePainter painter;
   render::FlatPainter flat;
-  const auto camera = pen::framed_view("iso", blocks.lo, blocks.hi, double(w) / h);
+  pen::Camera camera;
   std::vector<render::InkPoint> ink;
-  for (int i = 0; i < 200; ++i) ink.push_back({float(300 + 3 * i), float(450 + 100 * std::sin(i / 20.0)), float(i) / 200});
   std::vector<render::FlatVertex> overlay;
-  for (auto _ : state) {
-    render::clear_for_scene();
-    painter.draw(camera);
+  explicit Frame(const Blocks& b)
+      : blocks(b), painter(render::model_scene(b.mesh)), camera(pen::framed_view("iso", b.lo, b.hi, double(w) / h)) {
+    for (int i = 0; i < 200; ++i) ink.push_back({float(300 + 3 * i), float(450 + 100 * std::sin(i / 20.0)), float(i) / 200});
+  }
+  void draw_ink() {
     overlay.clear();
     render::append_ink_ribbon(ink, {}, overlay);
     flat.draw(overlay, w, h);
     render::finish_frame();
   }
-  state.counters["triangles"] = double(mesh.triangles.size());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  void report(benchmark::State& state) const {
+    state.counters["triangles"] = double(blocks.mesh.triangles.size());
+    state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  }
+};
+
+render::GlContext& context() {
+  static render::GlContext context(64, 64, /*visible=*/false);  // one for the whole run
+  return context;
+}
+
+void BM_ViewerFrame(benchmark::State& state) {
+  context();
+  render::OffscreenTarget window(Frame::w, Frame::h);
+  Frame frame(blocks_with(std::size_t(state.range(0))));
+  for (auto _ : state) {
+    render::clear_for_scene();
+    frame.painter.draw(frame.camera);
+    frame.draw_ink();
+  }
+  frame.report(state);
 }
 BENCHMARK(BM_ViewerFrame)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // A frame while the pen draws and the view stands still, as the viewer does it: the model drawn
 // once into its own image, then per frame that image copied to the window and the ink on top.
 void BM_InkFrameOverTheDrawnModel(benchmark::State& state) {
-  const int w = 1200, h = 900;
-  static render::GlContext context(64, 64, /*visible=*/false);
-  render::OffscreenTarget window(w, h), model_image(w, h);
-  const auto& blocks = blocks_with(std::size_t(state.range(0)));
-  const auto& mesh = blocks.mesh;
-  render::ScenePainter painter(render::model_scene(mesh));
-  render::FlatPainter flat;
-  const auto camera = pen::framed_view("iso", blocks.lo, blocks.hi, double(w) / h);
+  context();
+  render::OffscreenTarget window(Frame::w, Frame::h), model_image(Frame::w, Frame::h);
+  Frame frame(blocks_with(std::size_t(state.range(0))));
   model_image.bind();
   render::clear_for_scene();
-  painter.draw(camera);
-  std::vector<render::InkPoint> ink;
-  for (int i = 0; i < 200; ++i) ink.push_back({float(300 + 3 * i), float(450 + 100 * std::sin(i / 20.0)), float(i) / 200});
-  std::vector<render::FlatVertex> overlay;
+  frame.painter.draw(frame.camera);
   for (auto _ : state) {
     model_image.copy_to(&window);
-    overlay.clear();
-    render::append_ink_ribbon(ink, {}, overlay);
-    flat.draw(overlay, w, h);
-    render::finish_frame();
+    frame.draw_ink();
   }
-  state.counters["triangles"] = double(mesh.triangles.size());
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  frame.report(state);
 }
 BENCHMARK(BM_InkFrameOverTheDrawnModel)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
