@@ -100,6 +100,7 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("--screenshot", opt->viewer.screenshot, "Write the last frame as a PNG");
   cmd->add_flag("--hidden", opt->hidden, "A hidden window (benchmarks)");
   cmd->add_flag("--no-hud", opt->no_hud, "No HUD");
+  cmd->add_flag("--medial", opt->viewer.medial, "Start with the medial object shown (O toggles)");
   cmd->add_flag("--no-vsync", opt->no_vsync, "Do not wait for the display's refresh (frame-time measurements)");
   cmd->add_option("--templates", opt->files.user_templates, "The user's template file");
   cmd->add_option("--bindings", opt->files.bindings_file, "Bindings file");

@@ -297,7 +297,8 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     return label >= kEdgeLabel ? "curve " + std::to_string(label - kEdgeLabel) : "surface " + std::to_string(label);
   };
   for (const auto& s : mo.sheets)
-    summary.sheets.push_back({entity(s.label_a), entity(s.label_b), s.area, s.min_radius, s.max_radius, s.centre, s.flap});
+    summary.sheets.push_back(
+        {entity(s.label_a), entity(s.label_b), s.area, s.min_radius, s.max_radius, s.centre, s.flap, s.triangles});
   for (const auto& c : mo.curves) {
     MedialCurveInfo info{{}, c.valence, c.sheets, c.length};
     for (int l : c.labels) info.entities.push_back(entity(l));

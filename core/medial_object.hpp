@@ -22,6 +22,7 @@ struct MedialSheetInfo {
   double area = 0, min_radius = 0, max_radius = 0;
   std::array<double, 3> centre{};
   bool flap = false;
+  std::vector<std::array<float, 3>> triangles;  // the sheet's surface, three corners a triangle: for drawing
 };
 
 struct MedialCurveInfo {

@@ -92,6 +92,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     int a, b;             // labels
     double area = 0, rmin = 0, rmax = 0;
     Point centre;
+    std::vector<Point> ring;
   };
   std::vector<Facet> facets;
   std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
@@ -124,7 +125,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (std::size_t i = 1; i + 1 < ring.size(); ++i) area = area + CGAL::cross_product(ring[i] - ring[0], ring[i + 1] - ring[0]);
     for (const auto& p : ring) mid = mid + (p - CGAL::ORIGIN);
     Facet f{std::min(la, lb), std::max(la, lb), 0.5 * std::sqrt(area.squared_length()), rmin, rmax,
-            CGAL::ORIGIN + mid / double(ring.size())};
+            CGAL::ORIGIN + mid / double(ring.size()), std::move(ring)};
     facet_of_edge[pair_key(v0->info(), v1->info())] = int(facets.size());
     facets.push_back(f);
   }
@@ -162,12 +163,16 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   for (int i = 0; i < int(facets.size()); ++i) {
     const int root = sheets.find(i);
     auto [it, fresh] = sheet_index.try_emplace(root, int(all_sheets.size()));
-    if (fresh) all_sheets.push_back({facets[i].a, facets[i].b, 0, 0, 1e300, 0, {0, 0, 0}, false});
+    if (fresh) all_sheets.push_back({facets[i].a, facets[i].b, 0, 0, 1e300, 0, {0, 0, 0}, false, {}});
     auto& s = all_sheets[it->second];
     s.facets += 1;
     s.area += facets[i].area;
     s.min_radius = std::min(s.min_radius, facets[i].rmin), s.max_radius = std::max(s.max_radius, facets[i].rmax);
     for (int c = 0; c < 3; ++c) s.centre[c] += facets[i].area * (facets[i].centre[c]);
+    const auto& ring = facets[i].ring;
+    auto corner = [](const Point& p) { return std::array<float, 3>{float(p.x()), float(p.y()), float(p.z())}; };
+    for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+      s.triangles.insert(s.triangles.end(), {corner(ring[0]), corner(ring[k]), corner(ring[k + 1])});
   }
   // Sheets smaller than a few h^2 are sampling noise. A sheet whose balls shrink towards nothing
   // reaches the boundary (a convex edge): a flap. Sampled, "nothing" is the sampling scale, or

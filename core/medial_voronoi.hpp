@@ -24,6 +24,7 @@ struct MedialSheet {
   double min_radius = 0, max_radius = 0;  // of the balls on it
   std::array<double, 3> centre{};         // area-weighted centroid
   bool flap = false;                      // reaches the boundary (its balls shrink to nothing)
+  std::vector<std::array<float, 3>> triangles;  // its facets as triangle fans, three corners each: for drawing
 };
 
 struct MedialCurve {

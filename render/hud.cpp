@@ -56,7 +56,7 @@ HudRequest Hud::draw(const HudState& s) {
   if (ImGui::Button("Mesh")) request = HudRequest::Mesh;
   ImGui::SameLine();
   if (ImGui::Button("Fit")) request = HudRequest::Fit;
-  bool snapping = s.snapping, regions = s.regions, mesh = s.showing_mesh;
+  bool snapping = s.snapping, regions = s.regions, mesh = s.showing_mesh, medial = s.medial;
   if (ImGui::Checkbox("snapping", &snapping)) request = HudRequest::ToggleSnapping;
   ImGui::SameLine();
   if (ImGui::Checkbox("regions", &regions)) request = HudRequest::ToggleRegions;
@@ -64,6 +64,8 @@ HudRequest Hud::draw(const HudState& s) {
   ImGui::BeginDisabled(s.mesh_summary.empty());
   if (ImGui::Checkbox("mesh", &mesh)) request = HudRequest::ToggleMesh;
   ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Checkbox("MO", &medial)) request = HudRequest::ToggleMedial;
   if (ImGui::CollapsingHeader(s.previewing ? "sweep verdicts (preview of the cut)" : "sweep verdicts",
                               ImGuiTreeNodeFlags_DefaultOpen))
     for (const auto& v : s.verdicts) ImGui::TextWrapped("%s", v.c_str());

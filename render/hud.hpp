@@ -16,7 +16,7 @@ struct HudState {
   std::vector<std::string> log;       // journal commands, oldest first
   std::vector<std::string> verdicts;  // sweep verdict per volume (of the preview, when shown)
   bool previewing = false;            // the verdicts are of the cut the current stroke would make
-  bool can_undo = false, can_redo = false, snapping = true, regions = true, showing_mesh = false;
+  bool can_undo = false, can_redo = false, snapping = true, regions = true, showing_mesh = false, medial = false;
   std::string mesh_summary;           // empty: no mesh yet
   std::vector<float> histogram;       // scaled Jacobian in tenths, counts
   double frame_ms = 0;
@@ -24,7 +24,9 @@ struct HudState {
   std::string picked;                 // Ctrl + click: "curve 4"
 };
 
-enum class HudRequest { None, Undo, Redo, Accept, Cancel, ImprintMerge, Mesh, ToggleSnapping, ToggleRegions, ToggleMesh, Fit };
+enum class HudRequest {
+  None, Undo, Redo, Accept, Cancel, ImprintMerge, Mesh, ToggleSnapping, ToggleRegions, ToggleMesh, ToggleMedial, Fit
+};
 
 class Hud {
  public:

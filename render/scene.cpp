@@ -120,6 +120,34 @@ void add_sheet_outline(const core::Polyline& path, const core::Point3& direction
   add_polyline({path.back(), far.back()}, colour, scene);
 }
 
+Scene medial_scene(const core::Model& model) {
+  Scene scene;
+  auto& tri = scene.triangles;
+  int sheet_number = 0;
+  for (int id : model.volume_ids()) {
+    const core::MedialSummary mo = core::medial_object(model, id);
+    for (const auto& sheet : mo.sheets) {
+      const Colour colour = sheet.flap ? Colour{0.85f, 0.85f, 0.88f} : surface_colour(++sheet_number);
+      for (std::size_t t = 0; t + 2 < sheet.triangles.size(); t += 3) {
+        const Eigen::Vector3f a(sheet.triangles[t].data()), b(sheet.triangles[t + 1].data()),
+            c(sheet.triangles[t + 2].data());
+        Eigen::Vector3f n = (b - a).cross(c - a);
+        if (n.norm() > 0) n.normalize();
+        const auto base = std::uint32_t(tri.positions.size());
+        for (int k = 0; k < 3; ++k) {
+          tri.positions.push_back(sheet.triangles[t + k]);
+          tri.normals.push_back({n.x(), n.y(), n.z()});  // lit from either side: the shader takes |n.z|
+        }
+        tri.triangles.push_back({base, base + 1, base + 2});
+        tri.triangle_surface.push_back(0);
+        scene.triangle_colours.push_back(colour);
+      }
+    }
+  }
+  for (const auto& curve : core::tessellate(model).curves) scene.lines.push_back({curve.points, kCurveColour});
+  return scene;
+}
+
 Colour quality_colour(double sj) {
   const float t = std::isfinite(sj) ? float(std::clamp(sj, 0.0, 1.0)) : 0.0f;
   if (t < 0.5f) return {0.9f, 0.15f + 1.5f * t, 0.15f};          // red to yellow

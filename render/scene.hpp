@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/hex_mesh.hpp"
+#include "core/medial_object.hpp"
 #include "core/model.hpp"
 #include "core/triangle_mesh.hpp"
 #include "core/webcut.hpp"  // Polyline
@@ -58,6 +59,11 @@ void add_polyline(const core::Polyline& points, const Colour& colour, Scene& sce
 // ruling every few points, so the user sees where it will cut.
 void add_sheet_outline(const core::Polyline& path, const core::Point3& direction, double length, const Colour& colour,
                        Scene& scene);
+
+// The medial object of every volume (core/medial_object.hpp) as lit triangles: trimmed sheets
+// in the palette (by sheet), flaps pale grey; then the model's curves, so the MO shows inside
+// its solid.
+Scene medial_scene(const core::Model& model);
 
 // Red (scaled Jacobian 0 or below) through yellow (0.5) to green (1).
 Colour quality_colour(double scaled_jacobian);

@@ -48,6 +48,7 @@ class Viewer {
                      {options.width, options.height}, std::move(recogniser), std::move(bindings)),
         camera_(pen_session_.camera()),
         source_(pen),
+        show_medial_(options.medial),
         tablet_mm_(tablet_area_mm.first > 0 && tablet_area_mm.second > 0 ? tablet_area_mm : kDefaultTabletMm) {
     GLFWwindow* w = context_.window();
     glfwSetWindowUserPointer(w, this);
@@ -203,6 +204,7 @@ class Viewer {
     else if (key == GLFW_KEY_S) perform(GestureAction::ToggleSnapping);
     else if (key == GLFW_KEY_R) regions_ = !regions_, scene_dirty_ = true;
     else if (key == GLFW_KEY_H) show_mesh_ = !show_mesh_, scene_dirty_ = true;
+    else if (key == GLFW_KEY_O) show_medial_ = !show_medial_, scene_dirty_ = true;
     else if (key == GLFW_KEY_F) fit();
     else if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(context_.window(), GLFW_TRUE);
   }
@@ -322,12 +324,22 @@ class Viewer {
       }
     Scene scene;
     const auto& mesh = pen_session_.last_mesh();
-    if (show_mesh_ && mesh) {
+    if (show_medial_) {
+      try {
+        scene = medial_scene(*shown);
+      } catch (const core::ModelError& e) {
+        state_.message = std::string("no medial object: ") + e.what();
+        show_medial_ = false;
+      }
+    }
+    if (show_medial_) {
+      // the medial object, made above
+    } else if (show_mesh_ && mesh) {
       scene = mesh_scene(mesh->mesh, mesh->scaled_jacobian);
     } else {
       scene = regions_ ? region_scene(*shown) : model_scene(core::tessellate(*shown));
     }
-    pickable_ = show_mesh_ && mesh ? core::tessellate(session_.model()) : scene.triangles;
+    pickable_ = (show_mesh_ && mesh) || show_medial_ ? core::tessellate(*shown) : scene.triangles;
     highlight_pick(scene);
     add_pen_state(pen_session_, scene);
     report_.triangles = scene.triangles.triangles.size();
@@ -339,6 +351,7 @@ class Viewer {
     state_.log = session_.history();
     state_.can_undo = session_.can_undo(), state_.can_redo = session_.can_redo();
     state_.snapping = pen_session_.snapping(), state_.regions = regions_, state_.showing_mesh = show_mesh_ && mesh;
+    state_.medial = show_medial_;
     if (mesh) {
       char text[160];
       std::snprintf(text, sizeof text, "%zu hexes; scaled Jacobian min %.3f, mean %.3f", mesh->mesh.hexes.size(),
@@ -380,6 +393,7 @@ class Viewer {
         case HudRequest::ToggleSnapping: perform(GestureAction::ToggleSnapping); break;
         case HudRequest::ToggleRegions: regions_ = !regions_, scene_dirty_ = true; break;
         case HudRequest::ToggleMesh: show_mesh_ = !show_mesh_, scene_dirty_ = true; break;
+        case HudRequest::ToggleMedial: show_medial_ = !show_medial_, scene_dirty_ = true; break;
         case HudRequest::Fit: fit(); break;
       }
     }
@@ -391,6 +405,7 @@ class Viewer {
   pen::PenSession pen_session_;
   pen::Camera camera_;
   input::PenSource* source_;
+  bool show_medial_;
   std::pair<double, double> tablet_mm_;
   std::unique_ptr<Hud> hud_;
   std::unique_ptr<FlatPainter> flat_;

@@ -7,7 +7,7 @@
 //   pen:   the tip draws; with the lower barrel button held it draws a gesture; with the upper
 //          one it orbits, with both it pans; the eraser end dragged up or down zooms.
 //   keys:  Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Enter cut, Esc cancel, I imprint and merge,
-//          M mesh, S snapping, R regions, H mesh or model, F fit the view, Q quit.
+//          M mesh, S snapping, R regions, H mesh or model, O medial object, F fit the view, Q quit.
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,6 +25,7 @@ struct ViewerOptions {
   std::string view = "iso";       // the starting view (pen/camera.hpp)
   bool visible = true;            // false: a hidden window, for tests and benchmarks
   bool hud = true;
+  bool medial = false;            // start with the medial object shown
   bool vsync = true;
   int max_frames = 0;             // stop after this many frames; 0: until closed
   double max_seconds = 0;         // stop after this long; 0: until closed

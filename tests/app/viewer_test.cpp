@@ -5,6 +5,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -135,6 +136,24 @@ TEST(Viewer, TheMouseDrawsCutsAndMeshes) {
   const auto jou = file_text(journal);
   EXPECT_NE(jou.find("webcut volume 1 with sheet swept from polyline"), std::string::npos) << jou;
   EXPECT_NE(jou.find("merge volume all"), std::string::npos) << jou;
+  fs::remove_all(dir);
+}
+
+TEST(Viewer, ShowsTheMedialObjectInsideTheModel) {
+  if (!has_display()) GTEST_SKIP() << "no X display (scripts/test runs the tests under xvfb-run)";
+  const auto dir = demo_dir("hexpen_viewer_medial");
+  auto r = run_hexpen("view '" + (dir / "two_hole_block_decomposed.step").string() + "' --medial --no-hud --frames 3" +
+                      " --size 400x300 --json --journal-out '" + (dir / "mo.jou").string() + "' --screenshot '" +
+                      (dir / "mo.png").string() + "'", true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  EXPECT_GT(j["triangles"].get<int>(), 10000);  // the sheets of both halves' medial objects
+  const auto png = render::read_png((dir / "mo.png").string());
+  // Pale flaps and coloured trimmed sheets: much of the picture is neither background nor grey.
+  const int coloured = count_pixels(png, [](const std::uint8_t* p) {
+    return std::max({p[0], p[1], p[2]}) - std::min({p[0], p[1], p[2]}) > 60;
+  });
+  EXPECT_GT(coloured, 2000);
   fs::remove_all(dir);
 }
 

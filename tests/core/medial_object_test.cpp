@@ -9,6 +9,8 @@
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
 #include "core/model_impl.hpp"
 
 namespace hexpen::core {
@@ -45,6 +47,26 @@ TEST(MedialObject, BoxHasACentreSheetAndTwelveFlaps) {
   EXPECT_EQ(m.groups[0].source_faces.size(), 1u);
   EXPECT_EQ(m.groups[0].target_faces.size(), 1u);
   EXPECT_NEAR(std::abs(m.groups[0].sweep_direction[2]), 1, 1e-9);
+}
+
+TEST(MedialObject, EachSheetCarriesItsSurfaceForDrawing) {
+  const auto m = of(BRepPrimAPI_MakeBox(4, 3, 1).Shape(), "box 4x3x1");
+  for (const auto& sheet : m.sheets) {
+    ASSERT_EQ(sheet.triangles.size() % 3, 0u);
+    double area = 0;
+    for (std::size_t t = 0; t < sheet.triangles.size(); t += 3) {
+      Eigen::Vector3d a(sheet.triangles[t][0], sheet.triangles[t][1], sheet.triangles[t][2]);
+      Eigen::Vector3d b(sheet.triangles[t + 1][0], sheet.triangles[t + 1][1], sheet.triangles[t + 1][2]);
+      Eigen::Vector3d c(sheet.triangles[t + 2][0], sheet.triangles[t + 2][1], sheet.triangles[t + 2][2]);
+      area += 0.5 * (b - a).cross(c - a).norm();
+    }
+    EXPECT_NEAR(area, sheet.area, 1e-3 * sheet.area + 1e-9);  // the same facets the area sums
+  }
+  // The centre sheet lies at half height.
+  for (const auto& sheet : m.sheets) {
+    if (sheet.flap) continue;
+    for (const auto& p : sheet.triangles) EXPECT_NEAR(p[2], 0.5, 0.05);
+  }
 }
 
 TEST(MedialObject, DiscHasItsCentreDiscAndTwoFlaps) {
