@@ -39,8 +39,9 @@ void take_snapshot(const SnapshotCommandOptions& opt) {
     return;
   }
   const core::Model model = core::import_cad(opt.model);
-  if (opt.regions) options.surface_colours = render::sweep_region_colours(model), options.arrows = true;
-  render::write_png(render::snapshot(model, options), opt.out);
+  render::write_png(opt.regions ? render::snapshot(render::region_scene(model), {}, options)
+                                : render::snapshot(model, options),
+                    opt.out);
   std::cout << "wrote " << opt.out << " (" << options.width << "x" << options.height << ")\n";
 }
 

@@ -13,9 +13,7 @@
 namespace hexpen::render {
 
 Image snapshot(const core::Model& model, const SnapshotOptions& options) {
-  Scene scene = model_scene(core::tessellate(model), options.surface_colours);
-  if (options.arrows) add_sweep_arrows(model, scene);
-  return snapshot(scene, {}, options);
+  return snapshot(model_scene(core::tessellate(model)), {}, options);
 }
 
 Image snapshot(const Scene& scene, const std::vector<FlatVertex>& overlay, const SnapshotOptions& options) {

@@ -2,7 +2,6 @@
 // Renders offscreen (hidden GLFW window + framebuffer object) into an Image: the model, a
 // mesh, anything a Scene holds, with a 2D overlay on top.
 #include <array>
-#include <map>
 #include <vector>
 
 #include "core/model.hpp"
@@ -12,14 +11,13 @@
 
 namespace hexpen::render {
 
+// The picture's size and view; what is in it is the Scene's business (render/scene.hpp).
 struct SnapshotOptions {
   int width = 800, height = 600;
   double yaw_deg = 30, pitch_deg = 25;
-  std::map<int, Colour> surface_colours;  // by surface ID; others get the palette
-  bool arrows = false;                    // sweep-direction arrows
 };
 
-// The model's surfaces and curves (and arrows when asked), framed in the view.
+// The model's surfaces (palette colours) and curves, framed in the view.
 Image snapshot(const core::Model& model, const SnapshotOptions& options = {});
 
 // A scene framed in the view, then `overlay` (window pixels) over it.

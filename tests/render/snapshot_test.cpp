@@ -18,7 +18,7 @@ bool is_background(const Image& img, int x, int y) {
 }
 
 TEST(Snapshot, DrawsTheModelInTheMiddleOnAPlainBackground) {
-  Image img = snapshot(core::make_two_hole_block(), {320, 240, 30, 25, {}});
+  Image img = snapshot(core::make_two_hole_block(), {320, 240, 30, 25});
   ASSERT_EQ(img.width, 320);
   ASSERT_EQ(img.height, 240);
   EXPECT_TRUE(is_background(img, 0, 0));
@@ -32,7 +32,7 @@ TEST(Snapshot, DrawsTheModelInTheMiddleOnAPlainBackground) {
 }
 
 TEST(Snapshot, WritesAPng) {
-  Image img = snapshot(core::make_two_hole_block(), {64, 48, 30, 25, {}});
+  Image img = snapshot(core::make_two_hole_block(), {64, 48, 30, 25});
   auto path = std::filesystem::temp_directory_path() / "hexpen_snapshot_test.png";
   write_png(img, path.string());
   EXPECT_GT(std::filesystem::file_size(path), 100u);
@@ -41,7 +41,7 @@ TEST(Snapshot, WritesAPng) {
 }
 
 TEST(Snapshot, RejectsAnImpossibleSize) {
-  EXPECT_THROW(snapshot(core::make_two_hole_block(), {0, 10, 0, 0, {}}), RenderError);
+  EXPECT_THROW(snapshot(core::make_two_hole_block(), {0, 10, 0, 0}), RenderError);
 }
 
 int pixels_like(const Image& img, bool (*like)(const std::uint8_t*)) {
@@ -57,7 +57,7 @@ TEST(Snapshot, DrawsInkOverTheModel) {
   InkStyle style;
   style.rgba = {1, 0, 1, 1};  // magenta: nowhere else in the picture
   append_ink_ribbon({{40, 40, 0.2f}, {160, 100, 0.6f}, {280, 200, 1.0f}}, style, ink);
-  const Image img = snapshot(scene, ink, {320, 240, 30, 25, {}});
+  const Image img = snapshot(scene, ink, {320, 240, 30, 25});
   const int magenta = pixels_like(img, [](const std::uint8_t* p) { return p[0] > 230 && p[1] < 30 && p[2] > 230; });
   EXPECT_GT(magenta, 300);  // a 320 px stroke 1.8 to 5 px wide
   const auto* mid = img.pixel(160, 100);
@@ -80,7 +80,7 @@ TEST(Snapshot, DrawsAMeshInQualityColours) {
   sj[0] = 0.1;
   std::vector<FlatVertex> histogram;
   append_quality_histogram(sj, 0, 180, 100, 60, histogram);
-  const Image img = snapshot(mesh_scene(m, sj), histogram, {320, 240, 30, 25, {}});
+  const Image img = snapshot(mesh_scene(m, sj), histogram, {320, 240, 30, 25});
   const int green = pixels_like(img, [](const std::uint8_t* p) { return p[1] > 2 * p[0] && p[1] > 2 * p[2]; });
   const int red = pixels_like(img, [](const std::uint8_t* p) { return p[0] > 2 * p[1] && p[0] > 2 * p[2]; });
   EXPECT_GT(green, 5000);
