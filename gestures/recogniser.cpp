@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "gestures/resample.hpp"
@@ -11,6 +12,11 @@ namespace {
 
 constexpr int kPoints = 32;
 constexpr double kTurningWeight = 0.3;
+// Score lost per half turn of difference in total turning: it tells a curly brace (a cusp and
+// two bends, about three half turns) from a square bracket (two right angles, one), which the
+// aligned points and tangents confuse when the middle nub sits elsewhere along the stroke.
+// Measured on the $1 set (user-independent, K = 10): 97.4% without it, 97.9-98.4% with it.
+constexpr double kTotalTurningPenalty = 0.05;
 
 struct DotCross {
   double dot = 0, cross = 0;
@@ -62,6 +68,14 @@ std::vector<double> reversed(const std::vector<double>& v) {
   return r;
 }
 
+// The sum of the absolute angles between consecutive tangents of a gesture vector, in radians.
+double total_turning(const std::vector<double>& v) {
+  double turning = 0;
+  for (std::size_t i = 2 * kPoints; i + 3 < v.size(); i += 2)
+    turning += std::abs(std::atan2(v[i] * v[i + 3] - v[i + 1] * v[i + 2], v[i] * v[i + 2] + v[i + 1] * v[i + 3]));
+  return turning;
+}
+
 }  // namespace
 
 std::vector<double> gesture_vector(const MultiStroke& strokes) {
@@ -103,7 +117,7 @@ void Recogniser::add(const std::string& name, const MultiStroke& example, double
   auto v = gesture_vector(example);
   if (v.empty()) return;
   const double tolerance = std::clamp(tolerance_deg, 0.0, 180.0) * std::numbers::pi / 180;
-  templates_.push_back({name, v, std::cos(tolerance), std::sin(tolerance)});
+  templates_.push_back({name, v, total_turning(v), std::cos(tolerance), std::sin(tolerance)});
 }
 
 Recognition Recogniser::recognise(const MultiStroke& strokes) const {
@@ -112,9 +126,14 @@ Recognition Recogniser::recognise(const MultiStroke& strokes) const {
   const auto v = gesture_vector(strokes);
   if (v.empty()) return r;
   const auto back = reversed(v);  // drawn the other way round
+  const double turning = total_turning(v);
+  // The turning penalty ranks the templates; the best one's similarity alone decides acceptance,
+  // so that the rejection rule stays what the acceptance score says.
+  double best_rank = -std::numeric_limits<double>::infinity();
   for (const auto& t : templates_) {
     const double s = std::max(similarity(t, v), similarity(t, back));
-    if (s > r.score) r.score = s, r.best = t.name;
+    const double rank = s - kTotalTurningPenalty * std::abs(t.turning - turning) / std::numbers::pi;
+    if (rank > best_rank) best_rank = rank, r.score = s, r.best = t.name;
   }
   if (r.score >= accept_score_) r.name = r.best;
   return r;

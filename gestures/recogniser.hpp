@@ -14,7 +14,8 @@ namespace hexpen::gestures {
 struct Recognition {
   std::string name;     // empty: no gesture (rejected)
   double score = 0;     // cosine similarity after the best allowed rotation, -1..1
-  std::string best;     // the best template's name even when rejected
+  std::string best;     // the best template's name even when rejected: the best score less a
+                        // small penalty for a total turning unlike the drawing's
 };
 
 class Recogniser {
@@ -30,6 +31,7 @@ class Recogniser {
   struct Template {
     std::string name;
     std::vector<double> vector;  // gesture_vector()
+    double turning;              // its total absolute turning, radians
     double cos_tolerance, sin_tolerance;
   };
   static double similarity(const Template& t, const std::vector<double>& drawing);

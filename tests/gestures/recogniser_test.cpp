@@ -82,6 +82,16 @@ TEST(Recogniser, JoinsTheStrokesOfAMultistrokeGesture) {
   EXPECT_EQ(r.recognise({polyline({{0, 0}, {10, 10}}), polyline({{10, 0}, {0, 10}})}).name, "x");
 }
 
+TEST(Recogniser, TotalTurningTellsAnAngularCurlyBraceFromASquareBracket) {
+  Recogniser r;
+  r.add("left_sq_bracket", {polyline({{10, 0}, {0, 0}, {0, 20}, {10, 20}})});
+  r.add("left_curly_brace", {polyline({{10, 0}, {5, 1}, {4, 4}, {4, 8}, {0, 10}, {4, 12}, {4, 16}, {5, 19}, {10, 20}})});
+  // Square corners and a small sharp nub: point by point nearer the bracket (0.96 against
+  // 0.94), but it turns about three half turns as a brace does, not one.
+  const auto drawn = polyline({{10, 0}, {2, 0}, {2, 9}, {0, 10}, {2, 11}, {2, 20}, {10, 20}});
+  EXPECT_EQ(r.recognise({drawn}).best, "left_curly_brace");
+}
+
 TEST(Recogniser, RecognisesTheDollarOneSetWithThreeTemplatesPerClass) {
   const auto path = test::shared_data("gestures/dollar1_unistroke.tsv");
   HEXPEN_REQUIRE_SHARED(path);
@@ -91,7 +101,7 @@ TEST(Recogniser, RecognisesTheDollarOneSetWithThreeTemplatesPerClass) {
   EXPECT_EQ(e.tested, 5280u - 11 * 3 * 16 * 3);  // 3 templates per class, subject and speed
   const double accuracy = e.accuracy();
   RecordProperty("accuracy", std::to_string(accuracy));
-  EXPECT_GT(accuracy, 0.985);  // measured 0.993 (`hexpen gestures eval ... -k 3`)
+  EXPECT_GT(accuracy, 0.985);  // measured 0.992 (`hexpen gestures eval ... -k 3`)
 }
 
 TEST(Recogniser, RecognisesOtherSubjectsOfTheDollarOneSet) {
@@ -102,7 +112,7 @@ TEST(Recogniser, RecognisesOtherSubjectsOfTheDollarOneSet) {
   options.templates_per_class = 10;
   const auto e = evaluate_recogniser(read_stroke_dataset_file(path), options);
   EXPECT_EQ(e.tested, 5280u);
-  EXPECT_GT(e.accuracy(), 0.965);  // measured 0.974 (`... --protocol user-independent -k 10`); the goal is 0.99
+  EXPECT_GT(e.accuracy(), 0.975);  // measured 0.980 (`... --protocol user-independent -k 10`); the goal is 0.99
   EXPECT_EQ(e.microseconds.size(), e.tested);
 }
 
