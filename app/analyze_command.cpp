@@ -1,6 +1,8 @@
-// `hexpen analyze MODEL [--json OUT]`: the medial object of each volume (core/medial_object.hpp),
-// its sheets, flaps, junction curves by valence and vertices, and the two-manifold sweepable
-// groups. Non-manifold grouping, junction kinds and cut suggestions are not built yet.
+// `hexpen analyze MODEL [--json OUT] [--mo OUT.vtp]`: the medial object of each volume
+// (core/medial_object.hpp): its sheets, flaps, junction curves by valence and vertices; the
+// sweepable groups, two-manifold and non-manifold, with their sweep directions; the M- and
+// N-junctions (core/medial_grouping.hpp); and the ideal cutting positions, each with journal
+// commands that cut there (core/cut_suggestions.hpp).
 #include <unistd.h>
 
 #include <chrono>
@@ -11,13 +13,15 @@
 
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
+#include "core/cut_suggestions.hpp"
+#include "core/medial_export.hpp"
 #include "core/medial_object.hpp"
 
 namespace hexpen::app {
 namespace {
 
 struct AnalyzeOptions {
-  std::string model, json_out;
+  std::string model, json_out, mo_out;
   double spacing = 0;
 };
 
@@ -27,7 +31,10 @@ void analyze(const AnalyzeOptions& opt) {
   const bool terminal = isatty(STDERR_FILENO);
   core::MedialOptions options;
   options.spacing = opt.spacing;
-  int sheets = 0, flaps = 0, vertices = 0;
+  int sheets = 0, flaps = 0, vertices = 0, two_manifold = 0, non_manifold = 0, m_junctions = 0, n_junctions = 0;
+  std::vector<core::MedialSummary> all;
+  std::vector<core::CutSuggestion> cuts;
+  nlohmann::json degenerate = nlohmann::json::array();
   std::map<int, int> by_valence;
   double sampling = 0, medial = 0, grouping = 0;
   nlohmann::json groups = nlohmann::json::array();
@@ -39,10 +46,21 @@ void analyze(const AnalyzeOptions& opt) {
     sheets += int(m.sheets.size()), flaps += m.flaps(), vertices += m.vertices;
     for (auto [v, n] : m.curves_by_valence()) by_valence[v] += n;
     sampling += m.seconds_sampling, medial += m.seconds_medial, grouping += m.seconds_grouping;
-    for (const auto& g : m.groups)
-      groups.push_back({{"id", int(groups.size()) + 1}, {"volume", ids[i]}, {"kind", g.kind}, {"sheets", g.sheets},
+    const auto first_id = int(groups.size());  // groups are numbered across the volumes
+    for (const auto& g : m.groups) {
+      (g.kind == "non_manifold" ? non_manifold : two_manifold) += 1;
+      groups.push_back({{"id", first_id + g.id}, {"volume", ids[i]}, {"kind", g.kind}, {"sheets", g.sheets},
                         {"source_faces", g.source_faces}, {"target_faces", g.target_faces},
-                        {"sweep_direction", g.sweep_direction}});
+                        {"sweep_direction", g.sweep_direction}, {"n_junctions", g.n_junctions}});
+    }
+    for (const auto& j : m.junctions) (j.kind == 'N' ? n_junctions : m_junctions) += 1;
+    for (const auto& d : m.degenerate)
+      degenerate.push_back({{"volume", ids[i]}, {"kind", d.kind}, {"entities", d.entities}, {"point", d.point}});
+    for (auto& c : core::suggest_cuts(model, m)) {
+      for (auto& g : c.groups) g += first_id;
+      cuts.push_back(std::move(c));
+    }
+    all.push_back(m);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& s : m.sheets)
       list.push_back({{"entities", {s.entity_a, s.entity_b}}, {"area", s.area}, {"centre", s.centre},
@@ -53,23 +71,40 @@ void analyze(const AnalyzeOptions& opt) {
               << " vertices; spacing " << m.spacing << ", " << m.samples << " samples\n";
   }
   if (terminal) std::cerr << "\r" << std::string(40, ' ') << "\r";
+  nlohmann::json suggestions = nlohmann::json::array();
+  for (const auto& c : cuts) {
+    nlohmann::json sites = nlohmann::json::array();
+    for (const auto& t : c.sites) sites.push_back({{"entity", t.entity}, {"points", t.points}});
+    suggestions.push_back({{"volume", c.volume_id}, {"junction_curve", c.curve}, {"groups", c.groups},
+                           {"touching_sites", sites}, {"commands", c.commands}});
+  }
   nlohmann::json valence = nlohmann::json::object();
   for (auto [v, n] : by_valence) valence[std::to_string(v)] = n;
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json j = {
       {"mo",
        {{"sheets", sheets}, {"flaps", flaps}, {"trimmed_sheets", sheets - flaps}, {"curves_by_valence", valence},
-        {"vertices", vertices}, {"degenerate", nlohmann::json::array()}}},
-      {"groups", {{"two_manifold", groups.size()}, {"list", groups}}},
+        {"vertices", vertices}, {"degenerate", degenerate}}},
+      {"groups", {{"two_manifold", two_manifold}, {"non_manifold", non_manifold}, {"list", groups}}},
+      {"junctions", {{"M", m_junctions}, {"N", n_junctions}}},
+      {"cut_suggestions", suggestions},
       {"volumes", volumes},
-      {"not_built", {"groups.non_manifold", "junctions", "cut_suggestions"}},
       {"seconds", {{"sampling", sampling}, {"medial", medial}, {"grouping", grouping}, {"total", total}}}};
   std::cout << sheets << " sheets, " << flaps << " flaps, " << sheets - flaps << " trimmed; curves by valence "
-            << valence.dump() << "; " << vertices << " vertices; " << groups.size() << " two-manifold groups; " << total
-            << " s\n";
+            << valence.dump() << "; " << vertices << " vertices; groups: " << two_manifold << " two-manifold, "
+            << non_manifold << " non-manifold; junctions: " << m_junctions << " M, " << n_junctions << " N; "
+            << cuts.size() << " cut suggestions; " << total << " s\n";
   for (const auto& g : groups)
-    std::cout << "  group " << g["id"] << " (volume " << g["volume"] << "): from " << g["source_faces"].dump() << " to "
-              << g["target_faces"].dump() << " along " << g["sweep_direction"].dump() << "\n";
+    std::cout << "  group " << g["id"] << " (volume " << g["volume"] << ", " << g["kind"].get<std::string>() << "): from "
+              << g["source_faces"].dump() << " to " << g["target_faces"].dump() << " along "
+              << g["sweep_direction"].dump() << "\n";
+  for (const auto& c : cuts) {
+    std::cout << "  cut between groups " << nlohmann::json(c.groups).dump() << " at";
+    for (const auto& t : c.sites) std::cout << " " << t.entity;
+    std::cout << (c.commands.empty() ? ": no command fits\n" : ":\n");
+    for (const auto& cmd : c.commands) std::cout << "    " << cmd << "\n";
+  }
+  if (!opt.mo_out.empty()) core::write_medial_vtp(all, cuts, opt.mo_out);
   if (!opt.json_out.empty()) {
     std::ofstream out(opt.json_out);
     if (!(out << j.dump(2) << "\n")) throw UserError(opt.json_out + ": cannot write");
@@ -83,6 +118,7 @@ void add_analyze_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("analyze", "The medial object of each volume");
   cmd->add_option("model", opt->model, "CAD file (STEP, IGES, BREP)")->required();
   cmd->add_option("--json", opt->json_out, "Write the figures as JSON to this file");
+  cmd->add_option("--mo", opt->mo_out, "Write the medial object as VTK PolyData (.vtp) to this file");
   cmd->add_option("--spacing", opt->spacing, "Boundary sampling distance (default: thinnest wall / 8)");
   cmd->callback([opt] { analyze(*opt); });
 }

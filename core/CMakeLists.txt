@@ -21,6 +21,9 @@ hexpen_library(hexpen_core
   snap_line.cpp
   medial_voronoi.cpp
   medial_object.cpp
+  medial_grouping.cpp
+  cut_suggestions.cpp
+  medial_export.cpp
   hex_quality.cpp
   quad_mesher.cpp
   gmsh_runtime.cpp
@@ -28,5 +31,5 @@ hexpen_library(hexpen_core
   quad_smoothing.cpp
   sweep_mesher.cpp
   mesh_export.cpp
-  PRIVATE hexpen_occt CGAL::CGAL ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
+  PRIVATE hexpen_occt CGAL::CGAL Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
 )

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace hexpen::core {
 namespace {
@@ -231,6 +232,12 @@ Command parse_webcut(Parser& p) {
 }
 
 }  // namespace
+
+std::string number_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", std::abs(v) < 1e-12 ? 0.0 : v);
+  return text;
+}
 
 std::string join_ids(const std::vector<int>& ids) {
   std::string s;

@@ -72,6 +72,8 @@ Command parse_command(const std::string& line);
 // True for lines that hold no command (blank or comment).
 bool is_blank_or_comment(const std::string& line);
 
+// "0.25", "-1e-07": a number as commands write it (9 significant digits, tiny values as 0).
+std::string number_text(double v);
 // "3 4 7": IDs as commands and messages write them.
 std::string join_ids(const std::vector<int>& ids);
 // "all" or the IDs: the <ids|all> of a command.

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <random>
 
+#include "core/medial_grouping.hpp"
 #include "core/medial_voronoi.hpp"
 #include "core/model_impl.hpp"
 #include "core/pick.hpp"
@@ -126,57 +127,33 @@ double smallest_radius(const TopoDS_Shape& solid) {
   return r;
 }
 
-// Algorithm 1 (seed 000): breadth first from the largest trimmed sheet across valence-2 curves
-// to the trimmed sheets beyond. A group's sweep runs between its sheets' two sides: each sheet's
-// first defining surface is a source, its second a target, oriented so the direction (the
-// source's inward normal at the sheet's foot) is the group's.
-std::vector<MedialGroup> two_manifold_groups(const Model& model, const MedialSummary& summary, const MedialResult& mo) {
-  const auto& sheets = summary.sheets;
-  std::vector<std::vector<int>> across(sheets.size());
-  for (const auto& c : mo.curves)
-    if (c.valence == 2 && c.sheets.size() == 2) {
-      const int a = c.sheets[0], b = c.sheets[1];
-      if (!sheets[a].flap && !sheets[b].flap) across[a].push_back(b), across[b].push_back(a);
-    }
-  std::vector<int> order;
-  for (int i = 0; i < int(sheets.size()); ++i)
-    if (!sheets[i].flap) order.push_back(i);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return sheets[a].area > sheets[b].area; });
-  std::vector<int> group_of(sheets.size(), -1);
-  std::vector<MedialGroup> groups;
-  for (int seed : order) {
-    if (group_of[seed] >= 0) continue;
-    MedialGroup g;
-    g.id = int(groups.size()) + 1;
-    std::vector<int> queue{seed};
-    group_of[seed] = g.id;
-    for (std::size_t k = 0; k < queue.size(); ++k) {
-      g.sheets.push_back(queue[k]);
-      for (int next : across[queue[k]])
-        if (group_of[next] < 0) group_of[next] = g.id, queue.push_back(next);
-    }
-    // The sweep: from the largest sheet's first defining surface, along its inward normal.
-    const auto& first = sheets[seed];
-    std::string source = first.entity_a, target = first.entity_b;
-    if (source.rfind("surface ", 0) != 0) std::swap(source, target);
-    if (source.rfind("surface ", 0) == 0) {
-      try {
-        const auto n = surface_normal_at(model, std::stoi(source.substr(8)), first.centre);
-        g.sweep_direction = {-n[0], -n[1], -n[2]};
-      } catch (const ModelError&) {
+// The sweep direction of each group: a two-manifold group's from its largest sheet's source
+// surface inwards; a non-manifold group's along its N-junction, from the surface at its start to
+// the one at its end, which are then its source and target.
+void orient_sweeps(const Model& model, MedialSummary& summary) {
+  for (auto& g : summary.groups) {
+    if (g.kind == "non_manifold") {
+      const auto& line = summary.curves[g.n_junctions.front()].polyline;
+      if (line.size() < 2) continue;
+      gp_Vec d(gp_Pnt(line.front()[0], line.front()[1], line.front()[2]), gp_Pnt(line.back()[0], line.back()[1], line.back()[2]));
+      if (d.Magnitude() < 1e-12) continue;
+      d.Normalize();
+      g.sweep_direction = {d.X(), d.Y(), d.Z()};
+      const int from = surface_nearest(model, line.front()).id, to = surface_nearest(model, line.back()).id;
+      if (from > 0 && to > 0 && from != to) {
+        g.source_faces = {"surface " + std::to_string(from)};
+        g.target_faces = {"surface " + std::to_string(to)};
       }
+      continue;
     }
-    auto add = [](std::vector<std::string>& side, const std::string& e) {
-      if (std::find(side.begin(), side.end(), e) == side.end()) side.push_back(e);
-    };
-    for (int i : g.sheets) {
-      const bool swapped = sheets[i].entity_b == source || sheets[i].entity_a == target;
-      add(g.source_faces, swapped ? sheets[i].entity_b : sheets[i].entity_a);
-      add(g.target_faces, swapped ? sheets[i].entity_a : sheets[i].entity_b);
+    const auto& source = g.source_faces.empty() ? std::string() : g.source_faces.front();
+    if (source.rfind("surface ", 0) != 0) continue;
+    try {
+      const auto n = surface_normal_at(model, std::stoi(source.substr(8)), summary.sheets[g.sheets.front()].centre);
+      g.sweep_direction = {-n[0], -n[1], -n[2]};
+    } catch (const ModelError&) {
     }
-    groups.push_back(std::move(g));
   }
-  return groups;
 }
 
 }  // namespace
@@ -188,6 +165,10 @@ int MedialSummary::flaps() const {
 }
 
 int MedialSummary::trimmed_sheets() const { return int(sheets.size()) - flaps(); }
+
+int MedialCurveInfo::trimmed_valence(const std::vector<MedialSheetInfo>& all) const {
+  return int(std::count_if(sheets.begin(), sheets.end(), [&](int s) { return !all[s].flap; }));
+}
 
 std::map<int, int> MedialSummary::curves_by_valence() const {
   std::map<int, int> m;
@@ -298,16 +279,24 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   };
   for (const auto& s : mo.sheets)
     summary.sheets.push_back(
-        {entity(s.label_a), entity(s.label_b), s.area, s.min_radius, s.max_radius, s.centre, s.flap, s.triangles});
+        {entity(s.label_a), entity(s.label_b), s.area, s.min_radius, s.max_radius, s.centre, s.flap, 0, s.triangles});
   for (const auto& c : mo.curves) {
-    MedialCurveInfo info{{}, c.valence, c.sheets, c.length};
+    MedialCurveInfo info{{}, c.valence, c.sheets, c.length, c.polyline, c.touching};
     for (int l : c.labels) info.entities.push_back(entity(l));
     summary.curves.push_back(info);
   }
   summary.vertices = int(mo.vertices.size());
+  for (const auto& v : mo.vertices)
+    if (v.labels.size() >= 5) {
+      MedialDegeneracy d{"vertex", {}, v.point};
+      for (int l : v.labels) d.entities.push_back(entity(l));
+      summary.degenerate.push_back(d);
+    }
+  if (summary.trimmed_sheets() == 0 && !summary.sheets.empty()) summary.degenerate.push_back({"no_trimmed_sheet", {}, {}});
   const auto computed = std::chrono::steady_clock::now();
   summary.seconds_medial = std::chrono::duration<double>(computed - sampled).count();
-  summary.groups = two_manifold_groups(model, summary, mo);
+  group_medial_sheets(summary);
+  orient_sweeps(model, summary);
   summary.seconds_grouping = std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count();
   return summary;
 }

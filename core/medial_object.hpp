@@ -22,25 +22,52 @@ struct MedialSheetInfo {
   double area = 0, min_radius = 0, max_radius = 0;
   std::array<double, 3> centre{};
   bool flap = false;
+  int sides = 0;  // the junction curves that bound it: four-sided sheets have linking surfaces
   std::vector<std::array<float, 3>> triangles;  // the sheet's surface, three corners a triangle: for drawing
 };
+
+using Point3d = std::array<double, 3>;
 
 struct MedialCurveInfo {
   std::vector<std::string> entities;
   int valence = 0;
   std::vector<int> sheets;  // indices into MedialSummary::sheets
   double length = 0;
+  std::vector<Point3d> polyline;               // its balls' centres, in order along it
+  std::vector<std::vector<Point3d>> touching;  // per entity: where its balls touch it, in order
+  int trimmed_valence(const std::vector<MedialSheetInfo>& all) const;  // its sheets that are no flaps
 };
 
 // A sweepable region found on the medial object: trimmed sheets joined across valence-2 curves
 // (Algorithm 1 of seed 000, largest sheet first). Swept between the two sides of its defining
 // entities: from the source faces to the target faces.
+// Non-manifold groups (Algorithm 2) join the two-manifold groups of four-sided sheets around
+// a junction of trimmed valence three or more; they sweep along that junction (an N-junction).
 struct MedialGroup {
   int id = 0;
-  std::string kind = "two_manifold";
+  std::string kind = "two_manifold";  // or "non_manifold"
   std::vector<int> sheets;
   std::vector<std::string> source_faces, target_faces;
   std::array<double, 3> sweep_direction{};  // unit; from the sources towards the targets
+  std::vector<int> n_junctions;             // indices into MedialSummary::curves
+};
+
+// A junction curve by the part it plays (seed 000, section 5.1): an M-junction splits different
+// sweepable groups, and where it touches the boundary lies an ideal cutting position; an
+// N-junction lies inside a non-manifold group and gives its sweep direction.
+struct MedialJunction {
+  int curve = 0;      // index into MedialSummary::curves
+  char kind = 'M';    // 'M' or 'N'
+  std::vector<int> groups;  // the ids of the groups around it
+};
+
+// Where the medial object is not a generic one of sheets, curves and four-entity vertices: a
+// vertex touching five or more entities (a cube's centre), or no trimmed sheet at all (a rod,
+// whose trimmed medial object is its axis).
+struct MedialDegeneracy {
+  std::string kind;  // "vertex" or "no_trimmed_sheet"
+  std::vector<std::string> entities;
+  Point3d point{};
 };
 
 struct MedialSummary {
@@ -51,6 +78,8 @@ struct MedialSummary {
   std::vector<MedialCurveInfo> curves;
   int vertices = 0;
   std::vector<MedialGroup> groups;
+  std::vector<MedialJunction> junctions;
+  std::vector<MedialDegeneracy> degenerate;
   int flaps() const;
   int trimmed_sheets() const;
   std::map<int, int> curves_by_valence() const;

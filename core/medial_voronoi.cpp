@@ -43,6 +43,42 @@ std::uint64_t pair_key(int a, int b) {
   return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
 }
 
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+// A junction between the same entities can break where a four-entity cell or a dropped ball
+// interrupts its chain of Voronoi edges: pieces whose ends meet within `gap` are one curve.
+void join_broken_curves(std::vector<MedialCurve>& curves, double gap) {
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t i = 0; i < curves.size() && !joined; ++i)
+      for (std::size_t j = i + 1; j < curves.size() && !joined; ++j) {
+        auto &a = curves[i], &b = curves[j];
+        if (a.labels != b.labels || a.polyline.empty() || b.polyline.empty()) continue;
+        auto reverse = [](MedialCurve& c) {
+          std::reverse(c.polyline.begin(), c.polyline.end());
+          for (auto& t : c.touching) std::reverse(t.begin(), t.end());
+        };
+        // Orient a to end, and b to start, at the nearest pair of ends.
+        if (distance(a.polyline.front(), b.polyline.front()) <= gap) reverse(a);
+        else if (distance(a.polyline.front(), b.polyline.back()) <= gap) reverse(a), reverse(b);
+        else if (distance(a.polyline.back(), b.polyline.back()) <= gap) reverse(b);
+        else if (distance(a.polyline.back(), b.polyline.front()) > gap) continue;
+        a.polyline.insert(a.polyline.end(), b.polyline.begin(), b.polyline.end());
+        for (std::size_t k = 0; k < a.touching.size(); ++k)
+          a.touching[k].insert(a.touching[k].end(), b.touching[k].begin(), b.touching[k].end());
+        std::set<int> sheets(a.sheets.begin(), a.sheets.end());
+        sheets.insert(b.sheets.begin(), b.sheets.end());
+        a.sheets.assign(sheets.begin(), sheets.end());
+        a.valence = int(a.sheets.size());
+        a.segments += b.segments, a.length += b.length;
+        curves.erase(curves.begin() + j);
+        joined = true;
+      }
+  }
+}
+
 }  // namespace
 
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
@@ -137,6 +173,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     std::array<int, 3> facets;  // -1 where the triangle's edge is no medial facet
     std::array<int, 3> labels;
     Delaunay::Cell_handle cells[2];
+    std::array<int, 3> samples;  // the triangle's corners: where its balls touch the boundary
   };
   std::vector<Junction> junctions;
   for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f) {
@@ -156,7 +193,8 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
         if (e[i] >= 0 && e[j] >= 0 && facets[e[i]].a == facets[e[j]].a && facets[e[i]].b == facets[e[j]].b)
           sheets.unite(e[i], e[j]);
     std::array<int, 3> l{label(v[0]), label(v[1]), label(v[2])};
-    if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2]) junctions.push_back({e, l, {cell, other}});
+    if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2])
+      junctions.push_back({e, l, {cell, other}, {v[0]->info(), v[1]->info(), v[2]->info()}});
   }
   std::map<int, int> sheet_index;
   std::vector<MedialSheet> all_sheets;
@@ -213,11 +251,51 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (int f : junctions[j].facets)
       if (int s = sheet_of_facet(f); s >= 0) sheets_around[curves.find(j)].insert(s);
   }
+  std::map<int, std::vector<int>> segments_of;
+  for (int j = 0; j < int(junctions.size()); ++j) segments_of[curves.find(j)].push_back(j);
   for (auto& [root, c] : by_root) {
     c.valence = int(sheets_around[root].size());
     c.sheets.assign(sheets_around[root].begin(), sheets_around[root].end());
-    if (c.length >= 2 * h && c.valence >= 2) result.curves.push_back(c);
+    if (c.length < 2 * h || c.valence < 2) continue;
+    // Its segments in order: a walk from one end over the balls they join.
+    const auto& segments = segments_of[root];
+    std::map<int, std::vector<std::pair<int, int>>> next;  // ball -> (segment, ball beyond)
+    for (int j : segments) {
+      const int a = junctions[j].cells[0]->info(), b = junctions[j].cells[1]->info();
+      next[a].push_back({j, b}), next[b].push_back({j, a});
+    }
+    std::set<int> used;
+    c.touching.assign(c.labels.size(), {});
+    auto point = [](const Point& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
+    while (used.size() < segments.size()) {
+      int at = -1;  // the start: an end of the unwalked part (any ball of it on a loop)
+      for (const auto& [ball, list] : next) {
+        const auto unused = std::count_if(list.begin(), list.end(), [&](auto s) { return !used.count(s.first); });
+        if (unused > 0 && (at < 0 || unused == 1)) at = ball;
+        if (unused == 1) break;
+      }
+      c.polyline.push_back(point(balls[at].centre));
+      for (bool moved = true; moved;) {
+        moved = false;
+        for (auto [j, beyond] : next[at]) {
+          if (used.count(j)) continue;
+          used.insert(j);
+          for (int s : junctions[j].samples) {
+            const auto k = std::find(c.labels.begin(), c.labels.end(), samples[s].label) - c.labels.begin();
+            if (k == std::ptrdiff_t(c.labels.size())) continue;
+            auto& sites = c.touching[k];
+            if (sites.empty() || sites.back() != samples[s].point) sites.push_back(samples[s].point);
+          }
+          at = beyond;
+          c.polyline.push_back(point(balls[at].centre));
+          moved = true;
+          break;
+        }
+      }
+    }
+    result.curves.push_back(c);
   }
+  join_broken_curves(result.curves, 3 * h);
 
   // Medial vertices: kept cells touching four entities, clustered by their labels and adjacency.
   std::vector<Delaunay::Cell_handle> four;

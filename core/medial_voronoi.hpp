@@ -33,6 +33,10 @@ struct MedialCurve {
   std::vector<int> sheets;  // indices into MedialResult::sheets
   int segments = 0;
   double length = 0;
+  std::vector<std::array<double, 3>> polyline;  // its balls' centres, in order along it
+  // Per label, the touching sites: where its balls touch that entity (the boundary samples of
+  // its Delaunay triangles), in the same order.
+  std::vector<std::vector<std::array<double, 3>>> touching;
 };
 
 struct MedialVertexCluster {

@@ -22,12 +22,6 @@ constexpr int kRaysPerStroke = 48;
 constexpr std::size_t kMaxSweepPoints = 24;
 constexpr double kSnapAngleDeg = 5;  // a line this close to parallel or perpendicular to an edge is made exactly so
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.9g", std::abs(v) < 1e-12 ? 0.0 : v);
-  return text;
-}
-
 // Points along the beautified entity, in pixels, for casting onto the model.
 gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures::Stroke2D& stroke) {
   using gestures::PrimitiveKind;
@@ -153,10 +147,10 @@ std::optional<std::string> PenSession::sweep_command() const {
   std::string cmd = "webcut volume " + std::to_string(stroke_->volume) + " with sheet swept from polyline";
   const std::size_t step = std::max<std::size_t>(1, (pts.size() + kMaxSweepPoints - 1) / kMaxSweepPoints);
   for (std::size_t i = 0; i < pts.size(); i += step)
-    for (double c : pts[i]) cmd += " " + number(c);
+    for (double c : pts[i]) cmd += " " + core::number_text(c);
   if ((pts.size() - 1) % step != 0)
-    for (double c : pts.back()) cmd += " " + number(c);
-  cmd += " along " + number(d[0]) + " " + number(d[1]) + " " + number(d[2]);
+    for (double c : pts.back()) cmd += " " + core::number_text(c);
+  cmd += " along " + core::number_text(d[0]) + " " + core::number_text(d[1]) + " " + core::number_text(d[2]);
   return cmd;
 }
 

@@ -289,9 +289,19 @@ TEST(Cli, AnalyzeWritesTheMedialObjectsCounts) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "brick.jou") << "brick x 4 y 3 z 1\nexport brep \"brick.brep\"\n";
   ASSERT_EQ(run_hexpen("run '" + (dir / "brick.jou").string() + "'").exit_code, 0);
-  auto r = run_hexpen("analyze '" + (dir / "brick.brep").string() + "' --json '" + (dir / "mo.json").string() + "'");
+  auto r = run_hexpen("analyze '" + (dir / "brick.brep").string() + "' --json '" + (dir / "mo.json").string() +
+                      "' --mo '" + (dir / "mo.vtp").string() + "'");
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto j = nlohmann::json::parse(test::file_text(dir / "mo.json"));
+  // A brick's one centre sheet is one region: nothing to cut, no junction between regions.
+  EXPECT_EQ(j["groups"]["non_manifold"], 0);
+  EXPECT_EQ(j["junctions"]["M"], 0);
+  EXPECT_EQ(j["junctions"]["N"], 0);
+  EXPECT_TRUE(j["cut_suggestions"].is_array() && j["cut_suggestions"].empty());
+  EXPECT_TRUE(j["mo"]["degenerate"].is_array());
+  const std::string vtp = test::file_text(dir / "mo.vtp");
+  EXPECT_NE(vtp.find("<VTKFile type=\"PolyData\""), std::string::npos);
+  EXPECT_EQ(vtp.find("NumberOfPolys=\"0\""), std::string::npos);  // the sheets are there
   EXPECT_EQ(j["mo"]["sheets"], 13);
   EXPECT_EQ(j["mo"]["flaps"], 12);
   EXPECT_EQ(j["mo"]["trimmed_sheets"], 1);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 #include "core/model_impl.hpp"
 
@@ -88,6 +89,12 @@ TEST(MedialObject, CubeHasTwelveFlapsAndNoTrimmedSheet) {
   EXPECT_EQ(m.sheets.size(), 12u);
   EXPECT_EQ(m.flaps(), 12);
   EXPECT_EQ(m.trimmed_sheets(), 0);
+  // Degenerate: the centre's ball touches all six faces.
+  ASSERT_FALSE(m.degenerate.empty());
+  const auto centre = std::find_if(m.degenerate.begin(), m.degenerate.end(), [](const auto& d) { return d.kind == "vertex"; });
+  ASSERT_NE(centre, m.degenerate.end());
+  EXPECT_EQ(centre->entities.size(), 6u);
+  for (double c : centre->point) EXPECT_NEAR(c, 1, 0.1);
 }
 
 TEST(MedialObject, RodIsTwoConesOfFlaps) {
@@ -95,6 +102,8 @@ TEST(MedialObject, RodIsTwoConesOfFlaps) {
   EXPECT_EQ(m.sheets.size(), 2u);
   EXPECT_EQ(m.flaps(), 2);
   EXPECT_EQ(m.trimmed_sheets(), 0);  // the trimmed MO is the axis, a degenerate curve
+  ASSERT_EQ(m.degenerate.size(), 1u);
+  EXPECT_EQ(m.degenerate[0].kind, "no_trimmed_sheet");
 }
 
 TEST(MedialObject, LBlock) {
@@ -106,8 +115,8 @@ TEST(MedialObject, LBlock) {
   EXPECT_EQ(m.sheets.size(), 23u);
   EXPECT_EQ(m.flaps(), 19);
   EXPECT_EQ(m.trimmed_sheets(), 4);
-  // Exact: 21 valence-3 curves and 6 vertices; measured 22 and 10 (spurious short junctions and
-  // four-entity cells near the concave edge's ends).
+  // Exact: 21 valence-3 curves and 6 vertices; measured 21 (pieces of one junction broken by a
+  // four-entity cell are joined again) and 10 (four-entity cells near the concave edge's ends).
   EXPECT_NEAR(m.curves_by_valence()[3], 21, 1);
   EXPECT_LE(m.vertices, 10);
 }

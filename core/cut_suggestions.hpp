@@ -1,0 +1,33 @@
+#pragma once
+// Ideal cutting positions (seed 000, section 5.3): each M-junction splits two sweepable groups,
+// and where its balls touch the boundary (its touching sites) is where the cut between them
+// should go, through those sites and square to the boundary there. Each suggestion comes with
+// journal commands that make such a cut, best first:
+//  - a touching site on a concave B-rep curve: the sheets extended from the surfaces meeting at
+//    that curve (square to the opposite boundary, as a meshing expert would cut);
+//  - otherwise, where no B-rep entity lies (the virtual-volume case): through the touching
+//    curves on the two most opposed surfaces, by a plane when they lie in one, else a loft.
+#include <string>
+#include <vector>
+
+#include "core/medial_object.hpp"
+
+namespace hexpen::core {
+
+struct TouchingSite {
+  std::string entity;           // "surface 3", or "curve 8" for a concave B-rep curve
+  std::vector<Point3d> points;  // where the junction's balls touch it, in order along the junction
+};
+
+struct CutSuggestion {
+  int volume_id = 0;
+  int curve = 0;            // the M-junction: index into MedialSummary::curves
+  std::vector<int> groups;  // the groups it splits
+  std::vector<TouchingSite> sites;
+  std::vector<std::string> commands;  // journal commands that cut there, best first
+};
+
+// One suggestion per M-junction of the volume, the longest junctions first.
+std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary& summary);
+
+}  // namespace hexpen::core

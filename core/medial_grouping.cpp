@@ -1,0 +1,122 @@
+#include "core/medial_grouping.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <set>
+
+namespace hexpen::core {
+namespace {
+
+void add_once(std::vector<std::string>& side, const std::string& e) {
+  if (std::find(side.begin(), side.end(), e) == side.end()) side.push_back(e);
+}
+
+// Each sheet's first defining entity is a source, its second a target, oriented so that the
+// group's largest sheet's surface is a source.
+void sides_of_sweep(const std::vector<MedialSheetInfo>& sheets, MedialGroup& g) {
+  const auto& first = sheets[g.sheets.front()];
+  std::string source = first.entity_a, target = first.entity_b;
+  if (source.rfind("surface ", 0) != 0) std::swap(source, target);
+  for (int i : g.sheets) {
+    const bool swapped = sheets[i].entity_b == source || sheets[i].entity_a == target;
+    add_once(g.source_faces, swapped ? sheets[i].entity_b : sheets[i].entity_a);
+    add_once(g.target_faces, swapped ? sheets[i].entity_a : sheets[i].entity_b);
+  }
+}
+
+std::vector<MedialGroup> two_manifold_groups(const MedialSummary& summary) {
+  const auto& sheets = summary.sheets;
+  std::vector<std::vector<int>> across(sheets.size());
+  for (const auto& c : summary.curves)
+    if (c.valence == 2 && c.sheets.size() == 2) {
+      const int a = c.sheets[0], b = c.sheets[1];
+      if (!sheets[a].flap && !sheets[b].flap) across[a].push_back(b), across[b].push_back(a);
+    }
+  std::vector<int> order;
+  for (int i = 0; i < int(sheets.size()); ++i)
+    if (!sheets[i].flap) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return sheets[a].area > sheets[b].area; });
+  std::vector<bool> grouped(sheets.size(), false);
+  std::vector<MedialGroup> groups;
+  for (int seed : order) {
+    if (grouped[seed]) continue;
+    MedialGroup g;
+    std::vector<int> queue{seed};
+    grouped[seed] = true;
+    for (std::size_t k = 0; k < queue.size(); ++k) {
+      g.sheets.push_back(queue[k]);
+      for (int next : across[queue[k]])
+        if (!grouped[next]) grouped[next] = true, queue.push_back(next);
+    }
+    groups.push_back(std::move(g));
+  }
+  return groups;
+}
+
+}  // namespace
+
+void group_medial_sheets(MedialSummary& summary) {
+  auto& sheets = summary.sheets;
+  for (auto& s : sheets) s.sides = 0;
+  for (const auto& c : summary.curves)
+    for (int s : c.sheets) ++sheets[s].sides;
+
+  auto groups = two_manifold_groups(summary);
+  std::vector<int> group_of(sheets.size(), -1);
+  for (int g = 0; g < int(groups.size()); ++g)
+    for (int s : groups[g].sheets) group_of[s] = g;
+
+  // Algorithm 2: the groups of the four-sided trimmed sheets around each junction of trimmed
+  // valence three or more are one region, swept along the junction.
+  std::vector<int> parent(groups.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int g) {
+    while (parent[g] != g) g = parent[g] = parent[parent[g]];
+    return g;
+  };
+  std::vector<std::vector<int>> n_junctions(groups.size());
+  std::vector<bool> is_n(summary.curves.size(), false);
+  for (int c = 0; c < int(summary.curves.size()); ++c) {
+    const auto& curve = summary.curves[c];
+    if (curve.trimmed_valence(sheets) < 3) continue;
+    std::vector<int> four_sided;
+    for (int s : curve.sheets)
+      if (!sheets[s].flap && sheets[s].sides == 4) four_sided.push_back(group_of[s]);
+    if (four_sided.size() < 3) continue;
+    is_n[c] = true;
+    for (int g : four_sided) parent[find(g)] = find(four_sided.front());
+    n_junctions[four_sided.front()].push_back(c);
+  }
+  std::vector<int> final_of(groups.size(), -1);
+  std::vector<MedialGroup> merged;
+  for (int g = 0; g < int(groups.size()); ++g) {
+    const int root = find(g);
+    if (final_of[root] < 0) final_of[root] = int(merged.size()), merged.emplace_back();
+    auto& m = merged[final_of[root]];
+    m.sheets.insert(m.sheets.end(), groups[g].sheets.begin(), groups[g].sheets.end());
+    m.n_junctions.insert(m.n_junctions.end(), n_junctions[g].begin(), n_junctions[g].end());
+  }
+  for (int i = 0; i < int(merged.size()); ++i) {
+    auto& m = merged[i];
+    m.id = i + 1;
+    if (!m.n_junctions.empty()) {
+      m.kind = "non_manifold";
+      std::sort(m.n_junctions.begin(), m.n_junctions.end());
+      m.n_junctions.erase(std::unique(m.n_junctions.begin(), m.n_junctions.end()), m.n_junctions.end());
+    }
+    sides_of_sweep(sheets, m);
+  }
+  summary.groups = std::move(merged);
+
+  // Junction kinds, from the groups of the trimmed sheets around each junction.
+  summary.junctions.clear();
+  for (int c = 0; c < int(summary.curves.size()); ++c) {
+    std::set<int> around;
+    for (int s : summary.curves[c].sheets)
+      if (!sheets[s].flap) around.insert(final_of[find(group_of[s])] + 1);
+    if (is_n[c]) summary.junctions.push_back({c, 'N', {around.begin(), around.end()}});
+    else if (around.size() >= 2) summary.junctions.push_back({c, 'M', {around.begin(), around.end()}});
+  }
+}
+
+}  // namespace hexpen::core

@@ -1,0 +1,108 @@
+// Ideal cutting positions at M-junctions, and the cuts suggested there, on solids built in code.
+#include "core/cut_suggestions.hpp"
+
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+
+#include "core/cad_io.hpp"
+#include "core/model_impl.hpp"
+#include "core/session.hpp"
+#include "core/sweep_mesher.hpp"
+#include "core/two_hole_block.hpp"
+
+namespace hexpen::core {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Arms 4 long and 1 thick, 3 deep: the concave curve runs along z at (1, 1).
+Model l_block() {
+  BRepBuilderAPI_MakePolygon profile;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {4.0, 0.0}, {4.0, 1.0}, {1.0, 1.0}, {1.0, 4.0}, {0.0, 4.0}}) profile.Add(gp_Pnt(x, y, 0));
+  profile.Close();
+  return model_from_shape(BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp_Vec(0, 0, 3)).Shape());
+}
+
+TEST(CutSuggestions, TheLBlockIsCutAtItsConcaveCurveSquareToTheOppositeFace) {
+  const Model model = l_block();
+  const auto m = medial_object(model, 1);
+  // The arms are two sweepable groups; the junction between them is the one M-junction, at
+  // (j, j) with j = (2 - sqrt 2) t, touching the two outer faces and the concave curve.
+  ASSERT_EQ(m.groups.size(), 2u);
+  ASSERT_EQ(m.junctions.size(), 1u);
+  EXPECT_EQ(m.junctions[0].kind, 'M');
+  const auto& junction = m.curves[m.junctions[0].curve];
+  EXPECT_NEAR(junction.length, 3 - 2 * (2 - std::sqrt(2.0)), 0.05);
+  for (const auto& p : junction.polyline) EXPECT_NEAR(p[0], 2 - std::sqrt(2.0), 0.05);
+
+  const auto cuts = suggest_cuts(model, m);
+  ASSERT_EQ(cuts.size(), 1u);
+  EXPECT_EQ(cuts[0].groups, (std::vector<int>{1, 2}));
+  ASSERT_EQ(cuts[0].sites.size(), 3u);
+  int on_curve = 0;
+  for (const auto& site : cuts[0].sites)
+    if (site.entity.rfind("curve ", 0) == 0) {
+      ++on_curve;
+      for (const auto& p : site.points) EXPECT_NEAR(std::hypot(p[0] - 1, p[1] - 1), 0, 0.01);
+    }
+  EXPECT_EQ(on_curve, 1);
+  // The two faces meeting at the concave curve, extended: x = 1 or y = 1.
+  ASSERT_EQ(cuts[0].commands.size(), 2u);
+  for (const auto& c : cuts[0].commands) EXPECT_EQ(c.rfind("webcut volume 1 with sheet extended from surface ", 0), 0u) << c;
+
+  // Either cut leaves two sweepable volumes.
+  const fs::path dir = fs::temp_directory_path() / ("hexpen_cuts_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  export_step(model, (dir / "l.step").string());
+  for (const auto& command : cuts[0].commands) {
+    Session session("", dir.string());
+    session.execute("import \"l.step\"");
+    session.execute(command);
+    ASSERT_EQ(session.model().volumes().size(), 2u) << command;
+    for (int v : session.model().volume_ids()) EXPECT_TRUE(sweep_verdict(session.model(), v).sweepable) << command;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(CutSuggestions, AroundAHoleTheCutsGoThroughTheTouchingSitesWhereNoBRepEntityLies) {
+  const Model model = make_two_hole_block();
+  const auto m = medial_object(model, 1);
+  const auto cuts = suggest_cuts(model, m);
+  ASSERT_FALSE(cuts.empty());
+  const fs::path dir = fs::temp_directory_path() / ("hexpen_cuts_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  export_step(model, (dir / "block.step").string());
+  int cutting = 0, commands = 0;
+  for (const auto& cut : cuts) {
+    for (const auto& site : cut.sites) EXPECT_EQ(site.entity.rfind("surface ", 0), 0u);  // the block has no concave curve
+    for (const auto& command : cut.commands) {
+      Session session("", dir.string());
+      session.execute("import \"block.step\"");
+      ++commands;
+      try {
+        session.execute(command);
+        cutting += session.model().volumes().size() >= 2;
+      } catch (const CommandError& e) {
+        ADD_FAILURE() << command << ": " << e.what();
+      }
+    }
+  }
+  EXPECT_EQ(cutting, commands);
+  fs::remove_all(dir);
+}
+
+TEST(CutSuggestions, ABoxHasNothingToCut) {
+  const Model model = model_from_shape(BRepPrimAPI_MakeBox(4, 3, 1).Shape());
+  const auto m = medial_object(model, 1);
+  EXPECT_TRUE(m.junctions.empty());
+  EXPECT_TRUE(suggest_cuts(model, m).empty());
+}
+
+}  // namespace
+}  // namespace hexpen::core
