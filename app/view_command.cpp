@@ -70,7 +70,7 @@ void run_view(ViewCommandOptions opt) {
                                 {"triangles", report.triangles}, {"ink_samples", report.ink_samples},
                                 {"ink_latency_ms_mean", report.ink_latency_ms_mean},
                                 {"ink_latency_ms_max", report.ink_latency_ms_max},
-                                {"ink_frames_late", report.ink_frames_late}, {"picks", report.picks},
+                                {"ink_frames_late", report.ink_frames_late}, {"picks", report.picks}, {"cut_suggestions", report.cut_suggestions},
                                 {"source_end", report.source_end}}
                      .dump(2)
               << "\n";
@@ -101,6 +101,7 @@ void add_view_command(CLI::App& app) {
   cmd->add_flag("--hidden", opt->hidden, "A hidden window (benchmarks)");
   cmd->add_flag("--no-hud", opt->no_hud, "No HUD");
   cmd->add_flag("--medial", opt->viewer.medial, "Start with the medial object shown (O toggles)");
+  cmd->add_flag("--cuts", opt->viewer.cuts, "Start with the ideal cutting positions shown (C toggles)");
   cmd->add_flag("--no-vsync", opt->no_vsync, "Do not wait for the display's refresh (frame-time measurements)");
   cmd->add_option("--templates", opt->files.user_templates, "The user's template file");
   cmd->add_option("--bindings", opt->files.bindings_file, "Bindings file");

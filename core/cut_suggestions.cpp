@@ -46,8 +46,8 @@ std::vector<Vec3> resampled(const std::vector<Point3d>& line, int n) {
 }
 
 // Touching sites are boundary samples, scattered about the true tangent points by up to the
-// sampling distance: a moving average smooths them before they shape a cut.
-std::vector<Vec3> smoothed(const std::vector<Point3d>& sites, int n) {
+// sampling distance: a moving average smooths them before they are shown or shape a cut.
+std::vector<Point3d> smoothed(const std::vector<Point3d>& sites) {
   std::vector<Point3d> averaged;
   const int w = 2;
   for (int i = 0; i < int(sites.size()); ++i) {
@@ -56,7 +56,7 @@ std::vector<Vec3> smoothed(const std::vector<Point3d>& sites, int n) {
     for (int k = std::max(0, i - w); k <= std::min(int(sites.size()) - 1, i + w); ++k) sum += vec(sites[k]), ++count;
     averaged.push_back(point(sum / count));
   }
-  return resampled(averaged, n);
+  return averaged;
 }
 
 std::string polyline_text(const std::vector<Vec3>& line) {
@@ -131,7 +131,7 @@ std::vector<std::string> cuts_between_surfaces(const Model& model, int volume, d
         most_opposed = d, a = i, b = j;
   if (a < 0) return {};
   constexpr int kPoints = 8;
-  auto la = smoothed(s.sites[a].points, kPoints), lb = smoothed(s.sites[b].points, kPoints);
+  auto la = resampled(s.sites[a].points, kPoints), lb = resampled(s.sites[b].points, kPoints);
   if ((la.front() - lb.front()).norm() + (la.back() - lb.back()).norm() >
       (la.front() - lb.back()).norm() + (la.back() - lb.front()).norm())
     std::reverse(lb.begin(), lb.end());
@@ -179,8 +179,10 @@ std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary&
     s.volume_id = summary.volume_id;
     s.curve = j.curve;
     s.groups = j.groups;
+    s.junction = curve.polyline;
     for (std::size_t k = 0; k < curve.entities.size(); ++k)
-      if (k < curve.touching.size() && !curve.touching[k].empty()) s.sites.push_back({curve.entities[k], curve.touching[k]});
+      if (k < curve.touching.size() && !curve.touching[k].empty())
+        s.sites.push_back({curve.entities[k], smoothed(curve.touching[k])});
     if (s.sites.empty()) continue;
     for (const auto& site : s.sites)
       if (id_of(site.entity, "curve") > 0)

@@ -17,12 +17,14 @@ namespace hexpen::core {
 struct TouchingSite {
   std::string entity;           // "surface 3", or "curve 8" for a concave B-rep curve
   std::vector<Point3d> points;  // where the junction's balls touch it, in order along the junction
+                                // (a moving average of the boundary samples there)
 };
 
 struct CutSuggestion {
   int volume_id = 0;
   int curve = 0;            // the M-junction: index into MedialSummary::curves
   std::vector<int> groups;  // the groups it splits
+  std::vector<Point3d> junction;  // the M-junction's polyline
   std::vector<TouchingSite> sites;
   std::vector<std::string> commands;  // journal commands that cut there, best first
 };

@@ -56,7 +56,7 @@ HudRequest Hud::draw(const HudState& s) {
   if (ImGui::Button("Mesh")) request = HudRequest::Mesh;
   ImGui::SameLine();
   if (ImGui::Button("Fit")) request = HudRequest::Fit;
-  bool snapping = s.snapping, regions = s.regions, mesh = s.showing_mesh, medial = s.medial;
+  bool snapping = s.snapping, regions = s.regions, mesh = s.showing_mesh, medial = s.medial, cuts = s.cuts;
   if (ImGui::Checkbox("snapping", &snapping)) request = HudRequest::ToggleSnapping;
   ImGui::SameLine();
   if (ImGui::Checkbox("regions", &regions)) request = HudRequest::ToggleRegions;
@@ -66,6 +66,22 @@ HudRequest Hud::draw(const HudState& s) {
   ImGui::EndDisabled();
   ImGui::SameLine();
   if (ImGui::Checkbox("MO", &medial)) request = HudRequest::ToggleMedial;
+  ImGui::SameLine();
+  if (ImGui::Checkbox("ideal cuts", &cuts)) request = HudRequest::ToggleCuts;
+  if (s.cuts && ImGui::CollapsingHeader("ideal cutting positions", ImGuiTreeNodeFlags_DefaultOpen)) {
+    if (s.cut_suggestions.empty()) ImGui::TextUnformatted("none: no junction splits two sweepable regions");
+    for (int i = 0; i < int(s.cut_suggestions.size()) && i < 8; ++i) {
+      ImGui::PushID(i);
+      const std::string& command = i < int(s.cut_commands.size()) ? s.cut_commands[i] : std::string();
+      ImGui::BeginDisabled(command.empty());
+      if (ImGui::SmallButton("cut here")) request = HudRequest::ApplyCut, chosen_cut_ = i;
+      ImGui::EndDisabled();
+      if (!command.empty() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", command.c_str());
+      ImGui::SameLine();
+      ImGui::TextWrapped("%s", s.cut_suggestions[i].c_str());
+      ImGui::PopID();
+    }
+  }
   if (ImGui::CollapsingHeader(s.previewing ? "sweep verdicts (preview of the cut)" : "sweep verdicts",
                               ImGuiTreeNodeFlags_DefaultOpen))
     for (const auto& v : s.verdicts) ImGui::TextWrapped("%s", v.c_str());

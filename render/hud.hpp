@@ -22,10 +22,14 @@ struct HudState {
   double frame_ms = 0;
   std::string input;                  // the pen source, or "mouse"
   std::string picked;                 // Ctrl + click: "curve 4"
+  bool cuts = false;                  // the ideal cutting positions are shown
+  std::vector<std::string> cut_suggestions;  // where each lies: "volume 1 at surface 2 curve 8"
+  std::vector<std::string> cut_commands;     // the command that cuts there ("": none fits)
 };
 
 enum class HudRequest {
-  None, Undo, Redo, Accept, Cancel, ImprintMerge, Mesh, ToggleSnapping, ToggleRegions, ToggleMesh, ToggleMedial, Fit
+  None, Undo, Redo, Accept, Cancel, ImprintMerge, Mesh, ToggleSnapping, ToggleRegions, ToggleMesh, ToggleMedial, Fit,
+  ToggleCuts, ApplyCut  // ApplyCut: run suggestion Hud::chosen_cut()
 };
 
 class Hud {
@@ -41,6 +45,10 @@ class Hud {
   bool wants_keyboard() const;  // a HUD field has the keyboard
   // Draws this frame's HUD; returns what a button asked for.
   HudRequest draw(const HudState& state);
+  int chosen_cut() const { return chosen_cut_; }
+
+ private:
+  int chosen_cut_ = -1;
 };
 
 }  // namespace hexpen::render

@@ -16,6 +16,7 @@ namespace {
 constexpr Colour kCurveColour{0.12f, 0.12f, 0.14f};
 constexpr Colour kArrowColour{0.85f, 0.1f, 0.6f};
 constexpr Colour kMeshEdgeColour{0.1f, 0.1f, 0.1f};
+constexpr Colour kTouchingSiteColour{1.0f, 0.85f, 0.0f}, kJunctionColour{0.75f, 0.55f, 0.0f};
 constexpr Colour kStrokeColour{0.05f, 0.1f, 0.45f}, kSheetColour{0.95f, 0.55f, 0.05f};
 
 std::array<float, 3> to_float(const core::Point3& p) { return {float(p[0]), float(p[1]), float(p[2])}; }
@@ -146,6 +147,18 @@ Scene medial_scene(const core::Model& model) {
   }
   for (const auto& curve : core::tessellate(model).curves) scene.lines.push_back({curve.points, kCurveColour});
   return scene;
+}
+
+void add_cut_suggestions(const std::vector<core::CutSuggestion>& cuts, Scene& scene) {
+  auto line = [](const std::vector<core::Point3d>& points) {
+    std::vector<std::array<float, 3>> out;
+    for (const auto& p : points) out.push_back({float(p[0]), float(p[1]), float(p[2])});
+    return out;
+  };
+  for (const auto& cut : cuts) {
+    scene.top_lines.push_back({line(cut.junction), kJunctionColour});
+    for (const auto& site : cut.sites) scene.top_lines.push_back({line(site.points), kTouchingSiteColour});
+  }
 }
 
 Colour quality_colour(double sj) {

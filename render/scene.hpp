@@ -7,6 +7,7 @@
 #include <map>
 #include <vector>
 
+#include "core/cut_suggestions.hpp"
 #include "core/hex_mesh.hpp"
 #include "core/medial_object.hpp"
 #include "core/model.hpp"
@@ -64,6 +65,10 @@ void add_sheet_outline(const core::Polyline& path, const core::Point3& direction
 // in the palette (by sheet), flaps pale grey; then the model's curves, so the MO shows inside
 // its solid.
 Scene medial_scene(const core::Model& model);
+
+// The ideal cutting positions (core/cut_suggestions.hpp): each M-junction's touching sites on
+// the boundary, bright over the model, and the junction inside it, thinner in colour.
+void add_cut_suggestions(const std::vector<core::CutSuggestion>& cuts, Scene& scene);
 
 // Red (scaled Jacobian 0 or below) through yellow (0.5) to green (1).
 Colour quality_colour(double scaled_jacobian);

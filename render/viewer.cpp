@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/cut_suggestions.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "input/tablet_mapping.hpp"
@@ -49,6 +50,7 @@ class Viewer {
         camera_(pen_session_.camera()),
         source_(pen),
         show_medial_(options.medial),
+        show_cuts_(options.cuts),
         tablet_mm_(tablet_area_mm.first > 0 && tablet_area_mm.second > 0 ? tablet_area_mm : kDefaultTabletMm) {
     GLFWwindow* w = context_.window();
     glfwSetWindowUserPointer(w, this);
@@ -205,6 +207,7 @@ class Viewer {
     else if (key == GLFW_KEY_R) regions_ = !regions_, scene_dirty_ = true;
     else if (key == GLFW_KEY_H) show_mesh_ = !show_mesh_, scene_dirty_ = true;
     else if (key == GLFW_KEY_O) show_medial_ = !show_medial_, scene_dirty_ = true;
+    else if (key == GLFW_KEY_C) show_cuts_ = !show_cuts_, scene_dirty_ = true;
     else if (key == GLFW_KEY_F) fit();
     else if (key == GLFW_KEY_Q) glfwSetWindowShouldClose(context_.window(), GLFW_TRUE);
   }
@@ -260,6 +263,42 @@ class Viewer {
   // --- what strokes, keys and buttons do ---
   void handle(const pen::ReadyStrokes& ready) { record(pen_session_.handle(ready.strokes, ready.barrel)); }
   void perform(GestureAction action) { record(pen_session_.perform(action)); }
+
+  // The HUD's "cut here": the suggestion's best command, journalled like any other.
+  void apply_cut(int index) {
+    if (index < 0 || index >= int(cuts_.size()) || cuts_[index].commands.empty()) return;
+    pen::StrokeOutcome o;
+    o.role = "command", o.action = "ideal cut";
+    try {
+      const auto done = session_.execute(cuts_[index].commands.front());
+      o.commands.push_back(done.text);
+      o.message = done.message;
+    } catch (const core::CommandError& e) {
+      o.message = e.what();
+    }
+    record(o);
+  }
+
+  // The ideal cutting positions of the model, found again only when a command has changed it.
+  void update_cut_suggestions() {
+    if (cuts_history_ == session_.history().size()) return;
+    cuts_.clear();
+    cuts_history_ = session_.history().size();
+    try {
+      for (int id : session_.model().volume_ids())
+        for (auto& c : core::suggest_cuts(session_.model(), core::medial_object(session_.model(), id)))
+          cuts_.push_back(std::move(c));
+    } catch (const core::ModelError& e) {
+      state_.message = std::string("no ideal cutting positions: ") + e.what();
+    }
+    state_.cut_suggestions.clear(), state_.cut_commands.clear();
+    for (const auto& c : cuts_) {
+      std::string where = "volume " + std::to_string(c.volume_id) + " at";
+      for (const auto& s : c.sites) where += " " + s.entity;
+      state_.cut_suggestions.push_back(where);
+      state_.cut_commands.push_back(c.commands.empty() ? "" : c.commands.front());
+    }
+  }
 
   void record(const pen::StrokeOutcome& o) {
     if (o.role == "command")
@@ -340,6 +379,12 @@ class Viewer {
       scene = regions_ ? region_scene(*shown) : model_scene(core::tessellate(*shown));
     }
     pickable_ = (show_mesh_ && mesh) || show_medial_ ? core::tessellate(*shown) : scene.triangles;
+    if (show_cuts_) {
+      update_cut_suggestions();
+      add_cut_suggestions(cuts_, scene);
+    }
+    report_.cut_suggestions = show_cuts_ ? cuts_.size() : 0;
+    state_.cuts = show_cuts_;
     highlight_pick(scene);
     add_pen_state(pen_session_, scene);
     report_.triangles = scene.triangles.triangles.size();
@@ -395,6 +440,8 @@ class Viewer {
         case HudRequest::ToggleMesh: show_mesh_ = !show_mesh_, scene_dirty_ = true; break;
         case HudRequest::ToggleMedial: show_medial_ = !show_medial_, scene_dirty_ = true; break;
         case HudRequest::Fit: fit(); break;
+        case HudRequest::ToggleCuts: show_cuts_ = !show_cuts_, scene_dirty_ = true; break;
+        case HudRequest::ApplyCut: apply_cut(hud_->chosen_cut()); break;
       }
     }
   }
@@ -406,6 +453,9 @@ class Viewer {
   pen::Camera camera_;
   input::PenSource* source_;
   bool show_medial_;
+  bool show_cuts_;
+  std::vector<core::CutSuggestion> cuts_;
+  std::size_t cuts_history_ = std::size_t(-1);  // the journal's length when cuts_ was found
   std::pair<double, double> tablet_mm_;
   std::unique_ptr<Hud> hud_;
   std::unique_ptr<FlatPainter> flat_;

@@ -7,7 +7,8 @@
 //   pen:   the tip draws; with the lower barrel button held it draws a gesture; with the upper
 //          one it orbits, with both it pans; the eraser end dragged up or down zooms.
 //   keys:  Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo, Enter cut, Esc cancel, I imprint and merge,
-//          M mesh, S snapping, R regions, H mesh or model, O medial object, F fit the view, Q quit.
+//          M mesh, S snapping, R regions, H mesh or model, O medial object, C ideal cutting
+//          positions (the HUD's "cut here" runs one), F fit the view, Q quit.
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,7 @@ struct ViewerOptions {
   bool visible = true;            // false: a hidden window, for tests and benchmarks
   bool hud = true;
   bool medial = false;            // start with the medial object shown
+  bool cuts = false;              // start with the ideal cutting positions shown
   bool vsync = true;
   int max_frames = 0;             // stop after this many frames; 0: until closed
   double max_seconds = 0;         // stop after this long; 0: until closed
@@ -42,6 +44,7 @@ struct ViewerReport {
   int ink_frames_late = 0;         // samples first drawn later than the frame after their arrival
   std::vector<pen::StrokeOutcome> outcomes;
   std::vector<std::string> picks;  // what each Ctrl + click picked: "surface 3", "nothing"
+  std::size_t cut_suggestions = 0; // ideal cutting positions shown at the end
   std::string source_end;          // how the pen source ended, if it did
 };
 

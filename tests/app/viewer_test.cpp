@@ -157,6 +157,22 @@ TEST(Viewer, ShowsTheMedialObjectInsideTheModel) {
   fs::remove_all(dir);
 }
 
+TEST(Viewer, HighlightsTheIdealCuttingPositions) {
+  if (!has_display()) GTEST_SKIP() << "no X display (scripts/test runs the tests under xvfb-run)";
+  const auto dir = demo_dir("hexpen_viewer_cuts");
+  auto r = run_hexpen("view '" + (dir / "two_hole_block.step").string() + "' --cuts --no-hud --frames 3" +
+                      " --size 400x300 --json --journal-out '" + (dir / "cuts.jou").string() + "' --screenshot '" +
+                      (dir / "cuts.png").string() + "'", true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  EXPECT_GE(j["cut_suggestions"].get<int>(), 1);  // around the z hole, between its regions
+  const auto png = render::read_png((dir / "cuts.png").string());
+  // The touching sites in bright yellow over the model.
+  const int yellow = count_pixels(png, [](const std::uint8_t* p) { return p[0] > 200 && p[1] > 170 && p[2] < 60; });
+  EXPECT_GT(yellow, 30);
+  fs::remove_all(dir);
+}
+
 TEST(Viewer, NamesTheDeviceItCannotOpen) {
   auto r = run_hexpen("view x.step --device /dev/input/event99", true);
   EXPECT_EQ(r.exit_code, 1);
