@@ -75,7 +75,8 @@ void analyze(const AnalyzeOptions& opt) {
   for (const auto& c : cuts) {
     nlohmann::json sites = nlohmann::json::array();
     for (const auto& t : c.sites) sites.push_back({{"entity", t.entity}, {"points", t.points}});
-    suggestions.push_back({{"volume", c.volume_id}, {"junction_curve", c.curve}, {"groups", c.groups},
+    suggestions.push_back({{"volume", c.volume_id}, {"kind", c.kind}, {"junction_curve", c.curve}, {"sheet", c.sheet},
+                           {"groups", c.groups},
                            {"touching_sites", sites}, {"commands", c.commands}});
   }
   nlohmann::json valence = nlohmann::json::object();
@@ -99,7 +100,8 @@ void analyze(const AnalyzeOptions& opt) {
               << g["source_faces"].dump() << " to " << g["target_faces"].dump() << " along "
               << g["sweep_direction"].dump() << "\n";
   for (const auto& c : cuts) {
-    std::cout << "  cut between groups " << nlohmann::json(c.groups).dump() << " at";
+    std::cout << "  cut " << (c.kind == "m_junction" ? "between groups " : "along the sheet of group ")
+              << nlohmann::json(c.groups).dump() << " at";
     for (const auto& t : c.sites) std::cout << " " << t.entity;
     std::cout << (c.commands.empty() ? ": no command fits\n" : ":\n");
     for (const auto& cmd : c.commands) std::cout << "    " << cmd << "\n";

@@ -1,5 +1,6 @@
 #include "core/cut_suggestions.hpp"
 
+#include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>
 #include <TopExp.hxx>
@@ -163,6 +164,37 @@ std::vector<std::string> cuts_between_surfaces(const Model& model, int volume, d
   return commands;
 }
 
+// The axis direction of a cylindrical surface; zero for any other surface.
+Vec3 cylinder_axis(const Model& model, int surface_id) {
+  const TopoDS_Shape s = model.impl().ids.find(EntityKind::Surface, surface_id, model.impl().compound());
+  if (s.IsNull()) return Vec3::Zero();
+  BRepAdaptor_Surface surface(TopoDS::Face(s), false);
+  if (surface.GetType() != GeomAbs_Cylinder) return Vec3::Zero();
+  const gp_Dir d = surface.Cylinder().Axis().Direction();
+  return {d.X(), d.Y(), d.Z()};
+}
+
+void add_separating_sheets(const Model& model, const MedialSummary& summary, std::vector<CutSuggestion>& out) {
+  for (int i = 0; i < int(summary.sheets.size()); ++i) {
+    const auto& sheet = summary.sheets[i];
+    if (sheet.flap || sheet.triangles.size() < 9) continue;
+    const Vec3 a = cylinder_axis(model, id_of(sheet.entity_a, "surface")),
+               b = cylinder_axis(model, id_of(sheet.entity_b, "surface"));
+    if (a.norm() == 0 || b.norm() == 0 || std::abs(a.dot(b)) > 0.9) continue;
+    Vec3 centre = Vec3::Zero();
+    for (const auto& t : sheet.triangles) centre += Vec3(t[0], t[1], t[2]) / double(sheet.triangles.size());
+    // Parallel to both axes, so that each side stays sweepable along its own.
+    const Vec3 normal = a.cross(b).normalized();
+    CutSuggestion s;
+    s.volume_id = summary.volume_id, s.kind = "separating_sheet", s.sheet = i;
+    for (const auto& g : summary.groups)
+      if (std::find(g.sheets.begin(), g.sheets.end(), i) != g.sheets.end()) s.groups.push_back(g.id);
+    s.sites = {{sheet.entity_a, {}}, {sheet.entity_b, {}}};
+    s.commands.push_back(plane_command(summary.volume_id, normal, centre));
+    out.push_back(std::move(s));
+  }
+}
+
 }  // namespace
 
 std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary& summary) {
@@ -195,6 +227,7 @@ std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary&
   std::stable_sort(out.begin(), out.end(), [&](const CutSuggestion& a, const CutSuggestion& b) {
     return summary.curves[a.curve].length > summary.curves[b.curve].length;
   });
+  add_separating_sheets(model, summary, out);
   return out;
 }
 

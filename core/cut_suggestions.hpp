@@ -7,6 +7,10 @@
 //    that curve (square to the opposite boundary, as a meshing expert would cut);
 //  - otherwise, where no B-rep entity lies (the virtual-volume case): through the touching
 //    curves on the two most opposed surfaces, by a plane when they lie in one, else a loft.
+// And one more kind, where two regions meet on a sheet rather than at a junction: a trimmed
+// sheet between two cylinders with different axes (two holes at right angles) separates
+// material swept along one axis from material swept along the other: the cut follows the
+// sheet, by the plane through its centre parallel to both axes, between the holes.
 #include <string>
 #include <vector>
 
@@ -22,14 +26,17 @@ struct TouchingSite {
 
 struct CutSuggestion {
   int volume_id = 0;
-  int curve = 0;            // the M-junction: index into MedialSummary::curves
+  std::string kind = "m_junction";  // or "separating_sheet"
+  int curve = -1;           // the M-junction: index into MedialSummary::curves
+  int sheet = -1;           // the separating sheet: index into MedialSummary::sheets
   std::vector<int> groups;  // the groups it splits
   std::vector<Point3d> junction;  // the M-junction's polyline
   std::vector<TouchingSite> sites;
   std::vector<std::string> commands;  // journal commands that cut there, best first
 };
 
-// One suggestion per M-junction of the volume, the longest junctions first.
+// One suggestion per M-junction of the volume, the longest junctions first, then one per
+// separating sheet.
 std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary& summary);
 
 }  // namespace hexpen::core

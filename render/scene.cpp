@@ -156,8 +156,9 @@ void add_cut_suggestions(const std::vector<core::CutSuggestion>& cuts, Scene& sc
     return out;
   };
   for (const auto& cut : cuts) {
-    scene.top_lines.push_back({line(cut.junction), kJunctionColour});
-    for (const auto& site : cut.sites) scene.top_lines.push_back({line(site.points), kTouchingSiteColour});
+    if (cut.junction.size() >= 2) scene.top_lines.push_back({line(cut.junction), kJunctionColour});
+    for (const auto& site : cut.sites)
+      if (site.points.size() >= 2) scene.top_lines.push_back({line(site.points), kTouchingSiteColour});
   }
 }
 

@@ -293,7 +293,7 @@ class Viewer {
     }
     state_.cut_suggestions.clear(), state_.cut_commands.clear();
     for (const auto& c : cuts_) {
-      std::string where = "volume " + std::to_string(c.volume_id) + " at";
+      std::string where = "volume " + std::to_string(c.volume_id) + (c.kind == "m_junction" ? " at" : " between");
       for (const auto& s : c.sites) where += " " + s.entity;
       state_.cut_suggestions.push_back(where);
       state_.cut_commands.push_back(c.commands.empty() ? "" : c.commands.front());

@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "core/cad_io.hpp"
+#include "core/command.hpp"
 #include "core/model_impl.hpp"
 #include "core/session.hpp"
 #include "core/sweep_mesher.hpp"
@@ -70,7 +71,7 @@ TEST(CutSuggestions, TheLBlockIsCutAtItsConcaveCurveSquareToTheOppositeFace) {
   fs::remove_all(dir);
 }
 
-TEST(CutSuggestions, AroundAHoleTheCutsGoThroughTheTouchingSitesWhereNoBRepEntityLies) {
+TEST(CutSuggestions, TheTwoHoleBlockIsCutBetweenItsHolesAndThroughTheTouchingSitesAroundOne) {
   const Model model = make_two_hole_block();
   const auto m = medial_object(model, 1);
   const auto cuts = suggest_cuts(model, m);
@@ -79,6 +80,21 @@ TEST(CutSuggestions, AroundAHoleTheCutsGoThroughTheTouchingSitesWhereNoBRepEntit
   fs::create_directories(dir);
   export_step(model, (dir / "block.step").string());
   int cutting = 0, commands = 0;
+  // Between the holes, along the sheet between them: about x = 50, where the part swept along
+  // the z hole meets the part swept along the y hole.
+  const auto between = std::find_if(cuts.begin(), cuts.end(), [](const auto& c) { return c.kind == "separating_sheet"; });
+  ASSERT_NE(between, cuts.end());
+  ASSERT_EQ(between->commands.size(), 1u);
+  const auto plane = std::get<WebcutPlaneCommand>(parse_command(between->commands[0])).plane;
+  EXPECT_NEAR(std::abs(plane.normal[0]), 1, 1e-9);  // parallel to both holes' axes
+  EXPECT_NEAR(plane.point[0], 50, 3);
+  {
+    Session session("", dir.string());
+    session.execute("import \"block.step\"");
+    session.execute(between->commands[0]);
+    ASSERT_EQ(session.model().volumes().size(), 2u);
+    for (int v : session.model().volume_ids()) EXPECT_TRUE(sweep_verdict(session.model(), v).sweepable) << v;
+  }
   for (const auto& cut : cuts) {
     for (const auto& site : cut.sites) EXPECT_EQ(site.entity.rfind("surface ", 0), 0u);  // the block has no concave curve
     for (const auto& command : cut.commands) {
