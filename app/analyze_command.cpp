@@ -51,7 +51,8 @@ void analyze(const AnalyzeOptions& opt) {
       (g.kind == "non_manifold" ? non_manifold : two_manifold) += 1;
       groups.push_back({{"id", first_id + g.id}, {"volume", ids[i]}, {"kind", g.kind}, {"sheets", g.sheets},
                         {"source_faces", g.source_faces}, {"target_faces", g.target_faces},
-                        {"sweep_direction", g.sweep_direction}, {"n_junctions", g.n_junctions}});
+                        {"linking_faces", g.linking_faces}, {"sweep_direction", g.sweep_direction},
+                        {"n_junctions", g.n_junctions}});
     }
     for (const auto& j : m.junctions) (j.kind == 'N' ? n_junctions : m_junctions) += 1;
     for (const auto& d : m.degenerate)

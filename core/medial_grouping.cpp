@@ -55,6 +55,23 @@ std::vector<MedialGroup> two_manifold_groups(const MedialSummary& summary) {
 
 }  // namespace
 
+std::vector<std::string> linking_faces(const MedialSummary& summary, const MedialGroup& group) {
+  std::set<int> mine(group.sheets.begin(), group.sheets.end());
+  std::vector<std::string> out;
+  auto consider = [&](const std::string& e) {
+    if (e.rfind("surface ", 0) != 0) return;
+    for (const auto* side : {&group.source_faces, &group.target_faces})
+      if (std::find(side->begin(), side->end(), e) != side->end()) return;
+    add_once(out, e);
+  };
+  for (const auto& c : summary.curves)
+    if (std::any_of(c.sheets.begin(), c.sheets.end(), [&](int s) { return mine.count(s) > 0; }))
+      for (const auto& e : c.entities) consider(e);
+  if (group.kind == "non_manifold")
+    for (int s : group.sheets) consider(summary.sheets[s].entity_a), consider(summary.sheets[s].entity_b);
+  return out;
+}
+
 void group_medial_sheets(MedialSummary& summary) {
   auto& sheets = summary.sheets;
   for (auto& s : sheets) s.sides = 0;

@@ -13,4 +13,9 @@ namespace hexpen::core {
 
 void group_medial_sheets(MedialSummary& summary);
 
+// The linking faces of a group whose sources and targets are known: the surfaces that define
+// the junction curves around its sheets (and, swept along a junction, its sheets' own), other
+// than the sources and targets. A box's centre sheet: its four sides.
+std::vector<std::string> linking_faces(const MedialSummary& summary, const MedialGroup& group);
+
 }  // namespace hexpen::core

@@ -297,6 +297,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   summary.seconds_medial = std::chrono::duration<double>(computed - sampled).count();
   group_medial_sheets(summary);
   orient_sweeps(model, summary);
+  for (auto& g : summary.groups) g.linking_faces = linking_faces(summary, g);
   summary.seconds_grouping = std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count();
   return summary;
 }

@@ -48,6 +48,7 @@ struct MedialGroup {
   std::string kind = "two_manifold";  // or "non_manifold"
   std::vector<int> sheets;
   std::vector<std::string> source_faces, target_faces;
+  std::vector<std::string> linking_faces;   // the other surfaces around it: the sweep's sides
   std::array<double, 3> sweep_direction{};  // unit; from the sources towards the targets
   std::vector<int> n_junctions;             // indices into MedialSummary::curves
 };

@@ -47,6 +47,7 @@ TEST(MedialObject, BoxHasACentreSheetAndTwelveFlaps) {
   ASSERT_EQ(m.groups.size(), 1u);
   EXPECT_EQ(m.groups[0].source_faces.size(), 1u);
   EXPECT_EQ(m.groups[0].target_faces.size(), 1u);
+  EXPECT_EQ(m.groups[0].linking_faces.size(), 4u);  // the four sides
   EXPECT_NEAR(std::abs(m.groups[0].sweep_direction[2]), 1, 1e-9);
 }
 
