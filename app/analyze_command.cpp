@@ -14,6 +14,7 @@
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
 #include "core/cut_suggestions.hpp"
+#include "core/medial_database.hpp"
 #include "core/medial_export.hpp"
 #include "core/medial_object.hpp"
 
@@ -24,6 +25,34 @@ struct AnalyzeOptions {
   std::string model, json_out, mo_out;
   double spacing = 0;
 };
+
+nlohmann::json entity_json(const core::MedialEntity& e) {
+  return {{"id", e.id}, {"bbox", e.bbox}, {"centre", e.centre}, {"defining", e.defining}};
+}
+
+// The database of seed 000 (core/medial_database.hpp), both ways between MO and B-rep.
+nlohmann::json database_json(const core::MedialDatabase& db) {
+  nlohmann::json groups = nlohmann::json::array(), faces = nlohmann::json::array(), curves = nlohmann::json::array();
+  for (const auto& g : db.groups) {
+    auto j = entity_json(g);
+    j["kind"] = g.kind, j["medial_faces"] = g.faces;
+    groups.push_back(j);
+  }
+  for (const auto& f : db.faces) {
+    auto j = entity_json(f);
+    j["flap"] = f.flap, j["group"] = f.group, j["medial_curves"] = f.curves;
+    faces.push_back(j);
+  }
+  for (const auto& c : db.curves) {
+    auto j = entity_json(c);
+    j["valence"] = c.valence, j["junction"] = c.junction ? std::string(1, c.junction) : "";
+    j["medial_faces"] = c.faces;
+    curves.push_back(j);
+  }
+  nlohmann::json brep = nlohmann::json::object();
+  for (const auto& [entity, d] : db.of_brep) brep[entity] = {{"medial_faces", d.faces}, {"medial_curves", d.curves}};
+  return {{"medial_groups", groups}, {"medial_faces", faces}, {"medial_curves", curves}, {"brep", brep}};
+}
 
 void analyze(const AnalyzeOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
@@ -66,7 +95,8 @@ void analyze(const AnalyzeOptions& opt) {
     for (const auto& s : m.sheets)
       list.push_back({{"entities", {s.entity_a, s.entity_b}}, {"area", s.area}, {"centre", s.centre},
                       {"min_radius", s.min_radius}, {"max_radius", s.max_radius}, {"flap", s.flap}});
-    volumes.push_back({{"id", ids[i]}, {"spacing", m.spacing}, {"samples", m.samples}, {"sheets", list}});
+    volumes.push_back({{"id", ids[i]}, {"spacing", m.spacing}, {"samples", m.samples}, {"sheets", list},
+                       {"database", database_json(core::medial_database(m))}});
     std::cout << "volume " << ids[i] << ": " << m.sheets.size() << " sheets (" << m.flaps() << " flaps, "
               << m.trimmed_sheets() << " trimmed), " << m.curves.size() << " junction curves, " << m.vertices
               << " vertices; spacing " << m.spacing << ", " << m.samples << " samples\n";

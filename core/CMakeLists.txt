@@ -22,6 +22,7 @@ hexpen_library(hexpen_core
   medial_voronoi.cpp
   medial_object.cpp
   medial_grouping.cpp
+  medial_database.cpp
   cut_suggestions.cpp
   medial_export.cpp
   hex_quality.cpp
