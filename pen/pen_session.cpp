@@ -21,6 +21,9 @@ namespace {
 constexpr int kRaysPerStroke = 48;
 constexpr std::size_t kMaxSweepPoints = 24;
 constexpr double kSnapAngleDeg = 5;  // a line this close to parallel or perpendicular to an edge is made exactly so
+// Snapping distances in pixels at the stroke (seed 002's T_o and T_p, seed 000's vertex snap),
+// so that snapping feels the same at any zoom.
+constexpr double kOverlapPx = 6, kOffsetPx = 40, kVertexPx = 12;
 
 // Points along the beautified entity, in pixels, for casting onto the model.
 gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures::Stroke2D& stroke) {
@@ -116,8 +119,14 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
   // surface's edges (when snapping is on) and extended through the volume.
   if (primitive.kind == gestures::PrimitiveKind::Line && current.points.size() >= 2 && current.volume) {
     try {
-      const auto snap = core::snap_line(session_.model(), current.surface, current.volume, current.points.front(),
-                                        current.points.back(), kSnapAngleDeg, snapping_);
+      const auto& a = current.points.front();
+      const auto& b = current.points.back();
+      const double per_pixel = units_per_pixel({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2},
+                                               {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+      const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
+                                            kVertexPx * per_pixel};
+      const auto snap = core::snap_line(session_.model(), current.surface, current.volume, a, b, tolerances,
+                                        snapping_, snap_candidates_);
       current.points = {snap.a, snap.b};
       snapped = "; " + snap.decision;
     } catch (const core::ModelError& e) {
@@ -132,6 +141,17 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
                     std::to_string(current.volume) + " (" + std::to_string(projected.missed) + " of " +
                     std::to_string(rays.size()) + " rays off the model)" + snapped;
   return outcome;
+}
+
+double PenSession::units_per_pixel(const core::Point3& at, const core::Point3& along) const {
+  const Eigen::Vector3d p(at[0], at[1], at[2]);
+  Eigen::Vector3d d(along[0], along[1], along[2]);
+  if (d.norm() == 0) return 0;
+  d.normalize();
+  const Eigen::Vector3d s0 = camera_.project(p, viewport_.width, viewport_.height),
+                        s1 = camera_.project(p + d, viewport_.width, viewport_.height);
+  const double pixels = std::hypot(s1.x() - s0.x(), s1.y() - s0.y());
+  return pixels > 0 ? 1 / pixels : 0;
 }
 
 core::Point3 PenSession::sweep_direction() const {

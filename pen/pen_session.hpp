@@ -16,6 +16,7 @@
 
 #include "core/ray_cast.hpp"
 #include "core/session.hpp"
+#include "core/snap_line.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/triangle_mesh.hpp"
 #include "gestures/gesture_bindings.hpp"
@@ -71,6 +72,9 @@ class PenSession {
   };
   std::optional<SheetPreview> sheet_preview() const;
   bool snapping() const { return snapping_; }
+  // Straight lines strokes also snap to, besides the model's curves: the viewer gives the
+  // medial touching curves of the ideal cutting positions it shows.
+  void set_snap_candidates(std::vector<core::SnapCandidate> candidates) { snap_candidates_ = std::move(candidates); }
   // The journal command the sheet would cut with, if there is one.
   const std::optional<std::string>& pending_cut() const { return pending_cut_; }
   const std::optional<core::MeshResult>& last_mesh() const { return mesh_; }
@@ -85,6 +89,8 @@ class PenSession {
   void run(const std::string& command, StrokeOutcome& outcome);
   std::optional<std::string> sweep_command() const;
   core::Point3 sweep_direction() const;  // into the volume at the stroke's midpoint
+  // Model units per screen pixel at `at` along `along`: snapping's pixel tolerances there.
+  double units_per_pixel(const core::Point3& at, const core::Point3& along) const;
   const core::TriangleMesh& triangles();
 
   core::Session& session_;
@@ -96,6 +102,7 @@ class PenSession {
   std::optional<std::string> pending_cut_;
   std::optional<core::MeshResult> mesh_;
   bool snapping_ = true;
+  std::vector<core::SnapCandidate> snap_candidates_;
   core::TriangleMesh triangles_;
   std::size_t triangles_version_ = std::size_t(-1);  // history size the triangles were made at
 };

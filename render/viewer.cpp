@@ -383,6 +383,14 @@ class Viewer {
       update_cut_suggestions();
       add_cut_suggestions(cuts_, scene);
     }
+    // Strokes snap to the touching sites shown, as to the model's curves.
+    std::vector<core::SnapCandidate> touching;
+    if (show_cuts_)
+      for (const auto& c : cuts_)
+        for (const auto& site : c.sites)
+          if (site.points.size() >= 2)
+            touching.push_back({"the touching site on " + site.entity, site.points.front(), site.points.back()});
+    pen_session_.set_snap_candidates(std::move(touching));
     report_.cut_suggestions = show_cuts_ ? cuts_.size() : 0;
     state_.cuts = show_cuts_;
     highlight_pick(scene);

@@ -49,9 +49,56 @@ TEST_F(SnapLine, ALineFarFromEveryEdgeIsKeptAndItIsExtendedThroughTheVolume) {
 
 TEST_F(SnapLine, WithSnappingOffTheLineKeepsItsDirection) {
   const double t = std::tan(3 * M_PI / 180);
-  const auto s = snap_line(session.model(), top(), 1, {-20, -10, 20}, {20, -10 + 40 * t, 20}, 5, false);
+  const auto s = snap_line(session.model(), top(), 1, {-20, -10, 20}, {20, -10 + 40 * t, 20}, {}, false);
   EXPECT_EQ(s.alignment, "none");
   EXPECT_NEAR(angle_to_x(s), 3, 1e-9);
+}
+
+// The top face's edges run along y = -30 and y = 30 (and x = +-50); its corners are vertices.
+double distance_to_line(const LineSnap& s, const std::array<double, 3>& p) {
+  const double dx = s.b[0] - s.a[0], dy = s.b[1] - s.a[1];
+  return std::abs(dx * (p[1] - s.a[1]) - dy * (p[0] - s.a[0])) / std::hypot(dx, dy);
+}
+
+TEST_F(SnapLine, ALineWithinTheOverlapToleranceOfAnEdgeIsLaidOnIt) {
+  const SnapTolerances tol{5, 2, 8, 0};
+  const auto s = snap_line(session.model(), top(), 1, {-20, -29, 20}, {20, -29.2, 20}, tol);
+  EXPECT_EQ(s.alignment, "overlap");
+  EXPECT_NEAR(s.a[1], -30, 1e-9);
+  EXPECT_NEAR(s.b[1], -30, 1e-9);
+  EXPECT_NEAR(s.distance, 0.9, 0.01);
+  EXPECT_NE(s.decision.find("laid on curve"), std::string::npos) << s.decision;
+}
+
+TEST_F(SnapLine, ALineBetweenTheOverlapAndOffsetTolerancesIsOffsetFromTheEdge) {
+  const SnapTolerances tol{5, 2, 8, 0};
+  const auto s = snap_line(session.model(), top(), 1, {-20, -25, 20}, {20, -25.3, 20}, tol);
+  EXPECT_EQ(s.alignment, "offset");
+  EXPECT_NEAR(s.a[1], -25.15, 1e-9);  // parallel, through the drawn midpoint
+  EXPECT_NEAR(s.b[1], -25.15, 1e-9);
+  EXPECT_NEAR(s.distance, 4.85, 1e-9);
+  // Farther than the offset tolerance it is only made parallel.
+  EXPECT_EQ(snap_line(session.model(), top(), 1, {-20, -15, 20}, {20, -15.3, 20}, tol).alignment, "parallel");
+}
+
+TEST_F(SnapLine, AnEndNearAVertexMovesTheLineThroughIt) {
+  const SnapTolerances tol{5, 0, 0, 3};
+  const auto s = snap_line(session.model(), top(), 1, {-48.5, -28.8, 20}, {10, 20, 20}, tol);
+  EXPECT_NE(s.vertex, 0);
+  EXPECT_NEAR(distance_to_line(s, {-50, -30, 20}), 0, 1e-9);
+  EXPECT_NE(s.decision.find("through vertex"), std::string::npos) << s.decision;
+  // Too far from every corner: left where it was drawn.
+  EXPECT_EQ(snap_line(session.model(), top(), 1, {-40, -20, 20}, {10, 20, 20}, tol).vertex, 0);
+}
+
+TEST_F(SnapLine, ExtraCandidatesSuchAsMedialTouchingCurvesAreSnappedToo) {
+  const SnapTolerances tol{5, 2, 8, 0};
+  const std::vector<SnapCandidate> touching{{"touching site of surface 3", {-40, 10, 20}, {40, 10, 20}}};
+  const auto s = snap_line(session.model(), top(), 1, {-20, 11, 20}, {20, 11.1, 20}, tol, true, touching);
+  EXPECT_EQ(s.alignment, "overlap");
+  EXPECT_EQ(s.candidate, "touching site of surface 3");
+  EXPECT_EQ(s.curve, 0);
+  EXPECT_NEAR(s.a[1], 10, 1e-9);
 }
 
 TEST_F(SnapLine, NamesAnUnknownSurface) {
