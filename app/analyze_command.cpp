@@ -84,6 +84,7 @@ void analyze(const AnalyzeOptions& opt) {
                         {"n_junctions", g.n_junctions}});
     }
     for (const auto& j : m.junctions) (j.kind == 'N' ? n_junctions : m_junctions) += 1;
+    for (const auto& w : m.warnings) std::cerr << "analyze: warning: " << w << "\n";
     for (const auto& d : m.degenerate)
       degenerate.push_back({{"volume", ids[i]}, {"kind", d.kind}, {"entities", d.entities}, {"point", d.point}});
     for (auto& c : core::suggest_cuts(model, m)) {

@@ -191,8 +191,18 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   box.Get(x0, y0, z0, x1, y1, z1);
   GProp_GProps area_props;
   BRepGProp::SurfaceProperties(volume->solid, area_props);
-  double h = options.spacing > 0 ? options.spacing : std::min(thinnest_wall(volume->solid, box) / 8, smallest_radius(volume->solid) / 5);
+  const double wall = thinnest_wall(volume->solid, box), radius = smallest_radius(volume->solid);
+  const double wanted = std::min(wall / 8, radius / 5);
+  double h = options.spacing > 0 ? options.spacing : wanted;
   h = std::max(h, std::sqrt(area_props.Mass() / double(std::max<std::size_t>(options.max_samples, 100))));
+  if (h > 1.01 * wanted) {
+    char text[240];
+    std::snprintf(text, sizeof text,
+                  "volume %d sampled every %.3g, coarser than the %.3g its thinnest wall (%.3g) or smallest radius "
+                  "(%.3g) needs: features under about %.3g may be missed",
+                  volume_id, h, wanted, wall, radius, 8 * h);
+    summary.warnings.push_back(text);
+  }
   summary.spacing = h;
 
   // Face samples on the exact surfaces, spread over a fine triangulation by area.

@@ -81,6 +81,7 @@ struct MedialSummary {
   std::vector<MedialGroup> groups;
   std::vector<MedialJunction> junctions;
   std::vector<MedialDegeneracy> degenerate;
+  std::vector<std::string> warnings;  // e.g. features finer than the sampling allows
   int flaps() const;
   int trimmed_sheets() const;
   std::map<int, int> curves_by_valence() const;

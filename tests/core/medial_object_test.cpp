@@ -51,6 +51,16 @@ TEST(MedialObject, BoxHasACentreSheetAndTwelveFlaps) {
   EXPECT_NEAR(std::abs(m.groups[0].sweep_direction[2]), 1, 1e-9);
 }
 
+TEST(MedialObject, SamplingCoarserThanTheThinnestWallIsWarnedOf) {
+  const Model model = model_from_shape(BRepPrimAPI_MakeBox(4, 3, 1).Shape());
+  EXPECT_TRUE(medial_object(model, 1).warnings.empty());
+  MedialOptions coarse;
+  coarse.spacing = 0.5;  // the 1 thick wall wants 0.125
+  const auto m = medial_object(model, 1, coarse);
+  ASSERT_EQ(m.warnings.size(), 1u);
+  EXPECT_NE(m.warnings[0].find("thinnest wall (1)"), std::string::npos) << m.warnings[0];
+}
+
 TEST(MedialObject, EachSheetCarriesItsSurfaceForDrawing) {
   const auto m = of(BRepPrimAPI_MakeBox(4, 3, 1).Shape(), "box 4x3x1");
   for (const auto& sheet : m.sheets) {
