@@ -61,7 +61,7 @@ void analyze(const AnalyzeOptions& opt) {
   core::MedialOptions options;
   options.spacing = opt.spacing;
   int sheets = 0, flaps = 0, vertices = 0, two_manifold = 0, non_manifold = 0, m_junctions = 0, n_junctions = 0;
-  std::vector<core::MedialSummary> all;
+  std::vector<core::MedialSummary> for_vtp;  // only with --mo
   std::vector<core::CutSuggestion> cuts;
   nlohmann::json degenerate = nlohmann::json::array();
   std::map<int, int> by_valence;
@@ -71,7 +71,7 @@ void analyze(const AnalyzeOptions& opt) {
   const auto ids = model.volume_ids();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     if (terminal) std::cerr << "\ranalyze: volume " << ids[i] << " (" << i + 1 << " of " << ids.size() << ")" << std::flush;
-    const auto m = core::medial_object(model, ids[i], options);
+    auto m = core::medial_object(model, ids[i], options);
     sheets += int(m.sheets.size()), flaps += m.flaps(), vertices += m.vertices;
     for (auto [v, n] : m.curves_by_valence()) by_valence[v] += n;
     sampling += m.seconds_sampling, medial += m.seconds_medial, grouping += m.seconds_grouping;
@@ -91,7 +91,6 @@ void analyze(const AnalyzeOptions& opt) {
       for (auto& g : c.groups) g += first_id;
       cuts.push_back(std::move(c));
     }
-    all.push_back(m);
     nlohmann::json list = nlohmann::json::array();
     for (const auto& s : m.sheets)
       list.push_back({{"entities", {s.entity_a, s.entity_b}}, {"area", s.area}, {"centre", s.centre},
@@ -101,6 +100,7 @@ void analyze(const AnalyzeOptions& opt) {
     std::cout << "volume " << ids[i] << ": " << m.sheets.size() << " sheets (" << m.flaps() << " flaps, "
               << m.trimmed_sheets() << " trimmed), " << m.curves.size() << " junction curves, " << m.vertices
               << " vertices; spacing " << m.spacing << ", " << m.samples << " samples\n";
+    if (!opt.mo_out.empty()) for_vtp.push_back(std::move(m));
   }
   if (terminal) std::cerr << "\r" << std::string(40, ' ') << "\r";
   nlohmann::json suggestions = nlohmann::json::array();
@@ -138,7 +138,7 @@ void analyze(const AnalyzeOptions& opt) {
     std::cout << (c.commands.empty() ? ": no command fits\n" : ":\n");
     for (const auto& cmd : c.commands) std::cout << "    " << cmd << "\n";
   }
-  if (!opt.mo_out.empty()) core::write_medial_vtp(all, cuts, opt.mo_out);
+  if (!opt.mo_out.empty()) core::write_medial_vtp(for_vtp, cuts, opt.mo_out);
   if (!opt.json_out.empty()) {
     std::ofstream out(opt.json_out);
     if (!(out << j.dump(2) << "\n")) throw UserError(opt.json_out + ": cannot write");
