@@ -8,7 +8,8 @@ include(GoogleTest)
 
 
 function(hexpen_test name)
-  cmake_parse_arguments(T "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  # LOCK: a resource its tests use alone (ctest -j runs no two holders at once).
+  cmake_parse_arguments(T "" "LABEL;LOCK" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_compile_options(${name} PRIVATE ${HEXPEN_WARNINGS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
@@ -17,7 +18,11 @@ function(hexpen_test name)
     HEXPEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HEXPEN_BINARY="$<TARGET_FILE:hexpen>")
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} DISCOVERY_TIMEOUT 60)
+  set(lock)
+  if(T_LOCK)
+    set(lock RESOURCE_LOCK ${T_LOCK})
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} ${lock} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(input)

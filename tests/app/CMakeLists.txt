@@ -9,8 +9,10 @@ hexpen_test(test_crash_safety
   LIBS nlohmann_json::nlohmann_json
   LABEL cli)
 add_dependencies(test_crash_safety hexpen)
+# Visible windows on one X display: the mouse test's pointer and keys must reach its own window.
 hexpen_test(test_viewer
   SOURCES viewer_test.cpp
   LIBS hexpen_render nlohmann_json::nlohmann_json
-  LABEL cli)
+  LABEL cli
+  LOCK x_display_input)
 add_dependencies(test_viewer hexpen)

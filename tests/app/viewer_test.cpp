@@ -103,7 +103,7 @@ TEST(Viewer, TheMouseDrawsCutsAndMeshes) {
   const auto cam = pen::framed_view("top", {0, 0, 0}, {100, 60, 40}, 800.0 / 600);
   const auto a = cam.project({50, 70, 40}, 800, 600), b = cam.project({50, -10, 40}, 800, 600);
   const auto top = cam.project({75, 45, 40}, 800, 600);  // on the top face, right of the cut
-  const std::string find = "W=$(xdotool search --sync --name '^hexpen$' | head -1)\n";
+  const std::string find = "W=$(xdotool search --sync --onlyvisible --name '^hexpen$' | head -1)\n";
   const std::string line = moves_along({{int(a.x()), int(a.y())}, {int(b.x()), int(b.y())}}, 60);
   const std::string triangle = moves_along({{600, 330}, {690, 500}, {510, 500}, {600, 330}}, 15);
   const std::string rectangle = moves_along({{520, 300}, {720, 300}, {720, 450}, {520, 450}, {520, 300}}, 15);
