@@ -10,6 +10,7 @@ hexpen_library(hexpen_gestures
   fit_circle.cpp
   fit_ellipse.cpp
   beautify.cpp
+  expected_primitives.cpp
   recogniser.cpp
   recogniser_evaluation.cpp
   gesture_bindings.cpp

@@ -111,17 +111,37 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     if (!raw.empty()) out.points = {raw.front(), raw.front()};
     return out;
   }
-  const Stroke2D s = laplacian_smooth(resample(trim_light_ends(raw), opt.resample_points));
+  Stroke2D s = laplacian_smooth(resample(trim_light_ends(raw), opt.resample_points));
+  auto corners = find_corners(s, opt.corner_angle_deg * std::numbers::pi / 180);
+  // A corner this near an end is the pen landing or lifting (a hook), not a segment: cut it off.
+  const double hook = opt.hook_fraction * double(s.size() - 1);
+  if (!corners.empty() && double(s.size() - 1 - corners.back()) < hook) {
+    s.resize(corners.back() + 1);
+    corners.pop_back();
+  }
+  if (!corners.empty() && double(corners.front()) < hook) {
+    const std::size_t cut = corners.front();
+    s.erase(s.begin(), s.begin() + long(cut));
+    corners.erase(corners.begin());
+    for (auto& c : corners) c -= cut;
+  }
   const double length = path_length(s);
   const double gap = std::hypot(s.back().x - s.front().x, s.back().y - s.front().y) / length;
-  const auto corners = find_corners(s, opt.corner_angle_deg * std::numbers::pi / 180);
 
   const LineFit line = fit_line(s);
   const CircleFit circle = fit_circle(s);
   const double circle_res = circle.ok ? circle.rms / length : 1e9;
+  // Closed: the ends meet, or the stroke goes (nearly) all the way round its fitted circle;
+  // hand-drawn circles often overlap their start or stop a little short of it.
+  const double sweep = circle.ok ? sweep_angle(s, circle.cx, circle.cy) : 0;
+  const bool round = circle_res < opt.circle_tolerance;
+  const bool closed = gap < opt.closed_gap || (round && std::abs(sweep) > opt.closed_sweep_deg * std::numbers::pi / 180);
+  // A round stroke may show a corner where an overlap or a pen-up hook turns; a polygon shows
+  // two or more, unless it is very round.
+  const bool no_polygon = corners.size() < 2 || circle_res < 0.5 * opt.circle_tolerance;
 
-  if (gap < opt.closed_gap) {
-    if (circle_res < opt.circle_tolerance && corners.size() < 2) {
+  if (closed) {
+    if (round && no_polygon) {
       out.kind = PrimitiveKind::Circle;
       out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
       out.residual = circle_res;
@@ -137,21 +157,24 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
       return out;
     }
   }
+  // A line: straight, or bowed the little that a hand-drawn line bows; or so straight that its
+  // corners are the pen going back over it.
+  const double line_res = line.rms / length;
+  const bool shallow = std::abs(sweep) < opt.arc_min_sweep_deg * std::numbers::pi / 180;
+  if (line_res < opt.line_tolerance || (corners.empty() && shallow && line_res < opt.bowed_line_tolerance)) {
+    out.kind = PrimitiveKind::Line;
+    // The fitted line over the points' extent along it, from the end drawn first.
+    auto along = [&](const Point2& p) { return (p.x - line.px) * line.dx + (p.y - line.py) * line.dy; };
+    double t0 = along(s.front()), t1 = t0;
+    for (const auto& p : s) t0 = std::min(t0, along(p)), t1 = std::max(t1, along(p));
+    if (along(s.front()) > along(s.back())) std::swap(t0, t1);
+    out.points = {Point2{line.px + t0 * line.dx, line.py + t0 * line.dy, s.front().t_ms, s.front().pressure},
+                  Point2{line.px + t1 * line.dx, line.py + t1 * line.dy, s.back().t_ms, s.back().pressure}};
+    out.residual = line_res;
+    return out;
+  }
   if (corners.empty()) {
-    const double line_res = line.rms / length;
-    if (line_res < opt.line_tolerance) {
-      out.kind = PrimitiveKind::Line;
-      // The fitted line between the ends' projections onto it.
-      auto project = [&](const Point2& p) {
-        double t = (p.x - line.px) * line.dx + (p.y - line.py) * line.dy;
-        return Point2{line.px + t * line.dx, line.py + t * line.dy, p.t_ms, p.pressure};
-      };
-      out.points = {project(s.front()), project(s.back())};
-      out.residual = line_res;
-      return out;
-    }
-    if (circle_res < opt.circle_tolerance) {
-      const double sweep = sweep_angle(s, circle.cx, circle.cy);
+    if (round) {
       if (std::abs(sweep) < 2 * std::numbers::pi * 0.95) {
         out.kind = PrimitiveKind::Arc;
         out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
@@ -170,7 +193,10 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
   double sum_sq = 0, worst = 0;
   std::size_t count = 0;
   for (std::size_t k = 1; k < cuts.size(); ++k) {
-    Stroke2D piece(s.begin() + cuts[k - 1], s.begin() + cuts[k] + 1);
+    // Without the point next to each corner, which smoothing and the pen's turn round off.
+    std::size_t first = cuts[k - 1] + (k > 1), last = cuts[k] - (k + 1 < cuts.size());
+    if (last < first + 2) first = cuts[k - 1], last = cuts[k];
+    Stroke2D piece(s.begin() + first, s.begin() + last + 1);
     const double piece_len = path_length(piece);
     const LineFit f = fit_line(piece);
     worst = std::max(worst, piece_len > 0 ? f.rms / piece_len : 0);
@@ -178,7 +204,7 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     count += piece.size();
   }
   const double residual = std::sqrt(sum_sq / std::max<std::size_t>(count, 1)) / length;
-  if (worst < 3 * opt.line_tolerance) {
+  if (worst < opt.piece_tolerance) {
     out.kind = PrimitiveKind::Polyline;
     for (std::size_t c : cuts) out.points.push_back(s[c]);
     out.residual = residual;

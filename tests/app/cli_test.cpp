@@ -340,6 +340,11 @@ TEST(Cli, StrokesClassifyPrintsARowPerSampleAndASummary) {
   EXPECT_NE(r.out.find("0\tline\tline\t"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("1\tx\tline+line\t"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("# 2 samples: line 3"), std::string::npos) << r.out;
+  // Counted against the bundled expectations: a line should be a line, an x a polyline.
+  EXPECT_NE(r.out.find("# as expected: 1 of 2 samples (50.00 %) in 2 classes"), std::string::npos) << r.out;
+  auto json = nlohmann::json::parse(run_hexpen("strokes classify '" + path.string() + "' --json").out);
+  EXPECT_EQ(json["expected"]["per_class"]["line"]["correct"], 1);
+  EXPECT_EQ(json["expected"]["per_class"]["x"]["correct"], 0);
   auto bad = run_hexpen("strokes classify /nonexistent.tsv", true);
   EXPECT_EQ(bad.exit_code, 1);
   std::filesystem::remove(path);

@@ -71,7 +71,8 @@ TEST(Beautify, TellsTheSixPrimitivesApart) {
   auto poly = beautify(l_shape);
   EXPECT_EQ(poly.kind, PrimitiveKind::Polyline);
   EXPECT_EQ(poly.points.size(), 3u);
-  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{100 * t, 25 * std::sin(3 * kPi * t)}; }, 80, j)).kind,
+  // A smooth wave: no corner, no line, no arc.
+  EXPECT_EQ(beautify(drawn([](double t) { return std::pair{100 * t, 15 * std::sin(2 * kPi * t)}; }, 80, j)).kind,
             PrimitiveKind::Spline);
 }
 
@@ -89,6 +90,56 @@ TEST(Beautify, DropsLightPenHooksAtTheEnds) {
   for (int i = 0; i < 5; ++i) s.push_back({-5.0 + i, 5.0 - i, i * 10.0, 0.05});
   for (int i = 0; i <= 50; ++i) s.push_back({2.0 * i, 0, 50 + i * 10.0, 0.8});
   EXPECT_EQ(beautify(s).kind, PrimitiveKind::Line);
+}
+
+TEST(Beautify, AHookAtAnEndIsCutOffNotMadeASegment) {
+  // A line whose last 6 % flicks sideways as the pen lifts (no pressure to tell).
+  auto s = drawn([](double t) { return t < 0.94 ? std::pair{100 * t, 0.0} : std::pair{94.0, 100 * (t - 0.94)}; }, 80, 0.2);
+  for (auto& p : s) p.pressure = 0;
+  const auto p = beautify(s);
+  EXPECT_EQ(p.kind, PrimitiveKind::Line);
+  EXPECT_NEAR(p.points[1].x, 94, 2);
+}
+
+TEST(Beautify, ALineDrawnBackOverItselfIsStillALine) {
+  // Out to 100 and back to 70: the reversal is a corner, but every point lies on the line.
+  auto s = drawn([](double t) { return std::pair{t < 0.77 ? 130 * t : 100 - 130 * (t - 0.77), 0.0}; }, 80, 0.2);
+  const auto p = beautify(s);
+  ASSERT_EQ(p.kind, PrimitiveKind::Line);
+  EXPECT_NEAR(std::abs(p.points[1].x - p.points[0].x), 100, 4);  // the extent (smoothing rounds the tip), not end to end
+}
+
+TEST(Beautify, ALineBowsALittleAndStaysALine) {
+  // 20 degrees of arc over its length: a hand's line, not an arc the user meant.
+  auto bowed = drawn([](double t) { const double a = (t - 0.5) * 20 * kPi / 180;
+                                    return std::pair{287 * std::sin(a), 287 * std::cos(a)}; }, 60, 0.2);
+  EXPECT_EQ(beautify(bowed).kind, PrimitiveKind::Line);
+  auto arc = drawn([](double t) { const double a = (t - 0.5) * 60 * kPi / 180;
+                                  return std::pair{100 * std::sin(a), 100 * std::cos(a)}; }, 60, 0.2);
+  EXPECT_EQ(beautify(arc).kind, PrimitiveKind::Arc);
+}
+
+TEST(Beautify, ACircleThatOverlapsOrFallsShortIsClosed) {
+  for (double turns : {0.9, 1.12}) {
+    auto s = drawn([&](double t) { return std::pair{40 * std::cos(2 * kPi * turns * t), 40 * std::sin(2 * kPi * turns * t)}; },
+                   90, 0.3);
+    EXPECT_EQ(beautify(s).kind, PrimitiveKind::Circle) << turns << " turns";
+  }
+  // A third of the way round is an arc.
+  auto arc = drawn([](double t) { return std::pair{40 * std::cos(2 * kPi * t / 3), 40 * std::sin(2 * kPi * t / 3)}; }, 60, 0.3);
+  EXPECT_EQ(beautify(arc).kind, PrimitiveKind::Arc);
+}
+
+TEST(Beautify, AHandDrawnPolylineKeepsItsCornersThoughItsSidesWaver) {
+  // A check mark whose long side bows by 5 % of its length (6 units over 122).
+  auto check = drawn([](double t) {
+    if (t < 0.3) return std::pair{30 * t / 0.3, -30 * t / 0.3};
+    const double u = (t - 0.3) / 0.7;
+    return std::pair{30 + 70 * u, -30 + 100 * u - 6 * std::sin(kPi * u)};
+  }, 80, 0.3);
+  const auto p = beautify(check);
+  EXPECT_EQ(p.kind, PrimitiveKind::Polyline);
+  EXPECT_EQ(p.points.size(), 3u);
 }
 
 TEST(Beautify, TheSeedRuleIsKeptForComparison) {
