@@ -23,3 +23,8 @@ target_link_libraries(bench_mesh PRIVATE hexpen_core benchmark::benchmark_main)
 add_executable(bench_render bench_render.cpp)
 target_compile_options(bench_render PRIVATE ${HEXPEN_WARNINGS})
 target_link_libraries(bench_render PRIVATE hexpen_render benchmark::benchmark_main)
+
+add_executable(bench_snap bench_snap.cpp)
+target_compile_options(bench_snap PRIVATE ${HEXPEN_WARNINGS})
+target_include_directories(bench_snap PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bench_snap PRIVATE hexpen_core hexpen_gestures benchmark::benchmark_main)

@@ -19,6 +19,9 @@ hexpen_library(hexpen_core
   pick.cpp
   smart_cut.cpp
   snap_line.cpp
+  snap_index.cpp
+  snap_circle.cpp
+  perforated_plate.cpp
   medial_voronoi.cpp
   medial_object.cpp
   medial_grouping.cpp

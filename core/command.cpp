@@ -158,6 +158,20 @@ Command parse_webcut_tool(Parser& p, const VolumeSelection& volumes) {
     }
     if (p.accept("swept")) {
       p.expect("from");
+      if (p.accept("circle")) {
+        WebcutSweepCircleCommand cmd{volumes, {}, {}, 0, {}};
+        p.expect("centre");
+        for (auto& c : cmd.centre) c = p.number("the centre X Y Z");
+        p.expect("axis");
+        for (auto& c : cmd.axis) c = p.number("the axis AX AY AZ");
+        p.expect("radius");
+        cmd.radius = p.number("the radius");
+        if (!(cmd.radius > 0)) p.fail("the radius must be positive");
+        p.expect("along");
+        for (auto& c : cmd.direction) c = p.number("the direction DX DY DZ");
+        p.finish();
+        return cmd;
+      }
       p.expect("polyline");
       WebcutSweepPolylineCommand cmd{volumes, p.points("polyline"), {}};
       p.expect("along");

@@ -8,6 +8,7 @@
 //   webcut volume <ids|all> with plane normal NX NY NZ point PX PY PZ
 //   webcut volume <ids|all> with sheet extended from surface N
 //   webcut volume <ids|all> with sheet swept from polyline X Y Z X Y Z ... along DX DY DZ
+//   webcut volume <ids|all> with sheet swept from circle centre X Y Z axis AX AY AZ radius R along DX DY DZ
 //   webcut volume <ids|all> with sheet revolved from curve N about curve M   (M circular)
 //   webcut volume <ids|all> with sheet revolved from surface N about curve M
 //   webcut volume <ids|all> with sweep surface N along curve M
@@ -46,6 +47,7 @@ struct BrickCommand { double x = 0, y = 0, z = 0; };
 struct WebcutPlaneCommand { VolumeSelection volumes; Plane plane; };
 struct WebcutExtendCommand { VolumeSelection volumes; int surface = 0; };
 struct WebcutSweepPolylineCommand { VolumeSelection volumes; Polyline polyline; Point3 direction{}; };
+struct WebcutSweepCircleCommand { VolumeSelection volumes; Point3 centre{}, axis{}; double radius = 0; Point3 direction{}; };
 struct WebcutRevolveCommand {
   VolumeSelection volumes;
   bool profile_is_surface = false;
@@ -62,7 +64,7 @@ struct UndoCommand {};
 struct RedoCommand {};
 
 using Command = std::variant<ImportCommand, BrickCommand, WebcutPlaneCommand, WebcutExtendCommand,
-                             WebcutSweepPolylineCommand, WebcutRevolveCommand, WebcutAlongCommand,
+                             WebcutSweepPolylineCommand, WebcutSweepCircleCommand, WebcutRevolveCommand, WebcutAlongCommand,
                              WebcutLoopCommand, WebcutLoftCommand, ImprintCommand, MergeCommand,
                              ExportCommand, UndoCommand, RedoCommand>;
 

@@ -129,6 +129,22 @@ CutResult webcut_with_swept_polyline(const Model& model, const std::vector<int>&
   }, "swept sheet");
 }
 
+CutResult webcut_with_swept_circle(const Model& model, const std::vector<int>& volume_ids, const Point3& centre,
+                                   const Point3& axis, double radius, const Point3& direction) {
+  if (!(radius > 0)) throw ModelError("the circle's radius must be positive");
+  gp_Vec normal(axis[0], axis[1], axis[2]), dir(direction[0], direction[1], direction[2]);
+  if (normal.Magnitude() < 1e-12) throw ModelError("the circle's axis is zero");
+  if (dir.Magnitude() < 1e-12) throw ModelError("the sweep direction is zero");
+  normal.Normalize(), dir.Normalize();
+  if (std::abs(normal.Dot(dir)) < 1e-6)
+    throw ModelError("the sweep direction lies in the circle's plane: the sheet would have no area");
+  return webcut_with_tool(model, volume_ids, [&](const Bnd_Box& box) -> TopoDS_Shape {
+    const double grow = 2 * diagonal(box) + radius;
+    const gp_Circ circle(gp_Ax2(pnt(centre).Translated(-grow * dir), gp_Dir(normal)), radius);
+    return BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeEdge(circle).Edge(), 2 * grow * dir).Shape();
+  }, "swept circle");
+}
+
 CutResult webcut_with_revolved_curve(const Model& model, const std::vector<int>& volume_ids, int curve_id,
                                      int axis_curve_id) {
   const gp_Ax1 axis = axis_of(model, axis_curve_id);

@@ -27,6 +27,7 @@ std::string cut_message(const CutResult& cut) {
 
 bool is_cutting_tool(const Command& c) {
   return std::holds_alternative<WebcutExtendCommand>(c) || std::holds_alternative<WebcutSweepPolylineCommand>(c) ||
+         std::holds_alternative<WebcutSweepCircleCommand>(c) ||
          std::holds_alternative<WebcutRevolveCommand>(c) || std::holds_alternative<WebcutAlongCommand>(c) ||
          std::holds_alternative<WebcutLoopCommand>(c) || std::holds_alternative<WebcutLoftCommand>(c);
 }
@@ -36,6 +37,8 @@ CutResult run_cutting_tool(const Model& model, const Command& command) {
     return webcut_with_extended_surface(model, c->volumes.ids, c->surface);
   if (const auto* c = std::get_if<WebcutSweepPolylineCommand>(&command))
     return webcut_with_swept_polyline(model, c->volumes.ids, c->polyline, c->direction);
+  if (const auto* c = std::get_if<WebcutSweepCircleCommand>(&command))
+    return webcut_with_swept_circle(model, c->volumes.ids, c->centre, c->axis, c->radius, c->direction);
   if (const auto* c = std::get_if<WebcutRevolveCommand>(&command))
     return c->profile_is_surface ? webcut_with_revolved_surface(model, c->volumes.ids, c->profile, c->axis_curve)
                                  : webcut_with_revolved_curve(model, c->volumes.ids, c->profile, c->axis_curve);

@@ -9,6 +9,7 @@
 #include <TopoDS.hxx>
 #include <gp_Lin.hxx>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -36,7 +37,7 @@ double average_distance(const gp_Pnt& a, const gp_Pnt& b, const gp_Lin& line) {
 
 LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std::array<double, 3>& a,
                    const std::array<double, 3>& b, const SnapTolerances& tol, bool align,
-                   const std::vector<SnapCandidate>& extra) {
+                   const std::vector<SnapCandidate>& extra, const SnapIndex* index) {
   const auto& impl = model.impl();
   const TopoDS_Shape face = impl.ids.find(EntityKind::Surface, surface_id, impl.compound());
   if (face.IsNull()) throw ModelError("surface " + std::to_string(surface_id) + " does not exist");
@@ -48,14 +49,30 @@ LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std:
   LineSnap snap;
   snap.alignment = "none";
   BRepAdaptor_Surface surface(TopoDS::Face(face), false);
+  std::vector<std::pair<int, gp_Pnt>> vertices;  // vertex snap candidates (from the index)
   if (align && surface.GetType() == GeomAbs_Plane) {
     const gp_Dir normal = surface.Plane().Axis().Direction();
     std::vector<Candidate> candidates;
-    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
-      BRepAdaptor_Curve c(TopoDS::Edge(ex.Current()));
-      if (c.GetType() != GeomAbs_Line) continue;
-      const int id = impl.ids.id(EntityKind::Curve, ex.Current());
-      candidates.push_back({"curve " + std::to_string(id), id, c.Line()});
+    if (index) {
+      // The straight curves near the stroke that lie in the surface's plane: the surface's own,
+      // and those of coplanar neighbours (the other side of an earlier cut).
+      const gp_Pln plane = surface.Plane();
+      const double in_plane = 1e-4 * pa.Distance(pb);
+      const double margin = std::max({tol.overlap, tol.offset, tol.vertex});
+      for (const SnapCurve* c : index->near({a, b}, margin)) {
+        if (plane.Distance(pnt(c->a)) > in_plane || plane.Distance(pnt(c->b)) > in_plane) continue;
+        vertices.push_back({c->vertex_a, pnt(c->a)});
+        vertices.push_back({c->vertex_b, pnt(c->b)});
+        if (c->kind == SnapCurve::Kind::Line && pnt(c->a).Distance(pnt(c->b)) > 1e-9)
+          candidates.push_back({"curve " + std::to_string(c->id), c->id, gp_Lin(pnt(c->a), gp_Vec(pnt(c->a), pnt(c->b)))});
+      }
+    } else {
+      for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+        BRepAdaptor_Curve c(TopoDS::Edge(ex.Current()));
+        if (c.GetType() != GeomAbs_Line) continue;
+        const int id = impl.ids.id(EntityKind::Curve, ex.Current());
+        candidates.push_back({"curve " + std::to_string(id), id, c.Line()});
+      }
     }
     for (const auto& e : extra)
       if (pnt(e.a).Distance(pnt(e.b)) > 1e-9) candidates.push_back({e.name, 0, gp_Lin(pnt(e.a), gp_Vec(pnt(e.a), pnt(e.b)))});
@@ -95,12 +112,18 @@ LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std:
   }
   // Through the surface's vertex nearest an end, when one is near enough.
   if (align && tol.vertex > 0 && snap.alignment != "overlap") {  // laid on a curve, it stays there
+    if (!index) {
+      for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next())
+        vertices.push_back({impl.ids.id(EntityKind::Vertex, ex.Current()), BRep_Tool::Pnt(TopoDS::Vertex(ex.Current()))});
+    } else if (surface.GetType() != GeomAbs_Plane) {  // not gathered above: the ends of the curves near it
+      for (const SnapCurve* c : index->near({a, b}, tol.vertex))
+        vertices.push_back({c->vertex_a, pnt(c->a)}), vertices.push_back({c->vertex_b, pnt(c->b)});
+    }
     double nearest = tol.vertex;
-    for (TopExp_Explorer ex(face, TopAbs_VERTEX); ex.More(); ex.Next()) {
-      const gp_Pnt v = BRep_Tool::Pnt(TopoDS::Vertex(ex.Current()));
+    for (const auto& [id, v] : vertices) {
       for (const gp_Pnt& end : {pa, pb})
         if (const double d = v.Distance(end); d < nearest) {
-          nearest = d, snap.vertex = impl.ids.id(EntityKind::Vertex, ex.Current());
+          nearest = d, snap.vertex = id;
           // The line keeps its direction and moves through v: its midpoint goes to v's foot.
           const gp_Vec along(dir);
           mid = v.Translated(along * gp_Vec(v, mid).Dot(along));
@@ -109,11 +132,12 @@ LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std:
   }
   // Extended past the volume's box on both sides of the midpoint.
   double reach = pa.Distance(pb);
-  if (const auto* v = impl.find_volume(volume_id)) {
-    Bnd_Box box;
+  Bnd_Box box;
+  if (const auto cached = index ? index->volume_box(volume_id) : std::nullopt)
+    box.Update((*cached)[0], (*cached)[1], (*cached)[2], (*cached)[3], (*cached)[4], (*cached)[5]);
+  else if (const auto* v = impl.find_volume(volume_id))
     BRepBndLib::Add(v->solid, box);
-    if (!box.IsVoid()) reach = std::sqrt(box.SquareExtent()) + mid.Distance(gp_Pnt((box.CornerMin().XYZ() + box.CornerMax().XYZ()) / 2));
-  }
+  if (!box.IsVoid()) reach = std::sqrt(box.SquareExtent()) + mid.Distance(gp_Pnt((box.CornerMin().XYZ() + box.CornerMax().XYZ()) / 2));
   const gp_Pnt ea = mid.Translated(gp_Vec(dir) * -reach), eb = mid.Translated(gp_Vec(dir) * reach);
   snap.a = {ea.X(), ea.Y(), ea.Z()}, snap.b = {eb.X(), eb.Y(), eb.Z()};
   char text[200];

@@ -8,6 +8,8 @@
 //    only turned about its midpoint; else, within the angle of perpendicular, made perpendicular;
 //  - an end within `vertex` of one of the surface's vertices moves the line through it (unless
 //    it was laid on a curve);
+//  - with a SnapIndex, the candidates are the model's curves near the stroke that lie in the
+//    surface's plane (so also those of coplanar neighbours); without, the surface's own curves;
 //  - it is extended along itself past the volume's bounding box, so that a sheet swept from it
 //    cuts through the body rather than stopping short.
 // Distances are in model units; the pen session gives them as pixels at the stroke, so that
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "core/snap_index.hpp"
 
 namespace hexpen::core {
 
@@ -44,6 +47,6 @@ struct SnapCandidate {
 
 LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std::array<double, 3>& a,
                    const std::array<double, 3>& b, const SnapTolerances& tolerances = {}, bool align = true,
-                   const std::vector<SnapCandidate>& extra = {});
+                   const std::vector<SnapCandidate>& extra = {}, const SnapIndex* index = nullptr);
 
 }  // namespace hexpen::core

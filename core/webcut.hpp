@@ -38,6 +38,11 @@ CutResult webcut_with_extended_surface(const Model& model, const std::vector<int
 CutResult webcut_with_swept_polyline(const Model& model, const std::vector<int>& volume_ids,
                                      const Polyline& polyline, const Point3& direction);
 
+// The circle (centre, axis, radius) swept both ways along `direction` past the targets: a tube
+// that cuts out the ring a beautified, snapped circle or arc (taken whole) was drawn for.
+CutResult webcut_with_swept_circle(const Model& model, const std::vector<int>& volume_ids, const Point3& centre,
+                                   const Point3& axis, double radius, const Point3& direction);
+
 // A curve, or a surface, revolved a full turn about the axis of a circular (periodic) curve.
 CutResult webcut_with_revolved_curve(const Model& model, const std::vector<int>& volume_ids, int curve_id,
                                      int axis_curve_id);

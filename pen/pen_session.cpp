@@ -6,12 +6,14 @@
 #include <numbers>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/command.hpp"
 #include "core/pick.hpp"
 #include "core/snap_line.hpp"
 #include "core/tessellate.hpp"
 #include "gestures/beautify.hpp"
+#include "gestures/fit_circle.hpp"
 #include "gestures/resample.hpp"
 #include "gestures/stroke_role.hpp"
 
@@ -69,6 +71,40 @@ const core::TriangleMesh& PenSession::triangles() {
   return triangles_;
 }
 
+const core::SnapIndex& PenSession::snap_index() {
+  if (!snap_index_ || snap_index_version_ != session_.history().size()) {
+    snap_index_.emplace(session_.model());
+    snap_index_version_ = session_.history().size();
+  }
+  return *snap_index_;
+}
+
+std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline& points, int surface) {
+  if (points.size() < 5) return std::nullopt;
+  // The plane of the surface at the stroke's middle, through the points' centroid.
+  const auto n3 = core::surface_normal_at(session_.model(), surface, points[points.size() / 2]);
+  Eigen::Vector3d normal(n3[0], n3[1], n3[2]), origin = Eigen::Vector3d::Zero();
+  if (normal.norm() < 1e-12) return std::nullopt;
+  normal.normalize();
+  for (const auto& p : points) origin += Eigen::Vector3d(p[0], p[1], p[2]);
+  origin /= double(points.size());
+  const Eigen::Vector3d u = normal.unitOrthogonal(), v = normal.cross(u);
+  gestures::Stroke2D flat;
+  double off_plane = 0;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - origin;
+    flat.push_back({d.dot(u), d.dot(v)});
+    off_plane = std::max(off_plane, std::abs(d.dot(normal)));
+  }
+  const auto fit = gestures::fit_circle(flat);
+  if (!fit.ok || off_plane > 0.02 * fit.radius) return std::nullopt;  // not a flat circle
+  const Eigen::Vector3d centre = origin + fit.cx * u + fit.cy * v;
+  const core::Circle3 drawn{{centre.x(), centre.y(), centre.z()}, {normal.x(), normal.y(), normal.z()}, fit.radius};
+  const double per_pixel = units_per_pixel(drawn.centre, {u.x(), u.y(), u.z()});
+  const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel, kVertexPx * per_pixel};
+  return core::snap_circle(snap_index(), drawn, tolerances, snapping_);
+}
+
 StrokeOutcome PenSession::handle(const gestures::MultiStroke& strokes, bool barrel) {
   const auto recognition = recogniser_.recognise(strokes);
   const auto role = gestures::decide_stroke_role(recognition, barrel, bindings_);
@@ -113,7 +149,8 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
     outcome.message = std::string("the stroke is off the model: ") + e.what();
     return outcome;
   }
-  CurrentStroke current{projected.points, projected.surface, core::volume_of_surface(session_.model(), projected.surface)};
+  CurrentStroke current{projected.points, projected.surface,
+                        core::volume_of_surface(session_.model(), projected.surface), std::nullopt};
   std::string snapped;
   // A beautified line is straight on the model too: its ends are enough to sweep, snapped to the
   // surface's edges (when snapping is on) and extended through the volume.
@@ -126,12 +163,32 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
       const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
                                             kVertexPx * per_pixel};
       const auto snap = core::snap_line(session_.model(), current.surface, current.volume, a, b, tolerances,
-                                        snapping_, snap_candidates_);
+                                        snapping_, snap_candidates_, &snap_index());
       current.points = {snap.a, snap.b};
       snapped = "; " + snap.decision;
     } catch (const core::ModelError& e) {
       current.points = {current.points.front(), current.points.back()};
       snapped = std::string("; not snapped: ") + e.what();
+    }
+  }
+  // A circle or an arc cuts as the exact circle, snapped concentric to a circular curve near it
+  // (an arc taken whole: the ring round the feature it was drawn at).
+  const bool round = primitive.kind == gestures::PrimitiveKind::Circle || primitive.kind == gestures::PrimitiveKind::Arc;
+  if (round && current.volume) {
+    if (const auto snap = snapped_circle(current.points, current.surface)) {
+      current.circle = snap->circle;
+      const Eigen::Vector3d c(snap->circle.centre[0], snap->circle.centre[1], snap->circle.centre[2]),
+          n(snap->circle.axis[0], snap->circle.axis[1], snap->circle.axis[2]);
+      const Eigen::Vector3d u = n.unitOrthogonal(), v = n.cross(u);
+      current.points.clear();
+      for (int i = 0; i <= 64; ++i) {
+        const double t = 2 * std::numbers::pi * i / 64;
+        const Eigen::Vector3d p = c + snap->circle.radius * (std::cos(t) * u + std::sin(t) * v);
+        current.points.push_back({p.x(), p.y(), p.z()});
+      }
+      snapped = "; " + snap->decision + (primitive.kind == gestures::PrimitiveKind::Arc ? ", the arc taken whole" : "");
+    } else {
+      snapped = "; not snapped: the stroke does not lie in a plane";
     }
   }
   stroke_ = current;
@@ -164,6 +221,12 @@ std::optional<std::string> PenSession::sweep_command() const {
   if (!stroke_ || stroke_->points.size() < 2 || stroke_->volume == 0) return std::nullopt;
   const auto& pts = stroke_->points;
   const auto d = sweep_direction();
+  const auto text = [](const core::Point3& p) {
+    return core::number_text(p[0]) + " " + core::number_text(p[1]) + " " + core::number_text(p[2]);
+  };
+  if (const auto& c = stroke_->circle)
+    return "webcut volume " + std::to_string(stroke_->volume) + " with sheet swept from circle centre " + text(c->centre) +
+           " axis " + text(c->axis) + " radius " + core::number_text(c->radius) + " along " + text(d);
   std::string cmd = "webcut volume " + std::to_string(stroke_->volume) + " with sheet swept from polyline";
   const std::size_t step = std::max<std::size_t>(1, (pts.size() + kMaxSweepPoints - 1) / kMaxSweepPoints);
   for (std::size_t i = 0; i < pts.size(); i += step)
@@ -283,7 +346,7 @@ StrokeOutcome PenSession::act(gestures::GestureAction action, StrokeOutcome outc
       case A::ToggleSnapping:
         snapping_ = !snapping_;
         outcome.message = std::string("snapping ") + (snapping_ ? "on" : "off") +
-                          " (lines align with the surface's straight edges; other snapping is not built yet)";
+                          " (lines align with straight curves, circles and arcs with circular ones)";
         break;
       case A::Offset:
       case A::Trim:

@@ -16,6 +16,8 @@
 
 #include "core/ray_cast.hpp"
 #include "core/session.hpp"
+#include "core/snap_circle.hpp"
+#include "core/snap_index.hpp"
 #include "core/snap_line.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/triangle_mesh.hpp"
@@ -83,6 +85,7 @@ class PenSession {
   struct CurrentStroke {
     core::Polyline points;  // on the model
     int surface = 0, volume = 0;
+    std::optional<core::Circle3> circle;  // a circle or arc: the exact circle the cut sweeps
   };
   StrokeOutcome geometry(const gestures::Stroke2D& stroke);
   StrokeOutcome act(gestures::GestureAction action, StrokeOutcome outcome);
@@ -92,6 +95,10 @@ class PenSession {
   // Model units per screen pixel at `at` along `along`: snapping's pixel tolerances there.
   double units_per_pixel(const core::Point3& at, const core::Point3& along) const;
   const core::TriangleMesh& triangles();
+  const core::SnapIndex& snap_index();
+  // A circle or arc: the circle through the points on the model, snapped; nullopt when the
+  // points do not lie in a plane.
+  std::optional<core::CircleSnap> snapped_circle(const core::Polyline& points, int surface);
 
   core::Session& session_;
   Camera camera_;
@@ -105,6 +112,8 @@ class PenSession {
   std::vector<core::SnapCandidate> snap_candidates_;
   core::TriangleMesh triangles_;
   std::size_t triangles_version_ = std::size_t(-1);  // history size the triangles were made at
+  std::optional<core::SnapIndex> snap_index_;
+  std::size_t snap_index_version_ = std::size_t(-1);
 };
 
 // The camera a session starts with: the named view (pen/camera.hpp) framing the whole model.

@@ -101,6 +101,23 @@ TEST_F(SnapLine, ExtraCandidatesSuchAsMedialTouchingCurvesAreSnappedToo) {
   EXPECT_NEAR(s.a[1], 10, 1e-9);
 }
 
+TEST_F(SnapLine, WithTheIndexTheCurvesOfACoplanarNeighbourAreCandidatesToo) {
+  // Cut at x = 0, then only the right half at y = 10: the right top faces have an edge along
+  // y = 10 that the left top face does not.
+  session.execute("webcut volume 1 with plane xplane");
+  const int right = volume_of_surface(session.model(), surface_nearest(session.model(), {40, 0, 20}).id);
+  session.execute("webcut volume " + std::to_string(right) + " with plane yplane offset 10");
+  const int left_top = surface_nearest(session.model(), {-20, 0, 20}).id;
+  const int left = volume_of_surface(session.model(), left_top);
+  const SnapTolerances tol{5, 2, 8, 0};
+  const SnapIndex index(session.model());
+  const auto s = snap_line(session.model(), left_top, left, {-40, 10.5, 20}, {-5, 10.6, 20}, tol, true, {}, &index);
+  EXPECT_EQ(s.alignment, "overlap") << s.decision;
+  EXPECT_NEAR(s.a[1], 10, 1e-9);
+  // The surface's own curves alone are 19.5 away: only made parallel.
+  EXPECT_EQ(snap_line(session.model(), left_top, left, {-40, 10.5, 20}, {-5, 10.6, 20}, tol).alignment, "parallel");
+}
+
 TEST_F(SnapLine, NamesAnUnknownSurface) {
   EXPECT_THROW(snap_line(session.model(), 999, 1, {0, 0, 20}, {1, 0, 20}), ModelError);
   EXPECT_THROW(snap_line(session.model(), top(), 1, {0, 0, 20}, {0, 0, 20}), ModelError);

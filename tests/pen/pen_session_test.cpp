@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "app/pen_strokes.hpp"
@@ -122,6 +123,40 @@ TEST(PenSession, TheCapturedSessionCutsMergesAndMeshesTheBlock) {
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[2], "imprint volume all");
   EXPECT_EQ(lines[3], "merge volume all");
+  fs::remove_all(dir);
+}
+
+TEST(PenSession, ACircleDrawnRoundAHoleCutsTheRingConcentricWithIt) {
+  const auto dir = fs::temp_directory_path() / ("hexpen_pen_circle_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  core::export_step(core::make_two_hole_block(), (dir / "block.step").string());
+  core::Session block((dir / "session.jou").string(), dir.string());
+  block.execute("import \"block.step\"");
+  const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
+  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
+  const Camera cam = top_view();
+  PenSession pen(block, cam, kViewport, gestures::make_recogniser(templates, bindings), bindings);
+  // A wobbly freehand circle of radius 16 round the z hole (radius 10 about (25, 30)), its centre
+  // drawn 2.5 off.
+  gestures::Stroke2D circle;
+  for (int i = 0; i <= 90; ++i) {
+    const double t = 2 * std::numbers::pi * i / 88;  // a little past closed, as hands do
+    const double r = 16 + 0.3 * std::sin(5 * t);
+    const Eigen::Vector3d px = cam.project({27 + r * std::cos(t), 28.5 + r * std::sin(t), 40}, kViewport.width, kViewport.height);
+    circle.push_back({px.x(), px.y(), i * 8.0, 0.7});
+  }
+  const auto drawn = pen.handle({circle}, false);
+  EXPECT_EQ(drawn.role, "geometry") << drawn.message;
+  EXPECT_EQ(drawn.primitive, "circle") << drawn.message;
+  EXPECT_NE(drawn.message.find("concentric with curve"), std::string::npos) << drawn.message;
+  const auto cut = pen.cut_command();
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_NE(cut->find("swept from circle centre 25 30 40 axis 0 0 1 radius"), std::string::npos) << *cut;
+  const double before = block.model().total_volume();
+  const auto done = pen.perform(gestures::GestureAction::Webcut);
+  ASSERT_EQ(done.commands.size(), 1u) << done.message;
+  EXPECT_EQ(block.model().volumes().size(), 2u) << done.message;  // the ring and the rest
+  EXPECT_NEAR(block.model().total_volume(), before, 1e-6 * before);
   fs::remove_all(dir);
 }
 
