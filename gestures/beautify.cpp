@@ -190,6 +190,25 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
   std::vector<std::size_t> cuts = {0};
   cuts.insert(cuts.end(), corners.begin(), corners.end());
   cuts.push_back(s.size() - 1);
+  // A blunter corner the first pass missed: where a piece strays farthest from its chord (5 % of
+  // it or more), if the stroke turns there by `blunt_corner_angle_deg` and the turn is
+  // concentrated (over twice the window it turns under 1.6 times as much; a smooth bend turns
+  // twice as much, so the arms of a curly brace are not cut into segments).
+  for (std::size_t k = 1; k < cuts.size(); ++k) {
+    const std::size_t i0 = cuts[k - 1], i1 = cuts[k];
+    if (i1 < i0 + 8) continue;
+    const double dx = s[i1].x - s[i0].x, dy = s[i1].y - s[i0].y, chord = std::hypot(dx, dy);
+    if (chord <= 0) continue;
+    std::size_t far = i0;
+    double far_d = 0;
+    for (std::size_t i = i0 + 4; i + 4 <= i1; ++i)
+      if (const double d = std::abs(dx * (s[i].y - s[i0].y) - dy * (s[i].x - s[i0].x)) / chord; d > far_d) far_d = d, far = i;
+    if (far == i0 || far_d < 0.05 * chord) continue;
+    const double turn = turning_angle(s, far, 3);
+    const bool concentrated = far >= i0 + 6 && far + 6 <= i1 && turning_angle(s, far, 6) < 1.6 * turn;
+    if (turn > opt.blunt_corner_angle_deg * std::numbers::pi / 180 && concentrated)
+      cuts.insert(cuts.begin() + long(k), far), --k;  // and look at the first half again
+  }
   double sum_sq = 0, worst = 0;
   std::size_t count = 0;
   for (std::size_t k = 1; k < cuts.size(); ++k) {

@@ -2,11 +2,14 @@
 // Beautification: the freehand stroke becomes the line, polyline, arc, circle, ellipse or
 // spline the user meant (pen-UI paper, section 3). Steps: drop low-pressure hooks at the ends,
 // resample to even spacing, Laplacian smoothing, corners from turning angle (confirmed by pen
-// slow-down where the stroke has times), then least-squares fits decide:
-//   closed (end gap under 10 % of the length, or round and going 320 degrees or more round its
+// slow-down where the stroke has times; a corner within 10 % of an end is a hook, cut off; a
+// blunter, concentrated turn where a piece strays from its chord is one too), then
+// least-squares fits decide:
+//   closed (end gap under 10 % of the length, or round and going 300 degrees or more round its
 //     centre): circle if the circle fit explains it (and at most one corner shows), else
 //     ellipse, else a closed polyline if it has corners, else a spline;
-//   open without corners: line, else arc (a circle fit that explains it), else spline;
+//   open without corners: line (also when bowed, turning under 30 degrees round its circle),
+//     else arc (a circle fit that explains it), else spline;
 //   open with corners: polyline if every piece is straight (RMS under 5 % of the piece's
 //     length, leaving out the rounded point beside each corner), else spline.
 // The seed's rule (end gap over length above 0.99: line, below 0.06: circle, else spline) is
@@ -22,8 +25,9 @@ struct BeautifyOptions {
   double circle_tolerance = 0.02;   // RMS over length under which a circle or arc explains it
   double ellipse_tolerance = 0.02;
   double corner_angle_deg = 55;     // turning angle over the window that makes a corner
+  double blunt_corner_angle_deg = 30;  // a lesser turn makes one where a piece strays from its chord
   double closed_gap = 0.10;         // end gap over length under which the stroke is closed
-  double closed_sweep_deg = 320;    // or: a round stroke going this far round its centre
+  double closed_sweep_deg = 300;    // or: a round stroke going this far round its centre
   double arc_min_sweep_deg = 30;    // an open stroke turning less round its circle is a line...
   double bowed_line_tolerance = 0.03;  // ...if its RMS over length from the line is under this
   double hook_fraction = 0.1;       // a corner nearer an end than this share of the length is a hook
