@@ -11,6 +11,8 @@
 #include <numeric>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
+#include <unordered_set>
 
 namespace hexpen::core {
 namespace {
@@ -114,13 +116,10 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   result.kept_cells = balls.size();
   auto kept = [&](Delaunay::Cell_handle c) { return !dt.is_infinite(c) && c->info() >= 0; };
   auto label = [&](Delaunay::Vertex_handle v) { return samples[v->info()].label; };
-  auto own_edge = [&](int a, int b) {  // a face and one of its own edges
-    for (auto [e, f] : {std::pair{a, b}, std::pair{b, a}}) {
-      const auto it = faces_of_edge.find(e);
-      if (it != faces_of_edge.end() && std::count(it->second.begin(), it->second.end(), f)) return true;
-    }
-    return false;
-  };
+  std::unordered_set<std::uint64_t> face_and_edge;  // label pairs of a face and one of its own edges
+  for (const auto& [edge, faces] : faces_of_edge)
+    for (int face : faces) face_and_edge.insert(pair_key(edge, face));
+  auto own_edge = [&](int a, int b) { return face_and_edge.count(pair_key(a, b)) > 0; };
 
   // Medial facets: Delaunay edges between different entities (or opposite sides of one curved
   // face) whose whole ring of cells is kept. Each is the polygon of its ring's centres.
@@ -132,8 +131,15 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   };
   std::vector<Facet> facets;
   std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
-  for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e) {
-    const auto v0 = e->first->vertex(e->second), v1 = e->first->vertex(e->third);
+  // Every edge seen from each of its kept cells (an edge with an unkept cell is no facet), the
+  // cheap label tests first, then once: quicker than CGAL's edge iterator, which circulates
+  // round each edge to visit it once (1.5 -> 1.2 s on i07o_m7).
+  std::unordered_set<std::uint64_t> seen;
+  static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell)
+  for (const auto& [i0, i1] : kEdge) {
+    if (cell->info() < 0) break;
+    const auto v0 = cell->vertex(i0), v1 = cell->vertex(i1);
     const int la = label(v0), lb = label(v1);
     const auto &s0 = samples[v0->info()], &s1 = samples[v1->info()];
     if (la == lb) {
@@ -143,10 +149,12 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     } else if (own_edge(la, lb)) {
       continue;
     }
+    if (!seen.insert(pair_key(v0->info(), v1->info())).second) continue;
+    const Delaunay::Edge e(cell, i0, i1);
     std::vector<Point> ring;
     double rmin = 1e300, rmax = 0;
     bool all = true;
-    auto circ = dt.incident_cells(*e), done = circ;
+    auto circ = dt.incident_cells(e), done = circ;
     do {
       if (!kept(circ)) {
         all = false;
@@ -163,7 +171,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     Facet f{std::min(la, lb), std::max(la, lb), 0.5 * std::sqrt(area.squared_length()), rmin, rmax,
             CGAL::ORIGIN + mid / double(ring.size()), std::move(ring)};
     facet_of_edge[pair_key(v0->info(), v1->info())] = int(facets.size());
-    facets.push_back(f);
+    facets.push_back(std::move(f));
   }
 
   // Sheets: facets of one label pair joined across the Voronoi edges they share (a Delaunay
