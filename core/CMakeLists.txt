@@ -21,6 +21,7 @@ hexpen_library(hexpen_core
   snap_line.cpp
   snap_index.cpp
   snap_circle.cpp
+  snap_spline.cpp
   perforated_plate.cpp
   medial_voronoi.cpp
   medial_object.cpp

@@ -25,6 +25,8 @@ struct SnapIndex::Boxes {
 
 namespace {
 
+constexpr int kCurveSamples = 64;  // points along a curve that is no line or circle
+
 std::array<double, 3> xyz(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
 std::array<double, 3> xyz(const gp_Dir& d) { return {d.X(), d.Y(), d.Z()}; }
 
@@ -55,6 +57,13 @@ SnapIndex::SnapIndex(const Model& model) : boxes_(std::make_unique<Boxes>()) {
       c.kind = SnapCurve::Kind::Circle;
       const gp_Circ circle = curve.Circle();
       c.centre = xyz(circle.Location()), c.axis = xyz(circle.Axis().Direction()), c.radius = circle.Radius();
+    } else {
+      const double u0 = curve.FirstParameter(), u1 = curve.LastParameter();
+      const bool reversed = edge.Orientation() == TopAbs_REVERSED;  // a and b follow the edge's orientation
+      for (int k = 0; k <= kCurveSamples; ++k) {
+        const double t = double(k) / kCurveSamples;
+        c.samples.push_back(xyz(curve.Value(reversed ? u1 + (u0 - u1) * t : u0 + (u1 - u0) * t)));
+      }
     }
     curves_.push_back(c);
     box.Enlarge(Precision::Confusion());

@@ -13,7 +13,7 @@
 namespace hexpen::core {
 
 struct SnapCurve {
-  enum class Kind { Line, Circle, Other };
+  enum class Kind { Line, Circle, Other };  // Other: B-splines, ellipses and the rest
   int id = 0;             // the curve's ID
   Kind kind = Kind::Other;
   std::array<double, 3> a{}, b{};  // its end points (a closed curve: the same point)
@@ -21,6 +21,8 @@ struct SnapCurve {
   // Circle (whole or arc): centre, unit axis and radius.
   std::array<double, 3> centre{}, axis{};
   double radius = 0;
+  // Other (B-spline, ellipse...): points along it, evenly in its parameter, from a to b.
+  std::vector<std::array<double, 3>> samples;
 };
 
 class SnapIndex {

@@ -191,6 +191,18 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
       snapped = "; not snapped: the stroke does not lie in a plane";
     }
   }
+  // A spline is laid on a curved model curve (a B-spline...) it was drawn along.
+  if (primitive.kind == gestures::PrimitiveKind::Spline && current.volume && current.points.size() >= 2) {
+    const auto& a = current.points.front();
+    const auto& b = current.points.back();
+    const auto& m = current.points[current.points.size() / 2];
+    const double per_pixel = units_per_pixel(m, {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
+    const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
+                                          kVertexPx * per_pixel};
+    const auto snap = core::snap_spline(snap_index(), current.points, tolerances, snapping_);
+    current.points = snap.points;
+    snapped = "; " + snap.decision;
+  }
   stroke_ = current;
   pending_cut_.reset();
   outcome.surface = current.surface, outcome.volume = current.volume;
@@ -346,7 +358,7 @@ StrokeOutcome PenSession::act(gestures::GestureAction action, StrokeOutcome outc
       case A::ToggleSnapping:
         snapping_ = !snapping_;
         outcome.message = std::string("snapping ") + (snapping_ ? "on" : "off") +
-                          " (lines align with straight curves, circles and arcs with circular ones)";
+                          " (lines align with straight curves, circles and arcs with circular ones, splines with curved ones)";
         break;
       case A::Offset:
       case A::Trim:

@@ -19,6 +19,7 @@
 #include "core/snap_circle.hpp"
 #include "core/snap_index.hpp"
 #include "core/snap_line.hpp"
+#include "core/snap_spline.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/triangle_mesh.hpp"
 #include "gestures/gesture_bindings.hpp"
