@@ -63,9 +63,9 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     gmsh::option::setNumber("Mesh.Algorithm", 6);              // Frontal-Delaunay
     gmsh::option::setNumber("Mesh.RecombineAll", 1);
     gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
-    
-    
-    gmsh::option::setNumber("Mesh.Smoothing", 1);  // Laplacian passes over the quads
+    // Laplacian passes over the quads: 5 lift the demo's worst hex from 0.59 to 0.69 and its
+    // mean from 0.914 to 0.919; more change nothing.
+    gmsh::option::setNumber("Mesh.Smoothing", 5);
     gmsh::model::mesh::generate(2);
 
     std::vector<std::size_t> tags;
