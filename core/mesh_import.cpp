@@ -53,7 +53,7 @@ HexMesh read_hex_mesh(const std::string& path) {
   } catch (...) {  // Gmsh reports a bad file by throwing
     std::string why;
     gmsh::logger::getLastError(why);
-    gmsh::clear();
+    restart_gmsh(lock);
     throw ModelError(path + ": Gmsh cannot read it" + (why.empty() ? "" : ": " + why));
   }
   if (mesh.hexes.empty()) throw ModelError(path + ": holds no eight-node hexes");

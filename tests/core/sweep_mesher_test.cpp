@@ -166,6 +166,11 @@ TEST(SweepMesher, ABadMeshFileIsNamedInTheError) {
   EXPECT_THROW(read_hex_mesh("/nonexistent/x.msh"), ModelError);
   EXPECT_THROW(read_hex_mesh(temp_file("mesh.vtu").string()), ModelError);
   fs::remove(path);
+  // Gmsh's failed read leaves nothing behind: the next sweep still gets its quads.
+  MeshOptions o;
+  o.size = 8;
+  for (const auto& v : mesh_model(decomposed_two_hole_block(), o).volumes)
+    EXPECT_EQ(v.verdict.scheme, "sweep") << v.verdict.reason;
 }
 
 TEST(SweepMesher, WritesExodusWithABlockPerVolumeAndASideSetPerSurface) {
