@@ -49,13 +49,16 @@ bool normal_at(const BRepAdaptor_Surface& s, const TopoDS_Face& face, double u, 
 
 // Whether the edge between face1 and face2 is concave (the solid's inside angle there is over
 // 180 degrees): face2's outward normal points along face1 away from the edge.
-bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f2) {
+// How the two faces fold at their common edge, at its middle: the second face's normal along the
+// direction into the first face from the edge; positive where the edge is concave, negative
+// where convex, near 0 where the faces meet smoothly; 0 when it cannot be told.
+double fold(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f2) {
   BRepAdaptor_Curve c(edge);
   const double t = (c.FirstParameter() + c.LastParameter()) / 2;
   gp_Pnt p;
   gp_Vec tangent;
   c.D1(t, p, tangent);
-  if (tangent.Magnitude() < 1e-12) return false;
+  if (tangent.Magnitude() < 1e-12) return 0;
   gp_Dir n[2];
   const TopoDS_Face faces[2] = {f1, f2};
   gp_Pnt2d uv[2];
@@ -64,7 +67,7 @@ bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& 
     uv[i] = pc.Value(t);
     BRepAdaptor_Surface s(faces[i], false);
     gp_Pnt q;
-    if (!normal_at(s, faces[i], uv[i].X(), uv[i].Y(), q, n[i])) return false;
+    if (!normal_at(s, faces[i], uv[i].X(), uv[i].Y(), q, n[i])) return 0;
   }
   // Into face1 from the edge: along n1 x T or against it, whichever stays on face1.
   BRepAdaptor_Surface s1(f1, false);
@@ -81,7 +84,11 @@ bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& 
     BRepClass_FaceClassifier inside(f1, gp_Pnt2d(uv[0].X() + x, uv[0].Y() + y), 1e-9);
     if (inside.State() != TopAbs_IN) into.Reverse();
   }
-  return gp_Vec(n[1]).Dot(into) > 1e-6;
+  return gp_Vec(n[1]).Dot(into);
+}
+
+bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f2) {
+  return fold(edge, f1, f2) > 1e-6;
 }
 
 // An estimate of the thinnest wall: the nearest pair of facing parallel planes (outward normals
@@ -246,6 +253,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(volume->solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);
   std::map<int, std::vector<int>> faces_of_edge;
+  std::set<std::pair<int, int>> convex_neighbours;
   std::vector<std::pair<int, std::vector<gp_Pnt>>> concave_edges;
   for (int i = 1; i <= edge_faces.Extent(); ++i) {
     const TopoDS_Edge edge = TopoDS::Edge(edge_faces.FindKey(i));
@@ -253,7 +261,13 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     std::vector<TopoDS_Face> faces;
     for (const auto& f : edge_faces(i))
       if (std::none_of(faces.begin(), faces.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); })) faces.push_back(TopoDS::Face(f));
-    if (faces.size() != 2 || !concave(edge, faces[0], faces[1])) continue;
+    if (faces.size() != 2) continue;
+    const double folded = fold(edge, faces[0], faces[1]);
+    if (folded < -1e-3) {  // convex, not merely smooth: the sheet between them is a flap
+      convex_neighbours.insert(std::minmax(impl.ids.id(EntityKind::Surface, faces[0]), impl.ids.id(EntityKind::Surface, faces[1])));
+      continue;
+    }
+    if (folded <= 1e-6) continue;
     const int label = kEdgeLabel + impl.ids.id(EntityKind::Curve, edge);
     faces_of_edge[label] = {impl.ids.id(EntityKind::Surface, faces[0]), impl.ids.id(EntityKind::Surface, faces[1])};
     BRepAdaptor_Curve c(edge);
@@ -283,7 +297,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   const auto sampled = std::chrono::steady_clock::now();
   summary.seconds_sampling = std::chrono::duration<double>(sampled - start).count();
 
-  const MedialResult mo = medial_from_samples(samples, faces_of_edge, h);
+  const MedialResult mo = medial_from_samples(samples, faces_of_edge, convex_neighbours, h);
   auto entity = [](int label) {
     return label >= kEdgeLabel ? "curve " + std::to_string(label - kEdgeLabel) : "surface " + std::to_string(label);
   };

@@ -84,7 +84,8 @@ void join_broken_curves(std::vector<MedialCurve>& curves, double gap) {
 }  // namespace
 
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
-                                 const std::map<int, std::vector<int>>& faces_of_edge, double h) {
+                                 const std::map<int, std::vector<int>>& faces_of_edge,
+                                 const std::set<std::pair<int, int>>& convex_neighbours, double h) {
   MedialResult result;
   result.samples = samples.size();
   std::vector<std::pair<Point, int>> points;
@@ -220,15 +221,17 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (std::size_t k = 1; k + 1 < ring.size(); ++k)
       s.triangles.insert(s.triangles.end(), {corner(ring[0]), corner(ring[k]), corner(ring[k + 1])});
   }
-  // Sheets smaller than a few h^2 are sampling noise. A sheet whose balls shrink towards nothing
-  // reaches the boundary (a convex edge): a flap. Sampled, "nothing" is the sampling scale, or
-  // well under the sheet's largest ball when the solid is coarsely sampled for its size.
+  // Sheets smaller than a few h^2 are sampling noise. A flap reaches the boundary at a convex
+  // edge: its faces meet there (the test that holds however coarse the sampling), or its balls
+  // shrink to the sampling scale. (A rule on the radii alone, under half the largest, took the
+  // sheets between a hole and the faces above and below it, whose balls stay the gap's half, for
+  // flaps.)
   std::vector<int> final_index(all_sheets.size(), -1);
   for (std::size_t i = 0; i < all_sheets.size(); ++i) {
     auto& s = all_sheets[i];
     if (s.area < 4 * h * h) continue;
     for (auto& c : s.centre) c /= s.area;
-    s.flap = s.min_radius < std::max(1.5 * h, 0.5 * s.max_radius);
+    s.flap = convex_neighbours.count(std::minmax(s.label_a, s.label_b)) > 0 || s.min_radius < 1.5 * h;
     final_index[i] = int(result.sheets.size());
     result.sheets.push_back(s);
   }

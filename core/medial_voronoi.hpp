@@ -6,6 +6,7 @@
 // and out: no OpenCASCADE here, and CGAL stays in the .cpp.
 #include <array>
 #include <map>
+#include <set>
 #include <utility>
 #include <vector>
 
@@ -52,9 +53,12 @@ struct MedialResult {
   std::size_t samples = 0, cells = 0, kept_cells = 0;
 };
 
-// `boundary_of_face`: for each edge label, the face labels it bounds (a sheet between a face and
-// its own edge is not medial). `spacing`: the sampling distance h.
+// `faces_of_edge`: for each (concave) edge label, the face labels it bounds (a sheet between a
+// face and its own edge is not medial). `convex_neighbours`: the face label pairs that meet at a
+// convex edge (the sheet between them reaches that edge: a flap). `spacing`: the sampling
+// distance h.
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
-                                 const std::map<int, std::vector<int>>& faces_of_edge, double spacing);
+                                 const std::map<int, std::vector<int>>& faces_of_edge,
+                                 const std::set<std::pair<int, int>>& convex_neighbours, double spacing);
 
 }  // namespace hexpen::core
