@@ -2,7 +2,7 @@
 # tests/fuzz/corpus_test.cpp runs over the seed corpus and crash regressions; configured with
 # -DHEXPEN_FUZZ=ON and clang (scripts/fuzz) each also becomes a libFuzzer harness, fuzz_<name>.
 set(HEXPEN_FUZZ_NAMES evemu libinput_record evtest hid_recorder hid_descriptor wacom_reports journal
-    gesture_templates stroke_dataset)
+    gesture_templates stroke_dataset expected_primitives)
 set(sources targets/recordings.cpp targets/hid_reports.cpp targets/text_formats.cpp)
 if(HEXPEN_FUZZ)
   # The journal parser without the rest of core (and so without OpenCASCADE).

@@ -21,6 +21,7 @@ int wacom_reports(const std::uint8_t* data, std::size_t size);     // product ID
 int journal(const std::uint8_t* data, std::size_t size);           // journal command lines
 int gesture_templates(const std::uint8_t* data, std::size_t size); // templates and bindings
 int stroke_dataset(const std::uint8_t* data, std::size_t size);    // labelled strokes, beautified
+int expected_primitives(const std::uint8_t* data, std::size_t size);  // class -> primitive table
 
 struct NamedTarget {
   std::string_view name;
@@ -37,6 +38,7 @@ inline constexpr NamedTarget kTargets[] = {
     {"journal", journal},
     {"gesture_templates", gesture_templates},
     {"stroke_dataset", stroke_dataset},
+    {"expected_primitives", expected_primitives},
 };
 
 }  // namespace hexpen::fuzz

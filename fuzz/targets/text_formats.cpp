@@ -7,6 +7,7 @@
 #include "gestures/beautify.hpp"
 #include "gestures/gesture_bindings.hpp"
 #include "gestures/recogniser.hpp"
+#include "gestures/expected_primitives.hpp"
 #include "gestures/stroke_dataset.hpp"
 
 namespace hexpen::fuzz {
@@ -46,6 +47,23 @@ int stroke_dataset(const std::uint8_t* data, std::size_t size) {
   try {
     for (const auto& sample : gestures::read_stroke_dataset(in, "fuzz"))
       for (const auto& stroke : sample.strokes) gestures::beautify(stroke);
+  } catch (const gestures::DatasetError&) {
+  }
+  return 0;
+}
+
+int expected_primitives(const std::uint8_t* data, std::size_t size) {
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  try {
+    const auto expected = gestures::ExpectedPrimitives::read(in, "fuzz");
+    // Every class name the input might hold, against a few outcomes.
+    std::istringstream again(std::string(reinterpret_cast<const char*>(data), size));
+    for (std::string row; std::getline(again, row);) {
+      const std::string label = row.substr(0, row.find('\t'));
+      for (const auto& got : {std::vector<std::string>{}, {"line"}, {"circle", "line"}, {"spline", "spline", "arc"}})
+        expected.matches(label, got);
+      expected.expected(label);
+    }
   } catch (const gestures::DatasetError&) {
   }
   return 0;
