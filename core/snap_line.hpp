@@ -39,10 +39,12 @@ struct SnapTolerances {
   double overlap = 0, offset = 0, vertex = 0;  // model units; 0: that snap is off
 };
 
-// A straight snap candidate that is not one of the surface's curves.
+// A snap candidate that is not one of the model's curves (a medial touching site): lines snap
+// to its chord a-b, splines (snap_spline) to `points` when it has them.
 struct SnapCandidate {
   std::string name;  // "touching site of surface 3"
   std::array<double, 3> a{}, b{};
+  std::vector<std::array<double, 3>> points;  // along it, from a to b; empty: the segment a-b
 };
 
 LineSnap snap_line(const Model& model, int surface_id, int volume_id, const std::array<double, 3>& a,

@@ -37,7 +37,7 @@ std::array<double, 3> point_at(const std::vector<std::array<double, 3>>& line, d
 }  // namespace
 
 SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<double, 3>>& stroke,
-                       const SnapTolerances& tol, bool align) {
+                       const SnapTolerances& tol, bool align, const std::vector<SnapCandidate>& extra) {
   SplineSnap snap;
   snap.points = stroke;
   if (stroke.size() < 2) {
@@ -49,31 +49,42 @@ SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<doub
       snap.decision = "no snap: the stroke has a point that is not a number";
       return snap;
     }
-  const SnapCurve* best = nullptr;
-  if (align && tol.overlap > 0)
-    for (const SnapCurve* c : index.near(stroke, tol.overlap)) {
-      if (c->kind != SnapCurve::Kind::Other || c->samples.size() < 2) continue;
-      double sum = 0;
-      for (const auto& p : stroke) sum += foot_on(c->samples, vec(p)).distance;
-      const double d_avg = sum / double(stroke.size());
-      if (d_avg < tol.overlap && (!best || d_avg < snap.distance)) best = c, snap.distance = d_avg;
-    }
-  char text[160];
+  // The candidates as polylines: the model's curved curves near the stroke, and the extras.
+  struct Candidate {
+    std::string name;
+    int curve = 0;
+    const std::vector<std::array<double, 3>>* points = nullptr;
+  };
+  std::vector<Candidate> candidates;
+  if (align && tol.overlap > 0) {
+    for (const SnapCurve* c : index.near(stroke, tol.overlap))
+      if (c->kind == SnapCurve::Kind::Other && c->samples.size() >= 2)
+        candidates.push_back({"curve " + std::to_string(c->id), c->id, &c->samples});
+    for (const auto& e : extra)
+      if (e.points.size() >= 2) candidates.push_back({e.name, 0, &e.points});
+  }
+  const Candidate* best = nullptr;
+  for (const auto& c : candidates) {
+    double sum = 0;
+    for (const auto& p : stroke) sum += foot_on(*c.points, vec(p)).distance;
+    const double d_avg = sum / double(stroke.size());
+    if (d_avg < tol.overlap && (!best || d_avg < snap.distance)) best = &c, snap.distance = d_avg;
+  }
   if (!best) {
-    std::snprintf(text, sizeof text, "spline kept as drawn");
-    snap.decision = text;
+    snap.decision = "spline kept as drawn";
     return snap;
   }
-  // The curve's points between the feet of the stroke's ends, in the order the stroke was drawn.
-  const auto& line = best->samples;
+  // The candidate's points between the feet of the stroke's ends, in the order it was drawn.
+  const auto& line = *best->points;
   const double from = foot_on(line, vec(stroke.front())).at, to = foot_on(line, vec(stroke.back())).at;
   snap.points = {point_at(line, from)};
   const double step = from < to ? 1 : -1;
   for (double k = from < to ? std::floor(from) + 1 : std::ceil(from) - 1; (to - k) * step > 1e-9; k += step)
     snap.points.push_back(line[std::size_t(k)]);
   snap.points.push_back(point_at(line, to));
-  snap.curve = best->id, snap.alignment = "overlap";
-  std::snprintf(text, sizeof text, "spline laid on curve %d (%.3g from it)", best->id, snap.distance);
+  snap.curve = best->curve, snap.candidate = best->name, snap.alignment = "overlap";
+  char text[200];
+  std::snprintf(text, sizeof text, "spline laid on %s (%.3g from it)", best->name.c_str(), snap.distance);
   snap.decision = text;
   return snap;
 }

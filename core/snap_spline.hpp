@@ -15,13 +15,16 @@ namespace hexpen::core {
 
 struct SplineSnap {
   std::vector<std::array<double, 3>> points;  // after snapping: the curve's, or the stroke's as drawn
-  int curve = 0;                              // the curve it was laid on; 0: none
+  int curve = 0;                              // the curve it was laid on; 0: none (or an extra)
+  std::string candidate;                      // what it was laid on: "curve 7", or an extra's name
   std::string alignment = "none";             // "overlap" or "none"
   double distance = 0;                        // d_avg from that curve
   std::string decision;                       // one line for the HUD and the log
 };
 
+// `extra`: candidates besides the model's curves (medial touching sites), by their points.
 SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<double, 3>>& stroke,
-                       const SnapTolerances& tolerances, bool align = true);
+                       const SnapTolerances& tolerances, bool align = true,
+                       const std::vector<SnapCandidate>& extra = {});
 
 }  // namespace hexpen::core

@@ -191,7 +191,7 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
       snapped = "; not snapped: the stroke does not lie in a plane";
     }
   }
-  // A spline is laid on a curved model curve (a B-spline...) it was drawn along.
+  // A spline is laid on a curved model curve (a B-spline...) or touching site it was drawn along.
   if (primitive.kind == gestures::PrimitiveKind::Spline && current.volume && current.points.size() >= 2) {
     const auto& a = current.points.front();
     const auto& b = current.points.back();
@@ -199,7 +199,7 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
     const double per_pixel = units_per_pixel(m, {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
     const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
                                           kVertexPx * per_pixel};
-    const auto snap = core::snap_spline(snap_index(), current.points, tolerances, snapping_);
+    const auto snap = core::snap_spline(snap_index(), current.points, tolerances, snapping_, snap_candidates_);
     current.points = snap.points;
     snapped = "; " + snap.decision;
   }

@@ -75,8 +75,8 @@ class PenSession {
   };
   std::optional<SheetPreview> sheet_preview() const;
   bool snapping() const { return snapping_; }
-  // Straight lines strokes also snap to, besides the model's curves: the viewer gives the
-  // medial touching curves of the ideal cutting positions it shows.
+  // Curves strokes also snap to, besides the model's: the viewer gives the medial touching
+  // curves of the ideal cutting positions it shows (lines snap to their chords, splines to them).
   void set_snap_candidates(std::vector<core::SnapCandidate> candidates) { snap_candidates_ = std::move(candidates); }
   // The journal command the sheet would cut with, if there is one.
   const std::optional<std::string>& pending_cut() const { return pending_cut_; }

@@ -389,7 +389,7 @@ class Viewer {
       for (const auto& c : cuts_)
         for (const auto& site : c.sites)
           if (site.points.size() >= 2)
-            touching.push_back({"the touching site on " + site.entity, site.points.front(), site.points.back()});
+            touching.push_back({"the touching site on " + site.entity, site.points.front(), site.points.back(), site.points});
     pen_session_.set_snap_candidates(std::move(touching));
     report_.cut_suggestions = show_cuts_ ? cuts_.size() : 0;
     state_.cuts = show_cuts_;

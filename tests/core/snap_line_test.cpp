@@ -93,7 +93,7 @@ TEST_F(SnapLine, AnEndNearAVertexMovesTheLineThroughIt) {
 
 TEST_F(SnapLine, ExtraCandidatesSuchAsMedialTouchingCurvesAreSnappedToo) {
   const SnapTolerances tol{5, 2, 8, 0};
-  const std::vector<SnapCandidate> touching{{"touching site of surface 3", {-40, 10, 20}, {40, 10, 20}}};
+  const std::vector<SnapCandidate> touching{{"touching site of surface 3", {-40, 10, 20}, {40, 10, 20}, {}}};
   const auto s = snap_line(session.model(), top(), 1, {-20, 11, 20}, {20, 11.1, 20}, tol, true, touching);
   EXPECT_EQ(s.alignment, "overlap");
   EXPECT_EQ(s.candidate, "touching site of surface 3");

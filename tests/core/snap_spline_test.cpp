@@ -56,6 +56,24 @@ TEST(SnapSpline, AStrokeAlongABSplineEdgeIsLaidOnItBetweenItsEnds) {
   EXPECT_NEAR(back.points.front()[0], 70, 0.6);
 }
 
+TEST(SnapSpline, AMedialTouchingSiteIsACandidateToo) {
+  const Model slab = wavy_slab();
+  const SnapIndex index(slab);
+  const SnapTolerances tol{5, 1.5, 6, 0};
+  // A touching site as the viewer passes it: a polyline across the top face, y = 20 + x / 10.
+  SnapCandidate site{"the touching site on surface 3", {10, 21, 10}, {90, 29, 10}, {}};
+  for (int x = 10; x <= 90; x += 5) site.points.push_back({double(x), 20 + x / 10.0, 10});
+  std::vector<std::array<double, 3>> stroke;
+  for (int i = 0; i <= 20; ++i) stroke.push_back({30 + 2.0 * i, 20.6 + (30 + 2.0 * i) / 10 + 0.2 * std::sin(i), 10});
+  const auto s = snap_spline(index, stroke, tol, true, {site});
+  ASSERT_EQ(s.alignment, "overlap") << s.decision;
+  EXPECT_EQ(s.candidate, "the touching site on surface 3");
+  EXPECT_EQ(s.curve, 0);
+  EXPECT_NEAR(s.points.front()[0], 30, 0.7);
+  EXPECT_NEAR(s.points.front()[1], 23, 0.1);
+  EXPECT_NEAR(s.points.back()[0], 70, 0.7);
+}
+
 TEST(SnapSpline, FartherThanTheOverlapToleranceOrWithSnappingOffItIsKept) {
   const Model slab = wavy_slab();
   const SnapIndex index(slab);
