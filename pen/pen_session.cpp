@@ -174,8 +174,16 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
   // A circle or an arc cuts as the exact circle, snapped concentric to a circular curve near it
   // (an arc taken whole: the ring round the feature it was drawn at).
   const bool round = primitive.kind == gestures::PrimitiveKind::Circle || primitive.kind == gestures::PrimitiveKind::Arc;
+  std::optional<core::CircleSnap> circle;
   if (round && current.volume) {
-    if (const auto snap = snapped_circle(current.points, current.surface)) {
+    try {
+      circle = snapped_circle(current.points, current.surface);
+    } catch (const core::ModelError& e) {  // no normal there: kept as drawn, and why
+      snapped = std::string("; not snapped: ") + e.what();
+    }
+  }
+  if (round && current.volume && snapped.empty()) {
+    if (const auto& snap = circle) {
       current.circle = snap->circle;
       const Eigen::Vector3d c(snap->circle.centre[0], snap->circle.centre[1], snap->circle.centre[2]),
           n(snap->circle.axis[0], snap->circle.axis[1], snap->circle.axis[2]);
