@@ -100,9 +100,7 @@ std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline&
   if (!fit.ok || off_plane > 0.02 * fit.radius) return std::nullopt;  // not a flat circle
   const Eigen::Vector3d centre = origin + fit.cx * u + fit.cy * v;
   const core::Circle3 drawn{{centre.x(), centre.y(), centre.z()}, {normal.x(), normal.y(), normal.z()}, fit.radius};
-  const double per_pixel = units_per_pixel(drawn.centre, {u.x(), u.y(), u.z()});
-  const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel, kVertexPx * per_pixel};
-  return core::snap_circle(snap_index(), drawn, tolerances, snapping_);
+  return core::snap_circle(snap_index(), drawn, snap_tolerances(drawn.centre, {u.x(), u.y(), u.z()}), snapping_);
 }
 
 StrokeOutcome PenSession::handle(const gestures::MultiStroke& strokes, bool barrel) {
@@ -158,10 +156,8 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
     try {
       const auto& a = current.points.front();
       const auto& b = current.points.back();
-      const double per_pixel = units_per_pixel({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2},
-                                               {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
-      const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
-                                            kVertexPx * per_pixel};
+      const auto tolerances =
+          snap_tolerances({(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2}, {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
       const auto snap = core::snap_line(session_.model(), current.surface, current.volume, a, b, tolerances,
                                         snapping_, snap_candidates_, &snap_index());
       current.points = {snap.a, snap.b};
@@ -204,10 +200,8 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
     const auto& a = current.points.front();
     const auto& b = current.points.back();
     const auto& m = current.points[current.points.size() / 2];
-    const double per_pixel = units_per_pixel(m, {b[0] - a[0], b[1] - a[1], b[2] - a[2]});
-    const core::SnapTolerances tolerances{kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel,
-                                          kVertexPx * per_pixel};
-    const auto snap = core::snap_spline(snap_index(), current.points, tolerances, snapping_, snap_candidates_);
+    const auto snap = core::snap_spline(snap_index(), current.points, snap_tolerances(m, {b[0] - a[0], b[1] - a[1], b[2] - a[2]}),
+                                        snapping_, snap_candidates_);
     current.points = snap.points;
     snapped = "; " + snap.decision;
   }
@@ -218,6 +212,11 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
                     std::to_string(current.volume) + " (" + std::to_string(projected.missed) + " of " +
                     std::to_string(rays.size()) + " rays off the model)" + snapped;
   return outcome;
+}
+
+core::SnapTolerances PenSession::snap_tolerances(const core::Point3& at, const core::Point3& along) const {
+  const double per_pixel = units_per_pixel(at, along);
+  return {kSnapAngleDeg, kOverlapPx * per_pixel, kOffsetPx * per_pixel, kVertexPx * per_pixel};
 }
 
 double PenSession::units_per_pixel(const core::Point3& at, const core::Point3& along) const {

@@ -95,6 +95,8 @@ class PenSession {
   core::Point3 sweep_direction() const;  // into the volume at the stroke's midpoint
   // Model units per screen pixel at `at` along `along`: snapping's pixel tolerances there.
   double units_per_pixel(const core::Point3& at, const core::Point3& along) const;
+  // Snapping's tolerances there, from their pixel sizes.
+  core::SnapTolerances snap_tolerances(const core::Point3& at, const core::Point3& along) const;
   const core::TriangleMesh& triangles();
   const core::SnapIndex& snap_index();
   // A circle or arc: the circle through the points on the model, snapped; nullopt when the
