@@ -26,6 +26,7 @@ struct EvalOptions {
   std::string dataset;
   std::string protocol = "user-dependent";
   gestures::EvaluationOptions evaluation;
+  GestureFiles files;  // the bindings give each bound class its rotation tolerance
   bool json = false;
 };
 
@@ -35,6 +36,7 @@ void evaluate(EvalOptions opt) {
   ev.protocol = opt.protocol == "user-independent" ? gestures::EvaluationProtocol::UserIndependent
                                                    : gestures::EvaluationProtocol::UserDependent;
   const auto samples = gestures::read_stroke_dataset_file(opt.dataset);
+  for (const auto& b : opt.files.bindings().list) ev.class_rotation_deg[b.gesture] = b.rotation_deg;
   const auto e = gestures::evaluate_recogniser(samples, ev);
   const auto confused = e.worst_confusions(10);
   if (opt.json) {
@@ -45,6 +47,7 @@ void evaluate(EvalOptions opt) {
                                 {"protocol", opt.protocol},
                                 {"templates_per_class", ev.templates_per_class},
                                 {"seed", ev.seed},
+                                {"bindings", opt.files.bindings_path()},
                                 {"samples", e.tested},
                                 {"accuracy", e.accuracy()},
                                 {"false_rejection", e.false_rejection()},
@@ -62,7 +65,9 @@ void evaluate(EvalOptions opt) {
   std::cout << "# " << e.tested << " recognised, " << opt.protocol << ", " << ev.templates_per_class
             << " template(s) per class, seed " << ev.seed << ": accuracy " << e.accuracy()
             << ", correct but below the acceptance score " << e.false_rejection() << ", " << e.us_mean()
-            << " us mean, " << e.us_p95() << " us p95\n";
+            << " us mean, " << e.us_p95() << " us p95\n"
+            << "# rotation tolerance: as bound in " << opt.files.bindings_path() << ", else "
+            << ev.rotation_tolerance_deg << " degrees\n";
 }
 
 void recognise_capture(const std::string& capture, const GestureFiles& files, bool json) {
@@ -134,7 +139,8 @@ void add_gestures_commands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--templates-per-class,-k", ev.templates_per_class, "Templates per class")->capture_default_str();
   eval->add_option("--seed", ev.seed, "Seed of the random choice of templates")->capture_default_str();
-  eval->add_option("--rotation", ev.rotation_tolerance_deg, "Default rotation tolerance in degrees")->capture_default_str();
+  eval->add_option("--rotation", ev.rotation_tolerance_deg, "Rotation tolerance in degrees of a class the bindings do not name")->capture_default_str();
+  eval->add_option("--bindings", opt->files.bindings_file, "Bindings file giving classes their rotation tolerance (default ~/.config/hexpen/bindings.conf, else built in)");
   eval->add_option("--accept", ev.accept_score, "Acceptance score")->capture_default_str();
   eval->add_flag("--json", opt->json, "Print the figures as JSON");
   eval->callback([opt] { evaluate(*opt); });

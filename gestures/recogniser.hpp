@@ -2,7 +2,9 @@
 // A template recogniser for pen gestures, invariant to position, size and drawing direction,
 // and to rotation as far as each class allows (Protractor's closed-form best rotation, clamped
 // to the class's tolerance, so that `v` and `caret` stay apart). Multistroke gestures are
-// matched as their strokes joined in drawing order. A stroke that matches nothing well enough
+// matched as their strokes joined in drawing order. The best few templates are ranked again by
+// dynamic time warping, which lines up corners drawn at different places along the stroke
+// (a check's short arm, a brace's nub). A stroke that matches nothing well enough
 // is no gesture: recognise() says so, with the best score, so geometry is not taken for commands.
 #include <string>
 #include <vector>
@@ -34,12 +36,18 @@ class Recogniser {
     double turning;              // its total absolute turning, radians
     double cos_tolerance, sin_tolerance;
   };
-  static double similarity(const Template& t, const std::vector<double>& drawing);
+  struct Match {
+    double score;     // similarity after the best allowed rotation
+    double cos, sin;  // that rotation
+  };
+  static Match similarity(const Template& t, const std::vector<double>& drawing);
+  static double warped_distance(const Template& t, const std::vector<double>& drawing, const Match& m);
   double accept_score_;
   std::vector<Template> templates_;
 };
 
-// The recogniser's vector of a gesture: its strokes joined and resampled to 32 points, centred
+// The recogniser's vector of a gesture: its strokes joined, half stretched towards a square box
+// when not flat (recogniser.cpp, kFlatAspect), resampled to 32 points, centred
 // and scaled to unit length (64 numbers), then the 31 unit tangents between them (62 numbers).
 std::vector<double> gesture_vector(const MultiStroke& strokes);
 

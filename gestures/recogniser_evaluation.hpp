@@ -20,7 +20,8 @@ struct EvaluationOptions {
   EvaluationProtocol protocol = EvaluationProtocol::UserDependent;
   int templates_per_class = 1;
   unsigned seed = 1;
-  double rotation_tolerance_deg = 30;
+  double rotation_tolerance_deg = 30;                  // for a class not in class_rotation_deg
+  std::map<std::string, double> class_rotation_deg;   // a class's own (the bindings file's)
   double accept_score = 0.90;
 };
 

@@ -92,6 +92,17 @@ TEST(Recogniser, TotalTurningTellsAnAngularCurlyBraceFromASquareBracket) {
   EXPECT_EQ(r.recognise({drawn}).best, "left_curly_brace");
 }
 
+TEST(Recogniser, TallAndWideDrawingsOfAShapeMeetHalfWay) {
+  Recogniser r;
+  r.add("triangle", {polyline({{0, 10}, {8, 0}, {16, 10}, {0, 10}})}, 180);
+  r.add("delete_mark", {polyline({{0, 0}, {10, 14}, {10, 0}, {0, 14}})}, 30);
+  // A triangle drawn tall and narrow, as one of the $1 set's subjects draws them all: 0.79
+  // when matched at its own aspect, 0.89 half stretched.
+  const auto tall = r.recognise({polyline({{0, 16}, {4, 0}, {8, 16}, {0, 16}})});
+  EXPECT_EQ(tall.best, "triangle");
+  EXPECT_GT(tall.score, 0.85);
+}
+
 TEST(Recogniser, RecognisesTheDollarOneSetWithThreeTemplatesPerClass) {
   const auto path = test::shared_data("gestures/dollar1_unistroke.tsv");
   HEXPEN_REQUIRE_SHARED(path);
@@ -110,9 +121,12 @@ TEST(Recogniser, RecognisesOtherSubjectsOfTheDollarOneSet) {
   EvaluationOptions options;
   options.protocol = EvaluationProtocol::UserIndependent;
   options.templates_per_class = 10;
+  // As data/gestures/bindings.conf binds the closed shapes: drawn from any starting point.
+  options.class_rotation_deg = {{"circle", 180}, {"triangle", 180}, {"rectangle", 180}};
   const auto e = evaluate_recogniser(read_stroke_dataset_file(path), options);
   EXPECT_EQ(e.tested, 5280u);
-  EXPECT_GT(e.accuracy(), 0.975);  // measured 0.980 (`... --protocol user-independent -k 10`); the goal is 0.99
+  // Measured 0.9903 (`... --protocol user-independent -k 10`), seeds 1-8 0.9864-0.9943; the goal is 0.99.
+  EXPECT_GT(e.accuracy(), 0.985);
   EXPECT_EQ(e.microseconds.size(), e.tested);
 }
 
