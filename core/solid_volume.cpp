@@ -1,5 +1,6 @@
 #include "core/solid_volume.hpp"
 
+#include <BRepAdaptor_Curve.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_Copy.hxx>
@@ -7,9 +8,12 @@
 #include <BRepMesh_IncrementalMesh.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
 #include <GProp_GProps.hxx>
 #include <Poly_Triangulation.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 
 #include <cmath>
@@ -58,11 +62,32 @@ MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
   return m;
 }
 
+// Where two faces meet, each face's boundary lies anywhere within the edge's tolerance of the
+// edge, so the closed boundary the volume integral runs over may gap or overlap by a strip that
+// wide on either side. The integrand of the divergence theorem (x . n / 3) is at most a third of
+// the solid's extent `reach`, so the integral may move by 2/3 x reach x tolerance x length for
+// each edge with no material lost.
+double edge_gap_volume(const TopoDS_Shape& solid, double reach) {
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(solid, TopAbs_EDGE, edges);
+  double band = 0;
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    const TopoDS_Edge& edge = TopoDS::Edge(edges(i));
+    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge)) continue;
+    BRepAdaptor_Curve curve(edge);
+    band += BRep_Tool::Tolerance(edge) * GCPnts_AbscissaPoint::Length(curve);
+  }
+  return 2.0 / 3.0 * reach * band;
+}
+
 }  // namespace
 
 SolidMeasure measure_solid(const TopoDS_Shape& solid, bool verify) {
   GProp_GProps props;
-  BRepGProp::VolumeProperties(solid, props, /*OnlyClosed=*/true);
+  if (verify)  // adaptive, to 1e-7 relative: 2-4x the time of the fixed Gauss rule
+    BRepGProp::VolumeProperties(solid, props, /*Eps=*/1e-7, /*OnlyClosed=*/true);
+  else
+    BRepGProp::VolumeProperties(solid, props, /*OnlyClosed=*/true);
   SolidMeasure exact{props.Mass(), props.CentreOfMass()};
   if (!verify) return exact;
   exact.verified = true;
@@ -70,9 +95,11 @@ SolidMeasure measure_solid(const TopoDS_Shape& solid, bool verify) {
   Bnd_Box box;
   BRepBndLib::Add(solid, box);
   if (box.IsVoid()) return exact;
-  const double deflection = 5e-4 * std::sqrt(box.SquareExtent());
+  const double diagonal = std::sqrt(box.SquareExtent());
+  const double deflection = 5e-4 * diagonal;
   MeshVolume mesh = triangulated_volume(solid, deflection);
   if (!mesh.complete || mesh.volume <= 0) return exact;
+  mesh.tolerance_volume += edge_gap_volume(solid, diagonal);
   exact.tolerance_volume = mesh.tolerance_volume;
   // Chords cut inside curved faces by at most `deflection` (on average 2/3 of it), so the
   // triangulation's volume is within deflection x curved area of the truth.

@@ -21,6 +21,8 @@ TEST_P(CadPart, CutThroughItsCentreImprintedAndMergedKeepsItsVolume) {
   Session s;
   s.execute("import \"" + path + "\"");
   const auto before = s.model().summary();
+  const double volume_before = s.model().total_volume(/*verified=*/true);
+  const double tolerance_before = s.model().volume_tolerance();
   const double cx = (before.bbox[0] + before.bbox[3]) / 2;
   const double cy = (before.bbox[1] + before.bbox[4]) / 2;
   // Off-centre by a little, so the cut does not run along a symmetry plane's edges exactly.
@@ -30,14 +32,17 @@ TEST_P(CadPart, CutThroughItsCentreImprintedAndMergedKeepsItsVolume) {
   s.execute("merge volume all");
   const auto after = s.model().summary();
   const auto topo = s.model().topology();
-  const double change = std::abs(after.volume - before.volume);
+  // The verified figures (solid_volume.hpp): integrated adaptively, cross-checked against a
+  // triangulation; the uncut part's were taken before the cuts replaced it.
+  const double change = std::abs(s.model().total_volume(/*verified=*/true) - volume_before);
+  const double tolerance = std::max(tolerance_before, s.model().volume_tolerance());
   char figure[64];
-  std::snprintf(figure, sizeof figure, "%.3g", change / before.volume);
+  std::snprintf(figure, sizeof figure, "%.3g", change / volume_before);
   RecordProperty("relative_volume_change", figure);
-  std::snprintf(figure, sizeof figure, "%.3g", change / s.model().volume_tolerance());
+  std::snprintf(figure, sizeof figure, "%.3g", change / tolerance);
   RecordProperty("change_over_tolerance_volume", figure);
-  // Within the measuring precision of OpenCASCADE's volume integration (volume_check.hpp).
-  EXPECT_LE(change, std::max(1e-3 * before.volume, s.model().volume_tolerance())) << GetParam();
+  // Issue 6: below 1e-9 relative, or within what the parts' OpenCASCADE tolerances allow.
+  EXPECT_LE(change, std::max(1e-9 * volume_before, tolerance)) << GetParam();
   EXPECT_GT(after.volumes, before.volumes);
   EXPECT_GE(topo.shared_surfaces, 1);
   EXPECT_EQ(topo.nonmanifold_surfaces, 0);
