@@ -26,6 +26,10 @@ constexpr double kSnapAngleDeg = 5;  // a line this close to parallel or perpend
 // Snapping distances in pixels at the stroke (seed 002's T_o and T_p, seed 000's vertex snap),
 // so that snapping feels the same at any zoom.
 constexpr double kOverlapPx = 6, kOffsetPx = 40, kVertexPx = 12;
+// An ellipse drawn on the screen whose points, cast onto the model, fit a circle in the surface's
+// plane to this RMS over the radius is a circle seen at an angle (the beautifier's own circle
+// tolerance is 2 % of the length, about 13 % of the radius).
+constexpr double kRoundOnModelRms = 0.06;
 
 // Points along the beautified entity, in pixels, for casting onto the model.
 gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures::Stroke2D& stroke) {
@@ -46,6 +50,13 @@ gestures::Stroke2D entity_points(const gestures::Primitive2D& p, const gestures:
       }
       break;
     }
+    case PrimitiveKind::Ellipse:
+      for (int i = 0; i <= 64; ++i) {
+        const double a = 2 * std::numbers::pi * i / 64, x = p.a * std::cos(a), y = p.b * std::sin(a);
+        path.push_back({p.cx + x * std::cos(p.rotation) - y * std::sin(p.rotation),
+                        p.cy + x * std::sin(p.rotation) + y * std::cos(p.rotation)});
+      }
+      break;
     default:
       path = p.points.size() >= 2 ? p.points : stroke;
   }
@@ -79,7 +90,8 @@ const core::SnapIndex& PenSession::snap_index() {
   return *snap_index_;
 }
 
-std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline& points, int surface) {
+std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline& points, int surface,
+                                                          double max_rms_over_radius) {
   if (points.size() < 5) return std::nullopt;
   // The plane of the surface at the stroke's middle, through the points' centroid.
   const auto n3 = core::surface_normal_at(session_.model(), surface, points[points.size() / 2]);
@@ -98,6 +110,7 @@ std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline&
   }
   const auto fit = gestures::fit_circle(flat);
   if (!fit.ok || off_plane > 0.02 * fit.radius) return std::nullopt;  // not a flat circle
+  if (fit.rms > max_rms_over_radius * fit.radius) return std::nullopt;  // not round enough
   const Eigen::Vector3d centre = origin + fit.cx * u + fit.cy * v;
   const core::Circle3 drawn{{centre.x(), centre.y(), centre.z()}, {normal.x(), normal.y(), normal.z()}, fit.radius};
   return core::snap_circle(snap_index(), drawn, snap_tolerances(drawn.centre, {u.x(), u.y(), u.z()}), snapping_);
@@ -169,11 +182,25 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
   }
   // A circle or an arc cuts as the exact circle, snapped concentric to a circular curve near it
   // (an arc taken whole: the ring round the feature it was drawn at).
-  const bool round = primitive.kind == gestures::PrimitiveKind::Circle || primitive.kind == gestures::PrimitiveKind::Arc;
+  // An ellipse on the screen is a circle on the model when it is round there (a circle seen at
+  // an angle), or when the circle fitted to it is concentric with a circular curve (the user
+  // circled a hole); otherwise it is kept as drawn.
+  const bool ellipse = primitive.kind == gestures::PrimitiveKind::Ellipse;
+  const bool round = ellipse || primitive.kind == gestures::PrimitiveKind::Circle || primitive.kind == gestures::PrimitiveKind::Arc;
   std::optional<core::CircleSnap> circle;
+  std::string seen_as;
   if (round && current.volume) {
     try {
-      circle = snapped_circle(current.points, current.surface);
+      if (!ellipse) {
+        circle = snapped_circle(current.points, current.surface);
+      } else if ((circle = snapped_circle(current.points, current.surface, kRoundOnModelRms))) {
+        seen_as = ", an ellipse on the screen, round on the model";
+      } else if ((circle = snapped_circle(current.points, current.surface)) && circle->alignment != "none") {
+        seen_as = ", an ellipse taken for the circle it was drawn round";
+      } else {
+        circle.reset();
+        snapped = "; an ellipse on the model too: kept as drawn";
+      }
     } catch (const core::ModelError& e) {  // no normal there: kept as drawn, and why
       snapped = std::string("; not snapped: ") + e.what();
     }
@@ -190,7 +217,7 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
         const Eigen::Vector3d p = c + snap->circle.radius * (std::cos(t) * u + std::sin(t) * v);
         current.points.push_back({p.x(), p.y(), p.z()});
       }
-      snapped = "; " + snap->decision + (primitive.kind == gestures::PrimitiveKind::Arc ? ", the arc taken whole" : "");
+      snapped = "; " + snap->decision + (primitive.kind == gestures::PrimitiveKind::Arc ? ", the arc taken whole" : "") + seen_as;
     } else {
       snapped = "; not snapped: the stroke does not lie in a plane";
     }

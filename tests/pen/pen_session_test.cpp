@@ -9,6 +9,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -83,15 +84,34 @@ TEST(PenSession, TheCommittedSessionCaptureIsTheVirtualPensDrawing) {
   fs::remove(fresh);
 }
 
+// The two-hole block imported into a session of its own in a temporary folder, and a pen
+// session on it seen through `camera`, with the built-in gestures.
+struct BlockPenSession {
+  fs::path dir;
+  std::optional<core::Session> session;
+  std::optional<PenSession> pen;
+  BlockPenSession(const std::string& name, const Camera& camera)
+      : dir(fs::temp_directory_path() / ("hexpen_pen_" + name + "_" + std::to_string(getpid()))) {
+    fs::create_directories(dir);
+    core::export_step(core::make_two_hole_block(), (dir / "block.step").string());
+    session.emplace((dir / "session.jou").string(), dir.string());
+    session->execute("import \"block.step\"");
+    const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
+    const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
+    pen.emplace(*session, camera, kViewport, gestures::make_recogniser(templates, bindings), bindings);
+  }
+  ~BlockPenSession() {
+    pen.reset();
+    session.reset();
+    fs::remove_all(dir);
+  }
+};
+
 TEST(PenSession, TheCapturedSessionCutsMergesAndMeshesTheBlock) {
-  const auto dir = fs::temp_directory_path() / ("hexpen_pen_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  core::export_step(core::make_two_hole_block(), (dir / "block.step").string());
-  core::Session session((dir / "session.jou").string(), dir.string());
-  session.execute("import \"block.step\"");
-  const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
-  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
-  PenSession pen(session, top_view(), kViewport, gestures::make_recogniser(templates, bindings), bindings);
+  BlockPenSession block("captured", top_view());
+  core::Session& session = *block.session;
+  PenSession& pen = *block.pen;
+  const fs::path& dir = block.dir;
 
   const auto replay = input::replay_recording(test::source_path(kFixture), input::RecordingFormat::Auto, true);
   const auto& device = replay.devices.at(0);
@@ -123,19 +143,13 @@ TEST(PenSession, TheCapturedSessionCutsMergesAndMeshesTheBlock) {
   ASSERT_EQ(lines.size(), 4u);
   EXPECT_EQ(lines[2], "imprint volume all");
   EXPECT_EQ(lines[3], "merge volume all");
-  fs::remove_all(dir);
 }
 
 TEST(PenSession, ACircleDrawnRoundAHoleCutsTheRingConcentricWithIt) {
-  const auto dir = fs::temp_directory_path() / ("hexpen_pen_circle_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  core::export_step(core::make_two_hole_block(), (dir / "block.step").string());
-  core::Session block((dir / "session.jou").string(), dir.string());
-  block.execute("import \"block.step\"");
-  const auto bindings = gestures::read_gesture_bindings_file(test::source_path("data/gestures/bindings.conf"));
-  const auto templates = gestures::read_stroke_dataset_file(test::source_path("data/gestures/templates.tsv"));
   const Camera cam = top_view();
-  PenSession pen(block, cam, kViewport, gestures::make_recogniser(templates, bindings), bindings);
+  BlockPenSession fixture("circle", cam);
+  core::Session& block = *fixture.session;
+  PenSession& pen = *fixture.pen;
   // A wobbly freehand circle of radius 16 round the z hole (radius 10 about (25, 30)), its centre
   // drawn 2.5 off.
   gestures::Stroke2D circle;
@@ -157,7 +171,44 @@ TEST(PenSession, ACircleDrawnRoundAHoleCutsTheRingConcentricWithIt) {
   ASSERT_EQ(done.commands.size(), 1u) << done.message;
   EXPECT_EQ(block.model().volumes().size(), 2u) << done.message;  // the ring and the rest
   EXPECT_NEAR(block.model().total_volume(), before, 1e-6 * before);
-  fs::remove_all(dir);
+}
+
+TEST(PenSession, ACircleDrawnRoundAHoleSeenAtAnAngleIsAnEllipseOnScreenAndTheCircleOnTheModel) {
+  const Camera cam = framed_view("iso", {0, 0, 0}, {100, 60, 40}, double(kViewport.width) / kViewport.height);
+  BlockPenSession fixture("ellipse", cam);
+  PenSession& pen = *fixture.pen;
+  // A circle of radius 15 on the top face round the z hole (radius 10 about (25, 30)), drawn
+  // 2 off centre: seen from 25 degrees above, a flat oval on the screen.
+  auto drawn_round = [&](double rx, double ry) {
+    gestures::Stroke2D stroke;
+    for (int i = 0; i <= 90; ++i) {
+      const double t = 2 * std::numbers::pi * i / 88;
+      const Eigen::Vector3d px = cam.project({27 + rx * std::cos(t), 29 + ry * std::sin(t), 40}, kViewport.width, kViewport.height);
+      stroke.push_back({px.x(), px.y(), i * 8.0, 0.7});
+    }
+    return stroke;
+  };
+  const auto drawn = pen.handle({drawn_round(15, 15)}, false);
+  EXPECT_EQ(drawn.primitive, "ellipse") << drawn.message;
+  EXPECT_NE(drawn.message.find("round on the model"), std::string::npos) << drawn.message;
+  EXPECT_NE(drawn.message.find("concentric with curve"), std::string::npos) << drawn.message;
+  const auto cut = pen.cut_command();
+  ASSERT_TRUE(cut.has_value());
+  EXPECT_NE(cut->find("swept from circle centre 25 30 40 axis 0 0 1 radius"), std::string::npos) << *cut;
+  // An oval on the model too, 32 by 24, round the hole: taken for the circle it was drawn round.
+  const auto oval = pen.handle({drawn_round(16, 12)}, false);
+  EXPECT_EQ(oval.primitive, "ellipse") << oval.message;
+  EXPECT_NE(oval.message.find("taken for the circle it was drawn round"), std::string::npos) << oval.message;
+  // An oval away from any hole stays the oval drawn.
+  gestures::Stroke2D away;
+  for (int i = 0; i <= 90; ++i) {
+    const double t = 2 * std::numbers::pi * i / 88;
+    const Eigen::Vector3d px = cam.project({62 + 20 * std::cos(t), 30 + 8 * std::sin(t), 40}, kViewport.width, kViewport.height);
+    away.push_back({px.x(), px.y(), i * 8.0, 0.7});
+  }
+  const auto kept = pen.handle({away}, false);
+  EXPECT_EQ(kept.primitive, "ellipse") << kept.message;
+  EXPECT_NE(kept.message.find("kept as drawn"), std::string::npos) << kept.message;
 }
 
 TEST(PenSession, GesturesWithNothingToActOnSaySo) {
