@@ -10,8 +10,8 @@
 #include <cmath>
 #include <numeric>
 #include <set>
+#include <thread>
 #include <unordered_map>
-#include <unordered_set>
 #include <unordered_set>
 
 namespace hexpen::core {
@@ -123,57 +123,98 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   auto own_edge = [&](int a, int b) { return face_and_edge.count(pair_key(a, b)) > 0; };
 
   // Medial facets: Delaunay edges between different entities (or opposite sides of one curved
-  // face) whose whole ring of cells is kept. Each is the polygon of its ring's centres.
+  // face) whose whole ring of cells is kept. Each is the polygon of its ring's centres. An edge
+  // is taken from its owner, the kept cell round it with the lowest ball index (the first met in
+  // the cells' order), so each is met once without a set of those seen, and the cells can be
+  // shared out among threads (on i07o_m7, 2 threads: 1.2 -> 0.7 s with the merge).
   struct Facet {
-    int a, b;             // labels
+    int a, b;  // labels
     double area = 0, rmin = 0, rmax = 0;
     Point centre;
-    std::vector<Point> ring;
+    std::size_t ring_begin = 0, ring_size = 0;  // its ball centres in `rings`
+    std::uint64_t edge = 0;                     // pair_key of its Delaunay edge's samples
   };
-  std::vector<Facet> facets;
-  std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
-  // Every edge seen from each of its kept cells (an edge with an unkept cell is no facet), the
-  // cheap label tests first, then once: quicker than CGAL's edge iterator, which circulates
-  // round each edge to visit it once (1.5 -> 1.2 s on i07o_m7).
-  std::unordered_set<std::uint64_t> seen;
   static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell)
-  for (const auto& [i0, i1] : kEdge) {
-    if (cell->info() < 0) break;
-    const auto v0 = cell->vertex(i0), v1 = cell->vertex(i1);
-    const int la = label(v0), lb = label(v1);
-    const auto &s0 = samples[v0->info()], &s1 = samples[v1->info()];
-    if (la == lb) {
-      if (s0.on_edge || s1.on_edge) continue;
-      const double dot = s0.normal[0] * s1.normal[0] + s0.normal[1] * s1.normal[1] + s0.normal[2] * s1.normal[2];
-      if (dot >= -0.5) continue;
-    } else if (own_edge(la, lb)) {
-      continue;
-    }
-    if (!seen.insert(pair_key(v0->info(), v1->info())).second) continue;
-    const Delaunay::Edge e(cell, i0, i1);
-    std::vector<Point> ring;
-    double rmin = 1e300, rmax = 0;
-    bool all = true;
-    auto circ = dt.incident_cells(e), done = circ;
-    do {
-      if (!kept(circ)) {
-        all = false;
-        break;
+  struct FacetList {
+    std::vector<Facet> facets;
+    std::vector<Point> rings;
+    std::vector<int> owners;  // the owner cell's ball index of each facet, for merging in order
+  };
+  auto facets_of_cells = [&](unsigned part, unsigned parts, FacetList& out) {
+    for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
+      const int own = cell->info();
+      if (own < 0 || unsigned(own) % parts != part) continue;
+      for (const auto& [i0, i1] : kEdge) {
+        const auto v0 = cell->vertex(i0), v1 = cell->vertex(i1);
+        const int la = label(v0), lb = label(v1);
+        const auto &s0 = samples[v0->info()], &s1 = samples[v1->info()];
+        if (la == lb) {
+          if (s0.on_edge || s1.on_edge) continue;
+          const double dot = s0.normal[0] * s1.normal[0] + s0.normal[1] * s1.normal[1] + s0.normal[2] * s1.normal[2];
+          if (dot >= -0.5) continue;
+        } else if (own_edge(la, lb)) {
+          continue;
+        }
+        const Delaunay::Edge e(cell, i0, i1);
+        bool owner = true;
+        std::size_t ring_size = 0;
+        auto circ = dt.incident_cells(e), done = circ;
+        do {
+          if (!kept(circ) || circ->info() < own) owner = false;
+          ++ring_size;
+        } while (owner && ++circ != done);
+        if (!owner || ring_size < 3) continue;
+        Facet f{std::min(la, lb), std::max(la, lb), 0, 1e300, 0, CGAL::ORIGIN, out.rings.size(), ring_size,
+                pair_key(v0->info(), v1->info())};
+        Vec mid(0, 0, 0);
+        circ = dt.incident_cells(e), done = circ;
+        do {
+          const auto& ball = balls[circ->info()];
+          out.rings.push_back(ball.centre);
+          mid = mid + (ball.centre - CGAL::ORIGIN);
+          f.rmin = std::min(f.rmin, ball.radius), f.rmax = std::max(f.rmax, ball.radius);
+        } while (++circ != done);
+        const Point* ring = out.rings.data() + f.ring_begin;
+        Vec area(0, 0, 0);
+        for (std::size_t i = 1; i + 1 < ring_size; ++i) area = area + CGAL::cross_product(ring[i] - ring[0], ring[i + 1] - ring[0]);
+        f.area = 0.5 * std::sqrt(area.squared_length());
+        f.centre = CGAL::ORIGIN + mid / double(ring_size);
+        out.facets.push_back(f);
+        out.owners.push_back(own);
       }
-      const auto& ball = balls[circ->info()];
-      ring.push_back(ball.centre);
-      rmin = std::min(rmin, ball.radius), rmax = std::max(rmax, ball.radius);
-    } while (++circ != done);
-    if (!all || ring.size() < 3) continue;
-    Vec area(0, 0, 0), mid(0, 0, 0);
-    for (std::size_t i = 1; i + 1 < ring.size(); ++i) area = area + CGAL::cross_product(ring[i] - ring[0], ring[i + 1] - ring[0]);
-    for (const auto& p : ring) mid = mid + (p - CGAL::ORIGIN);
-    Facet f{std::min(la, lb), std::max(la, lb), 0.5 * std::sqrt(area.squared_length()), rmin, rmax,
-            CGAL::ORIGIN + mid / double(ring.size()), std::move(ring)};
-    facet_of_edge[pair_key(v0->info(), v1->info())] = int(facets.size());
-    facets.push_back(std::move(f));
+    }
+  };
+  const unsigned parts = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  std::vector<FacetList> lists(parts);
+  {
+    std::vector<std::thread> threads;
+    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(facets_of_cells, p, parts, std::ref(lists[p]));
+    facets_of_cells(0, parts, lists[0]);
+    for (auto& t : threads) t.join();
   }
+  // Merged in their owners' order: the same facets, in the same order, however many threads.
+  std::vector<Facet> facets;
+  std::vector<Point> rings;
+  {
+    std::size_t total = 0, points = 0;
+    for (const auto& l : lists) total += l.facets.size(), points += l.rings.size();
+    facets.reserve(total), rings.reserve(points);
+    std::vector<std::size_t> next(parts, 0);
+    while (facets.size() < total) {
+      unsigned best = parts;
+      for (unsigned p = 0; p < parts; ++p)
+        if (next[p] < lists[p].facets.size() && (best == parts || lists[p].owners[next[p]] < lists[best].owners[next[best]]))
+          best = p;
+      Facet f = lists[best].facets[next[best]++];
+      const Point* ring = lists[best].rings.data() + f.ring_begin;
+      f.ring_begin = rings.size();
+      rings.insert(rings.end(), ring, ring + f.ring_size);
+      facets.push_back(f);
+    }
+  }
+  std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
+  facet_of_edge.reserve(facets.size());
+  for (int i = 0; i < int(facets.size()); ++i) facet_of_edge.emplace(facets[i].edge, i);
 
   // Sheets: facets of one label pair joined across the Voronoi edges they share (a Delaunay
   // triangle holding both edges, between two kept cells).
@@ -216,9 +257,9 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     s.area += facets[i].area;
     s.min_radius = std::min(s.min_radius, facets[i].rmin), s.max_radius = std::max(s.max_radius, facets[i].rmax);
     for (int c = 0; c < 3; ++c) s.centre[c] += facets[i].area * (facets[i].centre[c]);
-    const auto& ring = facets[i].ring;
+    const Point* ring = rings.data() + facets[i].ring_begin;
     auto corner = [](const Point& p) { return std::array<float, 3>{float(p.x()), float(p.y()), float(p.z())}; };
-    for (std::size_t k = 1; k + 1 < ring.size(); ++k)
+    for (std::size_t k = 1; k + 1 < facets[i].ring_size; ++k)
       s.triangles.insert(s.triangles.end(), {corner(ring[0]), corner(ring[k]), corner(ring[k + 1])});
   }
   // Sheets smaller than a few h^2 are sampling noise. A flap reaches the boundary at a convex
