@@ -226,13 +226,17 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     std::array<int, 3> samples;  // the triangle's corners: where its balls touch the boundary
   };
   std::vector<Junction> junctions;
-  for (auto f = dt.finite_facets_begin(); f != dt.finite_facets_end(); ++f) {
-    const auto cell = f->first;
-    const auto other = cell->neighbor(f->second);
-    if (!kept(cell) || !kept(other)) continue;
+  // Each triangle between two kept cells once, from the cell with the lower ball index: the
+  // cells' order, where CGAL's facet iterator goes by the cells' addresses, which change from
+  // run to run (and with them the junctions' order and the curves' numbers).
+  for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell)
+  for (int opposite = 0; opposite < 4; ++opposite) {
+    if (cell->info() < 0) break;
+    const auto other = cell->neighbor(opposite);
+    if (!kept(other) || other->info() < cell->info()) continue;
     std::array<Delaunay::Vertex_handle, 3> v;
     for (int i = 0, k = 0; i < 4; ++i)
-      if (i != f->second) v[k++] = cell->vertex(i);
+      if (i != opposite) v[k++] = cell->vertex(i);
     std::array<int, 3> e;
     for (int i = 0; i < 3; ++i) {
       const auto it = facet_of_edge.find(pair_key(v[i]->info(), v[(i + 1) % 3]->info()));

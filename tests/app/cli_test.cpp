@@ -313,6 +313,16 @@ TEST(Cli, AnalyzeWritesTheMedialObjectsCounts) {
   for (const char* key : {"id", "kind", "source_faces", "target_faces", "sweep_direction"})
     EXPECT_TRUE(j["groups"]["list"][0].contains(key)) << key;
   EXPECT_EQ(run_hexpen("analyze /nonexistent.step", true).exit_code, 1);
+  // Every run gives the same answer, in the same order (not the order of the addresses that
+  // the Delaunay cells happen to get in this process), timings apart.
+  auto answer = [&] {
+    EXPECT_EQ(run_hexpen("analyze '" + (dir / "brick.brep").string() + "' --json '" + (dir / "again.json").string() + "'").exit_code, 0);
+    auto again = nlohmann::json::parse(test::file_text(dir / "again.json"));
+    again.erase("seconds");
+    return again.dump();
+  };
+  const std::string first = answer();
+  for (int run = 0; run < 3; ++run) EXPECT_EQ(answer(), first);
   std::filesystem::remove_all(dir);
 }
 
