@@ -187,8 +187,8 @@ Recognition Recogniser::recognise(const MultiStroke& strokes) const {
   if (v.empty()) return r;
   const auto back = reversed(v);  // drawn the other way round
   const double turning = total_turning(v);
-  // The turning penalty ranks the templates; the best one's similarity alone decides acceptance,
-  // so that the rejection rule stays what the acceptance score says.
+  // The turning penalty and the warped distance rank the templates; the recognised class's best
+  // similarity alone decides acceptance, so that the rejection rule stays what the score says.
   struct Candidate {
     double rank;
     Match match;
