@@ -85,6 +85,31 @@ double sweep_angle(const Stroke2D& s, double cx, double cy) {
   return total;
 }
 
+// Whether a piece bends one way only (a bowed arm), not in an S: its farthest points either side
+// of its chord, the nearer under `s_fraction` of the chord; and its net turning in radians.
+struct Bow {
+  bool one_way = true;
+  double net_turning = 0;
+};
+Bow bow_of(const Stroke2D& piece, double s_fraction) {
+  Bow b;
+  const auto& p0 = piece.front();
+  const double dx = piece.back().x - p0.x, dy = piece.back().y - p0.y, chord = std::hypot(dx, dy);
+  if (chord <= 0) return b;
+  double left = 0, right = 0;
+  for (const auto& q : piece) {
+    const double d = (dx * (q.y - p0.y) - dy * (q.x - p0.x)) / chord;
+    left = std::max(left, d), right = std::max(right, -d);
+  }
+  b.one_way = std::min(left, right) <= s_fraction * chord;
+  for (std::size_t i = 1; i + 1 < piece.size(); ++i) {
+    const double ax = piece[i].x - piece[i - 1].x, ay = piece[i].y - piece[i - 1].y;
+    const double bx = piece[i + 1].x - piece[i].x, by = piece[i + 1].y - piece[i].y;
+    b.net_turning += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+  }
+  return b;
+}
+
 Primitive2D spline_of(const Stroke2D& s, double residual) {
   Primitive2D p;
   p.kind = PrimitiveKind::Spline;
@@ -210,6 +235,7 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
       cuts.insert(cuts.begin() + long(k), far), --k;  // and look at the first half again
   }
   double sum_sq = 0, worst = 0;
+  bool bowed_arms = cuts.size() == 3;  // one corner, and both arms bowed one way, moderately
   std::size_t count = 0;
   for (std::size_t k = 1; k < cuts.size(); ++k) {
     // Without the point next to each corner, which smoothing and the pen's turn round off.
@@ -219,11 +245,15 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     const double piece_len = path_length(piece);
     const LineFit f = fit_line(piece);
     worst = std::max(worst, piece_len > 0 ? f.rms / piece_len : 0);
+    if (bowed_arms) {
+      const Bow bow = bow_of(piece, opt.s_curve_fraction);
+      bowed_arms = bow.one_way && std::abs(bow.net_turning) < opt.bowed_arm_turn_deg * std::numbers::pi / 180;
+    }
     sum_sq += f.rms * f.rms * piece.size();
     count += piece.size();
   }
   const double residual = std::sqrt(sum_sq / std::max<std::size_t>(count, 1)) / length;
-  if (worst < opt.piece_tolerance) {
+  if (worst < opt.piece_tolerance || (bowed_arms && worst < opt.bowed_arm_tolerance)) {
     out.kind = PrimitiveKind::Polyline;
     for (std::size_t c : cuts) out.points.push_back(s[c]);
     out.residual = residual;

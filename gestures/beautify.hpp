@@ -11,7 +11,8 @@
 //   open without corners: line (also when bowed, turning under 30 degrees round its circle),
 //     else arc (a circle fit that explains it), else spline;
 //   open with corners: polyline if every piece is straight (RMS under 5 % of the piece's
-//     length, leaving out the rounded point beside each corner), else spline.
+//     length, leaving out the rounded point beside each corner; with one corner, under 8 % for
+//     arms that bow one way), else spline.
 // The seed's rule (end gap over length above 0.99: line, below 0.06: circle, else spline) is
 // kept as seed_rule_classify() for comparison.
 #include "gestures/primitive2d.hpp"
@@ -31,6 +32,13 @@ struct BeautifyOptions {
   double arc_min_sweep_deg = 30;    // an open stroke turning less round its circle is a line...
   double bowed_line_tolerance = 0.03;  // ...if its RMS over length from the line is under this
   double hook_fraction = 0.1;       // a corner nearer an end than this share of the length is a hook
+  // A stroke with one corner (a v, a check) whose two arms each bow one way, turning under
+  // bowed_arm_turn_deg, is a polyline up to this RMS over an arm's length: a quick hand bows
+  // its arms. An arm that bends both ways (an S, further from its chord than s_curve_fraction
+  // on both sides) is a curve, as a curly brace's arms are.
+  double bowed_arm_tolerance = 0.08;
+  double bowed_arm_turn_deg = 120;
+  double s_curve_fraction = 0.02;
 };
 
 Primitive2D beautify(const Stroke2D& stroke, const BeautifyOptions& options = {});

@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 
 #include "gestures/fit_circle.hpp"
 #include "gestures/fit_ellipse.hpp"
 #include "gestures/fit_line.hpp"
+#include "gestures/stroke_dataset.hpp"
+#include "tests/shared_data.hpp"
 
 namespace hexpen::gestures {
 namespace {
@@ -140,6 +143,27 @@ TEST(Beautify, AHandDrawnPolylineKeepsItsCornersThoughItsSidesWaver) {
   const auto p = beautify(check);
   EXPECT_EQ(p.kind, PrimitiveKind::Polyline);
   EXPECT_EQ(p.points.size(), 3u);
+}
+
+TEST(Beautify, OnTheDollarOneSetChecksWithBowedArmsArePolylinesAndBracesStayCurves) {
+  const auto path = test::shared_data("gestures/dollar1_unistroke.tsv");
+  HEXPEN_REQUIRE_SHARED(path);
+  std::map<std::string, std::pair<int, int>> as_meant;  // class -> (as meant, samples)
+  for (const auto& sample : read_stroke_dataset_file(path)) {
+    const bool brace = sample.label.find("curly_brace") != std::string::npos;
+    if (sample.label != "check" && sample.label != "v" && !brace) continue;
+    const auto kind = beautify(sample.strokes.at(0)).kind;
+    auto& [right, all] = as_meant[sample.label];
+    right += kind == (brace ? PrimitiveKind::Spline : PrimitiveKind::Polyline);
+    ++all;
+  }
+  auto share = [&](const std::string& label) { return double(as_meant[label].first) / as_meant[label].second; };
+  // Measured 0.933, 0.985, 0.921, 0.906 (`hexpen strokes classify ...dollar1_unistroke.tsv`);
+  // checks were 0.752 when a bowed arm had to be as straight as any polyline's side.
+  EXPECT_GT(share("check"), 0.92);
+  EXPECT_GT(share("v"), 0.97);
+  EXPECT_GT(share("left_curly_brace"), 0.9);
+  EXPECT_GT(share("right_curly_brace"), 0.89);
 }
 
 TEST(Beautify, TheSeedRuleIsKeptForComparison) {
