@@ -36,7 +36,7 @@ void evaluate(EvalOptions opt) {
   ev.protocol = opt.protocol == "user-independent" ? gestures::EvaluationProtocol::UserIndependent
                                                    : gestures::EvaluationProtocol::UserDependent;
   const auto samples = gestures::read_stroke_dataset_file(opt.dataset);
-  for (const auto& b : opt.files.bindings().list) ev.class_rotation_deg[b.gesture] = b.rotation_deg;
+  ev.bindings = opt.files.bindings();
   const auto e = gestures::evaluate_recogniser(samples, ev);
   const auto confused = e.worst_confusions(10);
   if (opt.json) {

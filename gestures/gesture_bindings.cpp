@@ -87,12 +87,14 @@ GestureBindings read_gesture_bindings_file(const std::string& path) {
   return read_gesture_bindings(in, path);
 }
 
+double GestureBindings::rotation_of(std::string_view gesture, double unbound_deg) const {
+  const GestureBinding* b = find(gesture);
+  return b ? b->rotation_deg : unbound_deg;
+}
+
 Recogniser make_recogniser(const std::vector<LabelledSample>& templates, const GestureBindings& bindings) {
   Recogniser recogniser;
-  for (const auto& t : templates) {
-    const auto* b = bindings.find(t.label);
-    recogniser.add(t.label, t.strokes, b ? b->rotation_deg : 30);
-  }
+  for (const auto& t : templates) recogniser.add(t.label, t.strokes, bindings.rotation_of(t.label));
   return recogniser;
 }
 

@@ -41,6 +41,8 @@ struct GestureBinding {
 struct GestureBindings {
   std::vector<GestureBinding> list;
   const GestureBinding* find(std::string_view gesture) const;
+  // How far the gesture may be turned: its binding's rotation, else `unbound_deg`.
+  double rotation_of(std::string_view gesture, double unbound_deg = 30) const;
 };
 
 // Throws DatasetError naming the source and line of a malformed binding.

@@ -30,10 +30,8 @@ SampleList draw_templates(const SampleList& pool, int k, std::mt19937& rng, Samp
 void recognise_all(const SampleList& templates, const SampleList& tests, const EvaluationOptions& opt,
                    RecogniserEvaluation& e) {
   Recogniser recogniser(opt.accept_score);
-  for (const auto* t : templates) {
-    const auto own = opt.class_rotation_deg.find(t->label);
-    recogniser.add(t->label, t->strokes, own != opt.class_rotation_deg.end() ? own->second : opt.rotation_tolerance_deg);
-  }
+  for (const auto* t : templates)
+    recogniser.add(t->label, t->strokes, opt.bindings.rotation_of(t->label, opt.rotation_tolerance_deg));
   for (const auto* s : tests) {
     const auto start = std::chrono::steady_clock::now();
     const auto r = recogniser.recognise(s->strokes);

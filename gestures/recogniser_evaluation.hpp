@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "gestures/gesture_bindings.hpp"
 #include "gestures/stroke_dataset.hpp"
 
 namespace hexpen::gestures {
@@ -20,8 +21,8 @@ struct EvaluationOptions {
   EvaluationProtocol protocol = EvaluationProtocol::UserDependent;
   int templates_per_class = 1;
   unsigned seed = 1;
-  double rotation_tolerance_deg = 30;                  // for a class not in class_rotation_deg
-  std::map<std::string, double> class_rotation_deg;   // a class's own (the bindings file's)
+  double rotation_tolerance_deg = 30;  // for a class the bindings do not name
+  GestureBindings bindings;            // their rotation tolerance for each class they name
   double accept_score = 0.90;
 };
 

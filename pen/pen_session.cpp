@@ -91,7 +91,7 @@ const core::SnapIndex& PenSession::snap_index() {
 }
 
 std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline& points, int surface,
-                                                          double max_rms_over_radius) {
+                                                          double* rms_over_radius) {
   if (points.size() < 5) return std::nullopt;
   // The plane of the surface at the stroke's middle, through the points' centroid.
   const auto n3 = core::surface_normal_at(session_.model(), surface, points[points.size() / 2]);
@@ -110,7 +110,7 @@ std::optional<core::CircleSnap> PenSession::snapped_circle(const core::Polyline&
   }
   const auto fit = gestures::fit_circle(flat);
   if (!fit.ok || off_plane > 0.02 * fit.radius) return std::nullopt;  // not a flat circle
-  if (fit.rms > max_rms_over_radius * fit.radius) return std::nullopt;  // not round enough
+  if (rms_over_radius) *rms_over_radius = fit.rms / fit.radius;
   const Eigen::Vector3d centre = origin + fit.cx * u + fit.cy * v;
   const core::Circle3 drawn{{centre.x(), centre.y(), centre.z()}, {normal.x(), normal.y(), normal.z()}, fit.radius};
   return core::snap_circle(snap_index(), drawn, snap_tolerances(drawn.centre, {u.x(), u.y(), u.z()}), snapping_);
@@ -191,15 +191,17 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
   std::string seen_as;
   if (round && current.volume) {
     try {
-      if (!ellipse) {
-        circle = snapped_circle(current.points, current.surface);
-      } else if ((circle = snapped_circle(current.points, current.surface, kRoundOnModelRms))) {
-        seen_as = ", an ellipse on the screen, round on the model";
-      } else if ((circle = snapped_circle(current.points, current.surface)) && circle->alignment != "none") {
-        seen_as = ", an ellipse taken for the circle it was drawn round";
-      } else {
-        circle.reset();
-        snapped = "; an ellipse on the model too: kept as drawn";
+      double roundness = 0;
+      circle = snapped_circle(current.points, current.surface, &roundness);
+      if (ellipse) {
+        if (circle && roundness <= kRoundOnModelRms) {
+          seen_as = ", an ellipse on the screen, round on the model";
+        } else if (circle && circle->alignment != "none") {
+          seen_as = ", an ellipse taken for the circle it was drawn round";
+        } else {
+          circle.reset();
+          snapped = "; an ellipse on the model too: kept as drawn";
+        }
       }
     } catch (const core::ModelError& e) {  // no normal there: kept as drawn, and why
       snapped = std::string("; not snapped: ") + e.what();

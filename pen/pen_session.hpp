@@ -10,7 +10,6 @@
 //    an alpha cuts, as in the seeds); extend cuts with the surface under the current stroke,
 //    extended; imprint-merge, undo, redo and mesh do what they say; cancel drops the stroke and
 //    sheet. Every change to the model is a journal command executed by core::Session.
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -101,10 +100,9 @@ class PenSession {
   const core::TriangleMesh& triangles();
   const core::SnapIndex& snap_index();
   // A circle or arc: the circle through the points on the model, snapped; nullopt when the
-  // points do not lie in a plane, or fit a circle there only to an RMS over the radius above
-  // `max_rms_over_radius`.
+  // points do not lie in a plane. `rms_over_radius`, when given, gets how round they are there.
   std::optional<core::CircleSnap> snapped_circle(const core::Polyline& points, int surface,
-                                                 double max_rms_over_radius = std::numeric_limits<double>::infinity());
+                                                 double* rms_over_radius = nullptr);
 
   core::Session& session_;
   Camera camera_;

@@ -122,7 +122,7 @@ TEST(Recogniser, RecognisesOtherSubjectsOfTheDollarOneSet) {
   options.protocol = EvaluationProtocol::UserIndependent;
   options.templates_per_class = 10;
   // As data/gestures/bindings.conf binds the closed shapes: drawn from any starting point.
-  options.class_rotation_deg = {{"circle", 180}, {"triangle", 180}, {"rectangle", 180}};
+  for (const char* closed : {"circle", "triangle", "rectangle"}) options.bindings.list.push_back({closed, 180});
   const auto e = evaluate_recogniser(read_stroke_dataset_file(path), options);
   EXPECT_EQ(e.tested, 5280u);
   // Measured 0.9903 (`... --protocol user-independent -k 10`), seeds 1-8 0.9864-0.9943; the goal is 0.99.
