@@ -3,8 +3,12 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
+#include <Precision.hxx>
+#include <ShapeAnalysis_Curve.hxx>
+#include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Vertex.hxx>
 #include <gmsh.h>
 
 #include <cmath>
@@ -22,6 +26,68 @@ gp_Pnt edge_midpoint(const TopoDS_Edge& e) {
   return c.Value((c.FirstParameter() + c.LastParameter()) / 2);
 }
 
+// The point halfway along `edge` (by arc length) between two points on it; on a closed edge, along
+// the shorter way round.
+MeshPoint midpoint_along(const TopoDS_Edge& edge, const MeshPoint& a, const MeshPoint& b) {
+  BRepAdaptor_Curve c(edge);
+  ShapeAnalysis_Curve project;
+  gp_Pnt on;
+  double ua = 0, ub = 0;
+  project.Project(c, gp_Pnt(a[0], a[1], a[2]), Precision::Confusion(), on, ua);
+  project.Project(c, gp_Pnt(b[0], b[1], b[2]), Precision::Confusion(), on, ub);
+  if (ua > ub) std::swap(ua, ub);
+  const double inside = GCPnts_AbscissaPoint::Length(c, ua, ub);
+  double from = ua, half = inside / 2;
+  if (TopExp::FirstVertex(edge).IsSame(TopExp::LastVertex(edge))) {
+    const double after = GCPnts_AbscissaPoint::Length(c, ub, c.LastParameter());
+    const double outside = after + GCPnts_AbscissaPoint::Length(c, c.FirstParameter(), ua);
+    if (outside < inside) {
+      half = outside / 2, from = ub;
+      if (half > after) half -= after, from = c.FirstParameter();
+    }
+  }
+  GCPnts_AbscissaPoint mid(c, half, from);
+  if (!mid.IsDone()) return {(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2};
+  const gp_Pnt p = c.Value(mid.Parameter());
+  return {p.X(), p.Y(), p.Z()};
+}
+
+// Splits every quad into four and every triangle into three quads through its edge midpoints
+// and centre (boundary midpoints on their edge): all new nodes but the triangles' centres are
+// regular.
+void subdivide_into_quads(QuadMesh& mesh, const std::vector<std::vector<int>>& cells) {
+  std::map<std::pair<int, int>, int> midpoint;
+  for (const auto& seg : mesh.boundary) {
+    midpoint[std::minmax(seg.a, seg.b)] = int(mesh.nodes.size());
+    mesh.nodes.push_back(midpoint_along(seg.edge, mesh.nodes[seg.a], mesh.nodes[seg.b]));
+  }
+  auto mid = [&](int a, int b) {
+    auto [it, inserted] = midpoint.try_emplace(std::minmax(a, b), int(mesh.nodes.size()));
+    if (inserted) {
+      const auto &p = mesh.nodes[a], &q = mesh.nodes[b];
+      mesh.nodes.push_back({(p[0] + q[0]) / 2, (p[1] + q[1]) / 2, (p[2] + q[2]) / 2});
+    }
+    return it->second;
+  };
+  for (const auto& c : cells) {
+    const int k = int(c.size());
+    MeshPoint centre{0, 0, 0};
+    for (int n : c)
+      for (int x = 0; x < 3; ++x) centre[x] += mesh.nodes[n][x] / k;
+    const int o = int(mesh.nodes.size());
+    mesh.nodes.push_back(centre);
+    for (int i = 0; i < k; ++i)
+      mesh.quads.push_back({c[i], mid(c[i], c[(i + 1) % k]), o, mid(c[(i + k - 1) % k], c[i])});
+  }
+  std::vector<QuadMesh::Segment> halves;
+  for (const auto& seg : mesh.boundary) {
+    const int m = midpoint.at(std::minmax(seg.a, seg.b));
+    halves.push_back({seg.a, m, seg.edge});
+    halves.push_back({m, seg.b, seg.edge});
+  }
+  mesh.boundary = std::move(halves);
+}
+
 }  // namespace
 
 int edge_intervals(double length, double size) {
@@ -29,11 +95,21 @@ int edge_intervals(double length, double size) {
   return 2 * std::max(1, int(std::lround(length / (2 * size))));
 }
 
-QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name) {
+QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {
   const auto lock = lock_gmsh();
   gmsh::clear();
   gmsh::model::add("face");
   QuadMesh result;
+  // Halving needs every curve left with a polygon: two segments, three on a closed curve.
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && subdivide; ex.Next()) {
+    const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e)) continue;
+    BRepAdaptor_Curve c(e);
+    const bool closed = TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
+    subdivide = edge_intervals(GCPnts_AbscissaPoint::Length(c), size) / 2 >= (closed ? 3 : 2);
+  }
+  const int coarse = subdivide ? 2 : 1;
+  result.subdivided = subdivide;
   try {
     gmsh::vectorpair imported;
     TopoDS_Shape shape = face;
@@ -56,10 +132,10 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
         if (double d = edge_midpoint(e).Distance(mid); d < best) best = d, edge_of_curve[tag] = e;
       BRepAdaptor_Curve c(edge_of_curve[tag]);
       const double length = GCPnts_AbscissaPoint::Length(c);
-      gmsh::model::mesh::setTransfiniteCurve(tag, edge_intervals(length, size) + 1);
+      gmsh::model::mesh::setTransfiniteCurve(tag, edge_intervals(length, size) / coarse + 1);
     }
-    gmsh::option::setNumber("Mesh.MeshSizeMax", size);
-    gmsh::option::setNumber("Mesh.MeshSizeMin", size / 4);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", coarse * size);
+    gmsh::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);
     gmsh::option::setNumber("Mesh.Algorithm", 6);              // Frontal-Delaunay
     gmsh::option::setNumber("Mesh.RecombineAll", 1);
     gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
@@ -79,10 +155,14 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> elements, nodes;
     gmsh::model::mesh::getElements(types, elements, nodes, 2);
+    std::vector<std::vector<int>> cells;
     for (std::size_t t = 0; t < types.size(); ++t) {
-      if (types[t] != 3) throw ModelError(face_name + ": Gmsh left " + std::to_string(elements[t].size()) + " non-quad elements");
-      for (std::size_t i = 0; i + 3 < nodes[t].size(); i += 4)
-        result.quads.push_back({index.at(nodes[t][i]), index.at(nodes[t][i + 1]), index.at(nodes[t][i + 2]), index.at(nodes[t][i + 3])});
+      const int corners = types[t] == 3 ? 4 : types[t] == 2 && coarse == 2 ? 3 : 0;
+      if (corners == 0) throw ModelError(face_name + ": Gmsh left " + std::to_string(elements[t].size()) + " non-quad elements");
+      for (std::size_t i = 0; i + corners - 1 < nodes[t].size(); i += corners) {
+        cells.emplace_back();
+        for (int c = 0; c < corners; ++c) cells.back().push_back(index.at(nodes[t][i + c]));
+      }
     }
     for (const auto& [dim, tag] : curves) {
       std::vector<int> ctypes;
@@ -91,6 +171,11 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
       for (std::size_t t = 0; t < ctypes.size(); ++t)
         for (std::size_t i = 0; i + 1 < cnodes[t].size(); i += 2)
           result.boundary.push_back({index.at(cnodes[t][i]), index.at(cnodes[t][i + 1]), edge_of_curve[tag]});
+    }
+    if (coarse == 2) {
+      subdivide_into_quads(result, cells);
+    } else {
+      for (const auto& c : cells) result.quads.push_back({c[0], c[1], c[2], c[3]});
     }
   } catch (const ModelError&) {
     gmsh::clear();

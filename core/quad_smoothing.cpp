@@ -23,13 +23,49 @@ double quad_scaled_jacobian(const std::array<MeshPoint, 4>& q, const MeshPoint& 
   return m;
 }
 
-int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes) {
-  // The orientation of the quads about `normal` decides the sign of their quality.
+namespace {
+
+// `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
+MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                         const MeshPoint& normal) {
   double turn = 0;
   for (const auto& q : quads)
     turn += quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, normal);
-  const MeshPoint n = turn >= 0 ? normal : MeshPoint{-normal[0], -normal[1], -normal[2]};
+  return turn >= 0 ? normal : MeshPoint{-normal[0], -normal[1], -normal[2]};
+}
+
+}  // namespace
+
+void orient_planar_quads(const std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads,
+                         const MeshPoint& normal) {
+  // Twice the signed area about `normal`: the cross product of the diagonals.
+  auto turn = [&](const std::array<int, 4>& q) {
+    const auto &a = nodes[q[0]], &b = nodes[q[1]], &c = nodes[q[2]], &d = nodes[q[3]];
+    const double u[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]}, v[3] = {d[0] - b[0], d[1] - b[1], d[2] - b[2]};
+    return (u[1] * v[2] - u[2] * v[1]) * normal[0] + (u[2] * v[0] - u[0] * v[2]) * normal[1] +
+           (u[0] * v[1] - u[1] * v[0]) * normal[2];
+  };
+  double total = 0;
+  for (const auto& q : quads) total += turn(q);
+  for (auto& q : quads)
+    if (turn(q) * total < 0) std::swap(q[1], q[3]);
+}
+
+QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                                const MeshPoint& normal) {
+  const MeshPoint n = turning_normal(nodes, quads, normal);
+  QuadQuality quality;
+  for (const auto& q : quads) {
+    const double sj = quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
+    quality.min = std::min(quality.min, sj);
+    quality.mean += sj / quads.size();
+  }
+  return quality;
+}
+
+int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes) {
+  const MeshPoint n = turning_normal(nodes, quads, normal);
 
   std::vector<std::vector<int>> around(nodes.size()), neighbours(nodes.size());
   for (int qi = 0; qi < int(quads.size()); ++qi)
@@ -42,22 +78,26 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  auto worst = [&](int node) {
-    double m = 1;
+  // The worst and the summed quality of the quads around a node.
+  struct Score {
+    double worst, sum;
+  };
+  auto score = [&](int node) {
+    Score s{1, 0};
     for (int qi : around[node]) {
       const auto& q = quads[qi];
-      m = std::min(m, quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n));
+      const double sj = quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
+      s.worst = std::min(s.worst, sj), s.sum += sj;
     }
-    return m;
+    return s;
   };
-  auto total = [&](int node) {
-    double sum = 0;
-    for (int qi : around[node]) {
-      const auto& q = quads[qi];
-      sum += quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
-    }
-    return sum;
-  };
+  // Two unit directions in the plane, for the compass search.
+  MeshPoint u = std::abs(n[0]) < 0.9 ? MeshPoint{0, n[2], -n[1]} : MeshPoint{-n[2], 0, n[0]};
+  {
+    const double l = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    for (auto& x : u) x /= l;
+  }
+  const MeshPoint v{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
   int accepted = 0;
   for (int pass = 0; pass < passes; ++pass) {
     int moved = 0;
@@ -77,17 +117,35 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
           }
       for (int c = 0; c < 3; ++c) corners[c] /= std::max(1, count);
       const MeshPoint old = nodes[i];
-      const double worst_before = worst(i), sum_before = total(i);
+      const double worst_before = score(i).worst;
+      // A place is better when it raises the quads' summed quality without lowering the worst.
+      auto better = [&](const Score& a, const Score& b) { return a.worst >= worst_before && a.sum > b.sum + 1e-12; };
       MeshPoint best = old;
-      double best_sum = sum_before;
-      for (const MeshPoint& target : {mean, corners}) {
-        for (double step : {1.0, 0.5}) {
-          nodes[i] = {old[0] + step * (target[0] - old[0]), old[1] + step * (target[1] - old[1]),
-                      old[2] + step * (target[2] - old[2])};
-          const double sum = total(i);
-          if (worst(i) >= worst_before && sum > best_sum + 1e-12) best = nodes[i], best_sum = sum;
+      Score best_score = score(i);
+      auto try_at = [&](const MeshPoint& p) {
+        nodes[i] = p;
+        const Score s = score(i);
+        if (!better(s, best_score)) return false;
+        best = p, best_score = s;
+        return true;
+      };
+      for (const MeshPoint& target : {mean, corners})
+        for (double step : {1.0, 0.5})
+          try_at({old[0] + step * (target[0] - old[0]), old[1] + step * (target[1] - old[1]), old[2] + step * (target[2] - old[2])});
+      // Then a compass search in the plane from the best so far, halving the step.
+      double reach = 0;
+      for (int j : neighbours[i])
+        reach += std::sqrt((nodes[j][0] - old[0]) * (nodes[j][0] - old[0]) + (nodes[j][1] - old[1]) * (nodes[j][1] - old[1]) +
+                           (nodes[j][2] - old[2]) * (nodes[j][2] - old[2]));
+      reach /= neighbours[i].size();
+      for (double step = 0.2 * reach; step > 0.01 * reach; step /= 2)
+        for (int moves = 0; moves < 20; ++moves) {
+          bool improved = false;
+          for (const auto& dir : {u, v})
+            for (double sign : {1.0, -1.0})
+              improved |= try_at({best[0] + sign * step * dir[0], best[1] + sign * step * dir[1], best[2] + sign * step * dir[2]});
+          if (!improved) break;
         }
-      }
       nodes[i] = best;
       moved += best != old;
     }

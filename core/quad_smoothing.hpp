@@ -1,8 +1,9 @@
 #pragma once
 // Smoothing of a planar quad mesh that never lowers its minimum quality: each free node tries the
 // mean of its edge neighbours (Laplacian), the mean of the corners of the quads around it, and
-// halfway to each, and takes the one that raises the quads' summed quality most without making
-// their worst corner worse. Swept along the plane's normal, a quad's corners are its hexes' corners,
+// halfway to each, then searches the plane around the best of them (compass steps from a fifth of
+// its edges' length, halved down to 1 %), and takes the place that raises the quads' summed
+// quality most without making their worst corner worse. Swept along the plane's normal, a quad's corners are its hexes' corners,
 // so this is what raises the swept mesh's scaled Jacobian.
 #include <array>
 #include <vector>
@@ -14,6 +15,19 @@ namespace hexpen::core {
 // The quad's scaled Jacobian about `normal`: the least sine of its four corner angles, negative
 // where a corner turns the wrong way.
 double quad_scaled_jacobian(const std::array<MeshPoint, 4>& corners, const MeshPoint& normal);
+
+// Reverses the quads that turn against the others about `normal` (Gmsh's recombined quads may
+// come either way round), so that quality and smoothing see every quad the same way round.
+void orient_planar_quads(const std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads,
+                         const MeshPoint& normal);
+
+struct QuadQuality {
+  double min = 1, mean = 0;
+};
+
+// Worst and mean quad_scaled_jacobian, about `normal` or its opposite, whichever most quads turn about.
+QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                                const MeshPoint& normal);
 
 // `fixed[i]`: node i stays (boundary nodes). Returns the number of moves accepted.
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,

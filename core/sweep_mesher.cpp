@@ -253,14 +253,34 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, double& surface_seconds) {
   const std::string source_name = surface_name(ids, plan.source);
   const auto start = std::chrono::steady_clock::now();
+  const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
+  std::vector<bool> fixed;
+  auto smoothed = [&](QuadMesh m) {
+    orient_planar_quads(m.nodes, m.quads, normal);
+    fixed.assign(m.nodes.size(), false);
+    for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+    smooth_planar_quads(m.nodes, m.quads, fixed, normal);
+    return m;
+  };
   QuadMesh source;
-  if (auto grid = structured_face_mesh(plan.source, size))
-    source = std::move(*grid);
-  else
-    source = quad_mesh_face(plan.source, size, source_name);
-  std::vector<bool> fixed(source.nodes.size(), false);
-  for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
-  smooth_planar_quads(source.nodes, source.quads, fixed, {plan.direction.X(), plan.direction.Y(), plan.direction.Z()});
+  if (auto grid = structured_face_mesh(plan.source, size)) {
+    source = smoothed(std::move(*grid));
+  } else {
+    // Gmsh's quads as they come, and split from a mesh twice as coarse: the split one has fewer
+    // irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963, mal_ecrou
+    // 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into a quad
+    // with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up to
+    // 0.5, then whose mean is, is kept.
+    source = smoothed(quad_mesh_face(plan.source, size, source_name));
+    if (QuadMesh split = smoothed(quad_mesh_face(plan.source, size, source_name, true)); split.subdivided) {
+      const auto a = planar_quad_quality(source.nodes, source.quads, normal);
+      const auto b = planar_quad_quality(split.nodes, split.quads, normal);
+      if (std::min(b.min, 0.5) > std::min(a.min, 0.5) || (std::min(b.min, 0.5) == std::min(a.min, 0.5) && b.mean > a.mean))
+        source = std::move(split);
+    }
+    fixed.assign(source.nodes.size(), false);
+    for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  }
   surface_seconds += seconds_since(start);
   const gp_Vec d(plan.direction);
   const double h = plan.verdict.height;

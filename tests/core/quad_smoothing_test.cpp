@@ -61,5 +61,41 @@ TEST(SmoothPlanarQuads, NeverLowersTheWorstCorner) {
   EXPECT_GE(q(), before);
 }
 
+TEST(OrientPlanarQuads, TurnsTheOddQuadRoundLikeTheOthers) {
+  Grid g = distorted_grid();
+  std::swap(g.quads[5][1], g.quads[5][3]);
+  EXPECT_LT(quad_scaled_jacobian({g.nodes[g.quads[5][0]], g.nodes[g.quads[5][1]], g.nodes[g.quads[5][2]], g.nodes[g.quads[5][3]]}, {0, 0, 1}), 0);
+  orient_planar_quads(g.nodes, g.quads, {0, 0, 1});
+  EXPECT_GT(worst(g), 0);
+  // Seen from below, all of them turn the other way, and the majority decides.
+  orient_planar_quads(g.nodes, g.quads, {0, 0, -1});
+  EXPECT_GT(worst(g), 0);
+}
+
+TEST(PlanarQuadQuality, MeasuresAboutTheNormalTheQuadsTurnAbout) {
+  Grid g = distorted_grid();
+  const auto up = planar_quad_quality(g.nodes, g.quads, {0, 0, 1});
+  const auto down = planar_quad_quality(g.nodes, g.quads, {0, 0, -1});
+  EXPECT_DOUBLE_EQ(up.min, worst(g));
+  EXPECT_DOUBLE_EQ(down.min, up.min);
+  EXPECT_DOUBLE_EQ(down.mean, up.mean);
+  EXPECT_GT(up.mean, up.min);
+}
+
+TEST(SmoothPlanarQuads, SearchesAroundWhereTheMeansOfItsNeighboursFallShort) {
+  // Four quads round a centre node whose outer nodes are skewed: the neighbours' mean and the
+  // corners' mean both sit at (1, 1), mean quality 0.715; the compass search finds better.
+  std::vector<MeshPoint> nodes{{0.26, -0.23, 0}, {0.74, 0.21, 0}, {2.11, -0.11, 0}, {0.30, 1.28, 0}, {1, 1, 0},
+                               {1.99, 1.16, 0},  {-0.14, 1.92, 0}, {1.31, 2.31, 0},  {2.13, 2.11, 0}};
+  const std::vector<std::array<int, 4>> quads{{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
+  std::vector<bool> fixed(9, true);
+  fixed[4] = false;
+  const auto before = planar_quad_quality(nodes, quads, {0, 0, 1});
+  smooth_planar_quads(nodes, quads, fixed, {0, 0, 1});
+  const auto after = planar_quad_quality(nodes, quads, {0, 0, 1});
+  EXPECT_GT(after.mean, 0.83) << "was " << before.mean;
+  EXPECT_GE(after.min, before.min);
+}
+
 }  // namespace
 }  // namespace hexpen::core

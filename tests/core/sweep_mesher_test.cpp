@@ -217,8 +217,9 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
     const auto r = mesh_model(import_cad(path), {});
     ASSERT_EQ(r.volumes.size(), 1u) << part;
     EXPECT_TRUE(r.volumes[0].verdict.sweepable) << part << ": " << r.volumes[0].verdict.reason;
-    EXPECT_GT(r.quality.min, 0.5) << part;  // measured 0.665 to 0.733 (`hexpen mesh PART --out m.vtu`)
-    EXPECT_GT(r.quality.mean, 0.88) << part;
+    // measured min 0.742 to 0.863, mean 0.920 (the rod) to 0.976 (`hexpen mesh PART --out m.vtu`)
+    EXPECT_GT(r.quality.min, 0.7) << part;
+    EXPECT_GT(r.quality.mean, 0.915) << part;
   }
 }
 
