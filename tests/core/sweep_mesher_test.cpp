@@ -40,6 +40,18 @@ Model decomposed_two_hole_block() {
   return s.model();
 }
 
+// How many hexes use each hex face (its sorted node IDs): 1 on the boundary, 2 inside.
+std::map<std::array<int, 4>, int> hex_face_uses(const HexMesh& mesh) {
+  std::map<std::array<int, 4>, int> count;
+  for (const auto& h : mesh.hexes)
+    for (int s = 0; s < 6; ++s) {
+      auto q = hex_side_nodes(h, s);
+      std::sort(q.begin(), q.end());
+      ++count[q];
+    }
+  return count;
+}
+
 fs::path temp_file(const std::string& name) {
   return fs::temp_directory_path() / ("hexpen_mesh_" + std::to_string(::getpid()) + "_" + name);
 }
@@ -83,13 +95,7 @@ TEST(SweepMesher, SweepsEachHalfAlongItsHoleIntoOneConformalMesh) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   // Independently of the mesher's own check: no hex face on the cut plane x = 50 is a boundary
   // face, and every hex face is used once (boundary) or twice (interior).
-  std::map<std::array<int, 4>, int> count;
-  for (const auto& h : r.mesh.hexes)
-    for (int s = 0; s < 6; ++s) {
-      auto q = hex_side_nodes(h, s);
-      std::sort(q.begin(), q.end());
-      ++count[q];
-    }
+  const auto count = hex_face_uses(r.mesh);
   int on_cut = 0;
   for (const auto& [q, n] : count) {
     EXPECT_LE(n, 2);
@@ -221,6 +227,32 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
     EXPECT_GT(r.quality.min, 0.7) << part;
     EXPECT_GT(r.quality.mean, 0.915) << part;
   }
+}
+
+TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
+  // The L-bracket cannot be swept whole; cut at the inner faces of both legs it is a corner
+  // block (mapped) and two holed plates swept through their thickness, one along x, one along y.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_l-bracket.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  EXPECT_FALSE(mesh_model(s.model(), {}).volumes[0].verdict.sweepable);
+  for (const char* c : {"webcut volume all with plane xplane offset 10", "webcut volume all with plane yplane offset 10",
+                        "imprint volume all", "merge volume all"})
+    s.execute(c);
+  const auto r = mesh_model(s.model(), {});
+  ASSERT_EQ(r.volumes.size(), 3u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  // The interfaces are shared: every hex face is used at most twice and no two nodes coincide.
+  for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+  auto sorted = r.mesh.nodes;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    ASSERT_GT(std::hypot(sorted[i][0] - sorted[i - 1][0], sorted[i][1] - sorted[i - 1][1], sorted[i][2] - sorted[i - 1][2]), 1e-6);
+  // measured 1864 hexes, min 0.459, mean 0.957 (`hexpen mesh --journal` with these commands)
+  EXPECT_GT(r.quality.mean, 0.95);
+  EXPECT_GT(r.quality.min, 0.4);
 }
 
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
