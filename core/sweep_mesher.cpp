@@ -1,6 +1,14 @@
 #include "core/sweep_mesher.hpp"
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepAlgoAPI_Splitter.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
+#include <BRepClass_FaceClassifier.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <TopTools_ListOfShape.hxx>
+#include <gp_Trsf.hxx>
+#include <BRepBndLib.hxx>
+#include <Bnd_Box.hxx>
 #include <BRepAdaptor_Surface.hxx>
 #include <BRepGProp.hxx>
 #include <BRepLProp_SLProps.hxx>
@@ -67,11 +75,20 @@ double face_area(const TopoDS_Face& f) {
   return g.Mass();
 }
 
+// A translational sweep: source faces in one plane facing back along the direction, target
+// faces in another facing along it, every other face containing the direction. Several source
+// or target faces (an end imprinted by a neighbour) make a many-to-one sweep.
 struct SweepPlan {
   SweepVerdict verdict;
-  TopoDS_Face source, target;
+  std::vector<TopoDS_Face> sources, targets;
   gp_Dir direction;
 };
+
+// Where a planar face perpendicular to `d` lies along it.
+double level(const TopoDS_Face& f, const gp_Dir& d) {
+  const gp_Pnt p = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(f, TopAbs_EDGE).Current())));
+  return p.XYZ().Dot(d.XYZ());
+}
 
 SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id) {
   SweepPlan best;
@@ -79,41 +96,52 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   best.verdict.scheme = "none";
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(solid, TopAbs_FACE, faces);
+  Bnd_Box box;
+  BRepBndLib::Add(solid, box);
+  const double tolerance = 1e-7 * std::sqrt(box.SquareExtent());  // of levels along the sweep
   int best_passing = -1;
   for (int i = 1; i <= faces.Extent(); ++i) {
-    const TopoDS_Face source = TopoDS::Face(faces(i));
-    const auto n = planar_outward_normal(source);
+    const auto n = planar_outward_normal(TopoDS::Face(faces(i)));
     if (!n) continue;
     const gp_Dir d = n->Reversed();  // into the volume
-    TopoDS_Face target;
+    const double base = level(TopoDS::Face(faces(i)), d);
+    std::vector<TopoDS_Face> sources, targets;
     int passing = 0;
     std::string broken;
     for (int j = 1; j <= faces.Extent(); ++j) {
-      if (j == i) continue;
       const TopoDS_Face f = TopoDS::Face(faces(j));
       const auto m = planar_outward_normal(f);
-      if (m && m->Dot(d) > 1 - 1e-9 && target.IsNull()) {
-        target = f;
-        ++passing;
-      } else if (face_contains_direction(f, d)) {
-        ++passing;
-      } else if (broken.empty()) {
-        broken = surface_name(ids, f);
+      bool ok = true;
+      if (m && m->Dot(d) < -1 + 1e-9) {
+        ok = std::abs(level(f, d) - base) <= tolerance;
+        if (ok) sources.push_back(f);
+      } else if (m && m->Dot(d) > 1 - 1e-9) {
+        ok = targets.empty() || std::abs(level(f, d) - level(targets[0], d)) <= tolerance;
+        if (ok) targets.push_back(f);
+      } else {
+        ok = face_contains_direction(f, d);
       }
+      if (ok && j != i) ++passing;
+      if (!ok && broken.empty()) broken = surface_name(ids, f);
     }
-    if (target.IsNull() && broken.empty()) broken = "no planar target opposite";
-    if (broken.empty() && std::abs(face_area(source) - face_area(target)) > 1e-6 * face_area(source))
-      broken = surface_name(ids, target) + " (target) differs from the source in area";
+    double source_area = 0, target_area = 0;
+    for (const auto& f : sources) source_area += face_area(f);
+    for (const auto& f : targets) target_area += face_area(f);
+    if (targets.empty() && broken.empty()) broken = "no planar target opposite";
+    if (broken.empty() && std::abs(source_area - target_area) > 1e-6 * source_area)
+      broken = surface_name(ids, targets[0]) + " (target) differs from the source in area";
     if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable)) continue;
     best_passing = passing;
-    best.source = source, best.target = target, best.direction = d;
+    best.sources = sources, best.targets = targets, best.direction = d;
+    const TopoDS_Face& source = TopoDS::Face(faces(i));
     best.verdict.source_surface = ids.id(EntityKind::Surface, source);
-    best.verdict.target_surface = target.IsNull() ? 0 : ids.id(EntityKind::Surface, target);
+    best.verdict.target_surface = targets.empty() ? 0 : ids.id(EntityKind::Surface, targets[0]);
+    best.verdict.source_surfaces.clear(), best.verdict.target_surfaces.clear();
+    for (const auto& f : sources) best.verdict.source_surfaces.push_back(ids.id(EntityKind::Surface, f));
+    for (const auto& f : targets) best.verdict.target_surfaces.push_back(ids.id(EntityKind::Surface, f));
     best.verdict.direction = {d.X(), d.Y(), d.Z()};
     if (broken.empty()) {
-      gp_Pnt ps = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(source, TopAbs_EDGE).Current())));
-      gp_Pnt pt = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(target, TopAbs_EDGE).Current())));
-      best.verdict.height = gp_Vec(ps, pt).Dot(gp_Vec(d));
+      best.verdict.height = level(targets[0], d) - base;
       best.verdict.sweepable = true;
       best.verdict.reason.clear();
       bool mapped = faces.Extent() == 6;
@@ -203,6 +231,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double siz
 class NodeMerger {
  public:
   explicit NodeMerger(double tolerance) : tol_(tolerance) {}
+  double tolerance() const { return tol_; }
   int add(const MeshPoint& p, std::vector<MeshPoint>& nodes) {
     const auto key = cell(p);
     for (int dx = -1; dx <= 1; ++dx)
@@ -249,38 +278,102 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
-                        NodeMerger& merger, std::vector<MeshPoint>& nodes, double& surface_seconds) {
-  const std::string source_name = surface_name(ids, plan.source);
-  const auto start = std::chrono::steady_clock::now();
-  const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
-  std::vector<bool> fixed;
+// A quad mesh of one planar face, smoothed: a structured grid when the face maps, else the better
+// of Gmsh's quads and Gmsh's quads split from a mesh twice as coarse. The split one has fewer
+// irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 ->
+// 0.976), but a coarse triangle with two sides on a smooth curve splits into a quad with a flat
+// corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up to 0.5, then whose
+// mean is, is kept.
+QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal) {
   auto smoothed = [&](QuadMesh m) {
     orient_planar_quads(m.nodes, m.quads, normal);
-    fixed.assign(m.nodes.size(), false);
+    std::vector<bool> fixed(m.nodes.size(), false);
     for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
     smooth_planar_quads(m.nodes, m.quads, fixed, normal);
     return m;
   };
-  QuadMesh source;
-  if (auto grid = structured_face_mesh(plan.source, size)) {
-    source = smoothed(std::move(*grid));
-  } else {
-    // Gmsh's quads as they come, and split from a mesh twice as coarse: the split one has fewer
-    // irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963, mal_ecrou
-    // 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into a quad
-    // with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up to
-    // 0.5, then whose mean is, is kept.
-    source = smoothed(quad_mesh_face(plan.source, size, source_name));
-    if (QuadMesh split = smoothed(quad_mesh_face(plan.source, size, source_name, true)); split.subdivided) {
-      const auto a = planar_quad_quality(source.nodes, source.quads, normal);
-      const auto b = planar_quad_quality(split.nodes, split.quads, normal);
-      if (std::min(b.min, 0.5) > std::min(a.min, 0.5) || (std::min(b.min, 0.5) == std::min(a.min, 0.5) && b.mean > a.mean))
-        source = std::move(split);
-    }
-    fixed.assign(source.nodes.size(), false);
-    for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  if (auto grid = structured_face_mesh(face, size)) return smoothed(std::move(*grid));
+  QuadMesh plain = smoothed(quad_mesh_face(face, size, name));
+  QuadMesh split = smoothed(quad_mesh_face(face, size, name, true));
+  if (!split.subdivided) return plain;
+  const auto a = planar_quad_quality(plain.nodes, plain.quads, normal);
+  const auto b = planar_quad_quality(split.nodes, split.quads, normal);
+  const bool better = std::min(b.min, 0.5) > std::min(a.min, 0.5) || (std::min(b.min, 0.5) == std::min(a.min, 0.5) && b.mean > a.mean);
+  return better ? split : plain;
+}
+
+// The source end's mesh, with the source and target surface of each quad. Several faces at
+// either end: the source faces are split along the target faces' outlines moved down onto them,
+// each piece is meshed on its own, and the pieces' meshes joined where they meet, so the swept
+// top layer has mesh lines along every target face's boundary (a many-to-one sweep). Segments on
+// the split lines keep their piece's edge; segments on a split edge of the solid get that edge.
+struct SourceMesh {
+  QuadMesh mesh;
+  std::vector<int> source_surface, target_surface;  // per quad
+};
+
+SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance) {
+  const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
+  const std::string name = surface_name(ids, plan.sources[0]);
+  SourceMesh out;
+  if (plan.sources.size() == 1 && plan.targets.size() == 1) {
+    out.mesh = planar_face_mesh(plan.sources[0], size, name, normal);
+    out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, plan.sources[0]));
+    out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, plan.targets[0]));
+    return out;
   }
+  gp_Trsf down;
+  down.SetTranslation(gp_Vec(plan.direction) * -plan.verdict.height);
+  TopTools_ListOfShape objects, tools;
+  for (const auto& f : plan.sources) objects.Append(f);
+  for (const auto& f : plan.targets) tools.Append(BRepBuilderAPI_Transform(f, down, true).Shape());
+  BRepAlgoAPI_Splitter splitter;
+  splitter.SetArguments(objects);
+  splitter.SetTools(tools);
+  splitter.Build();
+  if (!splitter.IsDone()) throw ModelError(name + ": cannot split the source faces along the targets' outlines");
+  std::map<const TopoDS_TShape*, TopoDS_Edge> original;  // split part -> the solid's edge
+  for (const auto& f : plan.sources)
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
+      for (const auto& part : splitter.Modified(ex.Current())) original[part.TShape().get()] = TopoDS::Edge(ex.Current());
+  NodeMerger merger(tolerance);
+  auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {
+    for (const auto& f : faces)
+      if (BRepClass_FaceClassifier(f, p, tolerance).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
+    return 0;
+  };
+  int piece = 0;
+  for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next(), ++piece) {
+    const TopoDS_Face face = TopoDS::Face(ex.Current());
+    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal);
+    std::vector<int> id(m.nodes.size());
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) id[i] = merger.add(m.nodes[i], out.mesh.nodes);
+    // Which surfaces the piece belongs to, from a point inside it: its first quad's centre.
+    const auto& q0 = m.quads.at(0);
+    gp_XYZ centre(0, 0, 0);
+    for (int k : q0) centre += gp_XYZ(m.nodes[k][0], m.nodes[k][1], m.nodes[k][2]) / 4;
+    const int source = surface_at(plan.sources, gp_Pnt(centre));
+    const int target = surface_at(plan.targets, gp_Pnt(centre + plan.direction.XYZ() * plan.verdict.height));
+    for (const auto& q : m.quads) {
+      out.mesh.quads.push_back({id[q[0]], id[q[1]], id[q[2]], id[q[3]]});
+      out.source_surface.push_back(source), out.target_surface.push_back(target);
+    }
+    for (const auto& seg : m.boundary) {
+      const auto it = original.find(seg.edge.TShape().get());
+      out.mesh.boundary.push_back({id[seg.a], id[seg.b], it == original.end() ? seg.edge : it->second});
+    }
+  }
+  orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
+  return out;
+}
+
+VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
+                        NodeMerger& merger, std::vector<MeshPoint>& nodes, double& surface_seconds) {
+  const auto start = std::chrono::steady_clock::now();
+  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance());
+  const QuadMesh& source = end.mesh;
+  std::vector<bool> fixed(source.nodes.size(), false);
+  for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
   surface_seconds += seconds_since(start);
   const gp_Vec d(plan.direction);
   const double h = plan.verdict.height;
@@ -301,15 +394,42 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       }
     }
   VolumeMesh vm;
-  const int source_id = ids.id(EntityKind::Surface, plan.source), target_id = ids.id(EntityKind::Surface, plan.target);
-  // Linking surface of each source edge: the solid's other face on that edge.
+  // Linking surface of each source edge: the solid's other face on that edge. One imprinted
+  // across the sweep (by a neighbour that meets only part of the height) stops short of the
+  // target: then each layer's side goes to the linking face it lies on.
+  auto is_end = [&](const TopoDS_Shape& f) {
+    auto same = [&](const TopoDS_Face& g) { return g.IsSame(f); };
+    return std::any_of(plan.sources.begin(), plan.sources.end(), same) ||
+           std::any_of(plan.targets.begin(), plan.targets.end(), same);
+  };
+  std::vector<TopoDS_Face> linking;
+  for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next())
+    if (!is_end(ex.Current())) linking.push_back(TopoDS::Face(ex.Current()));
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);
-  auto linking_surface = [&](const TopoDS_Edge& e) {
+  auto linking_face = [&](const TopoDS_Edge& e) {
     const int index = edge_faces.FindIndex(e);
-    if (index == 0) return 0;
-    for (const auto& f : edge_faces(index))
-      if (!f.IsSame(plan.source)) return ids.id(EntityKind::Surface, f);
+    if (index > 0)
+      for (const auto& f : edge_faces(index))
+        if (!is_end(f)) return TopoDS::Face(f);
+    return TopoDS_Face();
+  };
+  const double tol = 10 * merger.tolerance();
+  const double base = level(plan.sources[0], plan.direction);
+  auto spans_sweep = [&](const TopoDS_Face& f) {
+    double lo = 1e300, hi = -1e300;
+    for (TopExp_Explorer ex(f, TopAbs_VERTEX); ex.More(); ex.Next()) {
+      const double l = BRep_Tool::Pnt(TopoDS::Vertex(ex.Current())).XYZ().Dot(plan.direction.XYZ());
+      lo = std::min(lo, l), hi = std::max(hi, l);
+    }
+    return lo <= base + tol && hi >= base + h - tol;
+  };
+  auto surface_on = [&](const gp_Pnt& p) {
+    for (const auto& f : linking) {
+      GeomAPI_ProjectPointOnSurf onto(p, BRep_Tool::Surface(f));
+      if (onto.NbPoints() == 0 || onto.LowerDistance() > tol) continue;
+      if (BRepClass_FaceClassifier(f, p, tol).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
+    }
     return 0;
   };
   std::vector<std::array<int, 4>> quads = source.quads;
@@ -327,8 +447,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
   const int per_layer = int(quads.size());
   for (int qi = 0; qi < per_layer; ++qi) {
-    vm.sides[source_id].push_back({qi, 4});
-    vm.sides[target_id].push_back({(layers - 1) * per_layer + qi, 5});
+    if (end.source_surface[qi]) vm.sides[end.source_surface[qi]].push_back({qi, 4});
+    if (end.target_surface[qi]) vm.sides[end.target_surface[qi]].push_back({(layers - 1) * per_layer + qi, 5});
   }
   // Which quad holds each boundary segment: the one with both nodes.
   std::map<std::pair<int, int>, int> quad_of_edge;
@@ -339,12 +459,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
   for (const auto& seg : source.boundary) {
     const auto it = quad_of_edge.find({std::min(seg.a, seg.b), std::max(seg.a, seg.b)});
-    const int surface = linking_surface(seg.edge);
-    if (it == quad_of_edge.end() || surface == 0) continue;
+    const TopoDS_Face face = linking_face(seg.edge);
+    if (it == quad_of_edge.end() || face.IsNull()) continue;
+    const bool whole = spans_sweep(face);
+    const auto &pa = source.nodes[seg.a], &pb = source.nodes[seg.b];
+    const gp_Pnt mid((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2);
     for (int k = 0; k < layers; ++k) {
+      const int surface = whole ? ids.id(EntityKind::Surface, face) : surface_on(mid.Translated(d * (h * (k + 0.5) / layers)));
       const int hex = k * per_layer + it->second;
       const int side = lateral_side(vm.hexes[hex], id[k * n + seg.a], id[k * n + seg.b]);
-      if (side >= 0) vm.sides[surface].push_back({hex, side});
+      if (side >= 0 && surface != 0) vm.sides[surface].push_back({hex, side});
     }
   }
   return vm;

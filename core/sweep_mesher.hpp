@@ -1,9 +1,11 @@
 #pragma once
 // Hex meshing of a decomposed model, one volume at a time, into one conformal mesh.
-//  - Scheme: a volume whose faces are all parallel to one direction except a planar source and
-//    a planar target face (a translational sweep) is swept along it; a six-sided volume of
-//    four-sided planar faces is the special case "map". Other volumes are not meshed: the
-//    verdict names the surface that breaks the sweep.
+//  - Scheme: a volume whose faces all contain one direction except planar source faces in one
+//    plane and planar target faces in another (a translational sweep) is swept along it; a
+//    six-sided volume of four-sided planar faces is the special case "map". Several faces at an
+//    end (imprinted by neighbours) sweep many-to-one: the source is split along the targets'
+//    outlines and meshed piece by piece. Other volumes are not meshed: the verdict names the
+//    surface that breaks the sweep.
 //  - Source faces: a four-sided face with matching opposite intervals gets a structured
 //    (transfinite) grid, any other an all-quad mesh from Gmsh. Every curve's interval count
 //    is a function of its length alone (core/quad_mesher.hpp), so faces shared by two volumes
@@ -22,7 +24,8 @@ struct SweepVerdict {
   int volume_id = 0;
   bool sweepable = false;
   std::string scheme;                 // "map", "sweep", or "none"
-  int source_surface = 0, target_surface = 0;
+  int source_surface = 0, target_surface = 0;        // the first of each end
+  std::vector<int> source_surfaces, target_surfaces;  // all of each end (many-to-one: several)
   std::array<double, 3> direction{};  // from source to target, unit
   double height = 0;
   std::string reason;                 // why not, naming the surface at fault

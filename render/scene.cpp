@@ -61,8 +61,8 @@ std::map<int, Colour> sweep_region_colours(const core::Model& model) {
     for (int surface : core::surfaces_of_volume(model, id)) {
       auto& c = colours[surface];
       if (!verdict.sweepable) c = kNotSweepable;
-      else if (surface == verdict.source_surface) c = kSource;
-      else if (surface == verdict.target_surface) c = kTarget;
+      else if (std::count(verdict.source_surfaces.begin(), verdict.source_surfaces.end(), surface)) c = kSource;
+      else if (std::count(verdict.target_surfaces.begin(), verdict.target_surfaces.end(), surface)) c = kTarget;
       else c = kLinking;
     }
   }

@@ -9,9 +9,16 @@
 #include <fstream>
 #include <map>
 
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakePrism.hxx>
+
 #include "core/cad_io.hpp"
 #include "core/mesh_export.hpp"
 #include "core/mesh_import.hpp"
+#include "core/model_impl.hpp"
 #include "core/session.hpp"
 #include "core/two_hole_block.hpp"
 #include "tests/shared_data.hpp"
@@ -229,6 +236,88 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
   }
 }
 
+// An L of two 10 mm legs (x 0..10 upright to y = 40, foot to x = 30), 20 high, optionally with
+// a hole through the upright along x, cut at x = 10, imprinted and merged.
+Model cut_l(bool holed) {
+  BRepBuilderAPI_MakePolygon outline;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {30, 0}, {30, 10}, {10, 10}, {10, 40}, {0, 40}})
+    outline.Add(gp_Pnt(x, y, 0));
+  outline.Close();
+  TopoDS_Shape l = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(), gp_Vec(0, 0, 20)).Shape();
+  if (holed) l = BRepAlgoAPI_Cut(l, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 26, 10), gp::DX()), 4, 12).Shape()).Shape();
+  const auto step = temp_file("l.step");
+  export_step(model_from_shape(l), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  for (const char* c : {"webcut volume 1 with plane xplane offset 10", "imprint volume all", "merge volume all"}) s.execute(c);
+  return s.model();
+}
+
+// Sides per surface on the plane x = 10: (those below y = 10, those above).
+std::map<int, std::pair<int, int>> sides_at_x10(const HexMesh& mesh) {
+  std::map<int, std::pair<int, int>> at;
+  for (const auto& ss : mesh.side_sets)
+    for (const auto& side : ss.sides) {
+      bool on = true;
+      double y = 0;
+      for (int node : hex_side_nodes(mesh.hexes[side.hex], side.side))
+        on &= std::abs(mesh.nodes[node][0] - 10) < 1e-9, y += mesh.nodes[node][1] / 4;
+      if (on) ++(y < 10 ? at[ss.surface_id].first : at[ss.surface_id].second);
+    }
+  return at;
+}
+
+TEST(SweepMesher, SweepsAVolumeWhoseTargetEndIsTwoFacesManyToOne) {
+  // The holed upright can only sweep along x, and its far end (x = 10) is two faces, the inner
+  // face and the interface with the foot, against one source face at x = 0. The source is
+  // meshed in two pieces split along the interface's outline.
+  MeshOptions o;
+  o.size = 2.5;
+  const auto r = mesh_model(cut_l(true), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  const auto& upright = r.volumes[0].verdict.direction[0] != 0 ? r.volumes[0] : r.volumes[1];
+  EXPECT_NEAR(std::abs(upright.verdict.direction[0]), 1, 1e-9);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+  EXPECT_GT(r.quality.min, 0.5);
+  // On x = 10: the interface (y < 10, 4 x 8 quads) in one side set from both volumes, the inner
+  // face (y > 10) in another, from the upright alone.
+  const auto at_x10 = sides_at_x10(r.mesh);
+  ASSERT_EQ(at_x10.size(), 2u);
+  int interface = 0, inner = 0;
+  for (const auto& [surface, count] : at_x10) {
+    if (count.first > 0) {
+      EXPECT_EQ(count, std::make_pair(2 * 4 * 8, 0));
+      ++interface;
+    } else {
+      ++inner;
+    }
+  }
+  EXPECT_EQ(interface, 1);
+  EXPECT_EQ(inner, 1);
+}
+
+TEST(SweepMesher, AnImprintedLinkingFaceGetsTheSidesOfTheLayersOnIt) {
+  // Unholed, the upright sweeps along y, past the interface: its linking face x = 10 is two
+  // faces along the sweep, and each hex side there goes to the one it lies on.
+  MeshOptions o;
+  o.size = 2.5;
+  const auto r = mesh_model(cut_l(false), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_DOUBLE_EQ(r.quality.min, 1);
+  EXPECT_EQ(r.mesh.hexes.size(), 4u * 16 * 8 + 8u * 4 * 8);
+  const auto at_x10 = sides_at_x10(r.mesh);
+  ASSERT_EQ(at_x10.size(), 2u);
+  std::vector<std::pair<int, int>> counts;
+  for (const auto& [surface, count] : at_x10) counts.push_back(count);
+  std::sort(counts.begin(), counts.end());
+  EXPECT_EQ(counts[0], std::make_pair(0, 12 * 8));     // the inner face, y 10..40
+  EXPECT_EQ(counts[1], std::make_pair(2 * 4 * 8, 0));  // the interface, from both sides
+}
+
 TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   // The L-bracket cannot be swept whole; cut at the inner faces of both legs it is a corner
   // block (mapped) and two holed plates swept through their thickness, one along x, one along y.
@@ -253,6 +342,17 @@ TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   // measured 1864 hexes, min 0.459, mean 0.957 (`hexpen mesh --journal` with these commands)
   EXPECT_GT(r.quality.mean, 0.95);
   EXPECT_GT(r.quality.min, 0.4);
+  // Cut at x = 10 alone, the upright leg keeps the corner and its far end is two faces: swept
+  // many-to-one, with the same nodes.
+  Session one_cut;
+  one_cut.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume all with plane xplane offset 10", "imprint volume all", "merge volume all"}) one_cut.execute(c);
+  const auto m = mesh_model(one_cut.model(), {});
+  ASSERT_EQ(m.volumes.size(), 2u);
+  for (const auto& v : m.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(m.nonconformal_surfaces, 0);
+  EXPECT_EQ(m.mesh.nodes.size(), r.mesh.nodes.size());
+  EXPECT_EQ(m.mesh.hexes.size(), r.mesh.hexes.size());
 }
 
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
