@@ -4,6 +4,8 @@
 #include <BRepAlgoAPI_Splitter.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass_FaceClassifier.hxx>
+#include <Precision.hxx>
+#include <ShapeAnalysis_Curve.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <gp_Trsf.hxx>
@@ -312,14 +314,84 @@ struct SourceMesh {
   std::vector<int> source_surface, target_surface;  // per quad
 };
 
-SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance) {
+// The quads already laid on end faces of volumes swept before, by face: a face shared by two
+// volumes (the target of one, the source of the next) gets one mesh, used by both.
+using EndMeshes = std::map<const TopoDS_TShape*, QuadMesh>;
+
+// The mesh of an end face from `meshed`, moved by `shift`, with its boundary segments on the
+// face's edges (the edge nearest each segment's midpoint).
+QuadMesh reused_mesh(const QuadMesh& meshed, const TopoDS_Face& face, const gp_Vec& shift) {
+  QuadMesh m;
+  for (const auto& p : meshed.nodes) m.nodes.push_back({p[0] + shift.X(), p[1] + shift.Y(), p[2] + shift.Z()});
+  m.quads = meshed.quads;
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& q : m.quads)
+    for (int c = 0; c < 4; ++c) ++uses[std::minmax(q[c], q[(c + 1) % 4])];
+  std::vector<std::pair<TopoDS_Edge, BRepAdaptor_Curve>> edges;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
+    if (!BRep_Tool::Degenerated(TopoDS::Edge(ex.Current())))
+      edges.emplace_back(TopoDS::Edge(ex.Current()), BRepAdaptor_Curve(TopoDS::Edge(ex.Current())));
+  ShapeAnalysis_Curve project;
+  for (const auto& [ends, count] : uses) {
+    if (count != 1) continue;
+    const auto &a = m.nodes[ends.first], &b = m.nodes[ends.second];
+    const gp_Pnt mid((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
+    double best = 1e300;
+    TopoDS_Edge nearest;
+    for (const auto& [edge, curve] : edges) {
+      gp_Pnt on;
+      double u = 0;
+      if (const double d = project.Project(curve, mid, Precision::Confusion(), on, u); d < best) best = d, nearest = edge;
+    }
+    m.boundary.push_back({ends.first, ends.second, nearest});
+  }
+  return m;
+}
+
+// The quads of `mesh` whose entry in `surface_of` is `surface`, moved by `shift`, renumbered.
+QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int surface, const gp_Vec& shift) {
+  QuadMesh part;
+  std::map<int, int> renumber;
+  for (std::size_t qi = 0; qi < mesh.quads.size(); ++qi) {
+    if (surface_of[qi] != surface) continue;
+    std::array<int, 4> q;
+    for (int c = 0; c < 4; ++c) {
+      auto [it, fresh] = renumber.try_emplace(mesh.quads[qi][c], int(part.nodes.size()));
+      if (fresh) {
+        const auto& p = mesh.nodes[mesh.quads[qi][c]];
+        part.nodes.push_back({p[0] + shift.X(), p[1] + shift.Y(), p[2] + shift.Z()});
+      }
+      q[c] = it->second;
+    }
+    part.quads.push_back(q);
+  }
+  return part;
+}
+
+SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance, EndMeshes& meshed) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
   const std::string name = surface_name(ids, plan.sources[0]);
+  const gp_Vec up = gp_Vec(plan.direction) * plan.verdict.height;
   SourceMesh out;
+  // Remembers the mesh on each end face for the volumes still to come.
+  auto remember = [&] {
+    for (const auto& f : plan.sources)
+      meshed[f.TShape().get()] = quads_on(out.mesh, out.source_surface, ids.id(EntityKind::Surface, f), gp_Vec(0, 0, 0));
+    for (const auto& f : plan.targets)
+      meshed[f.TShape().get()] = quads_on(out.mesh, out.target_surface, ids.id(EntityKind::Surface, f), up);
+  };
   if (plan.sources.size() == 1 && plan.targets.size() == 1) {
-    out.mesh = planar_face_mesh(plan.sources[0], size, name, normal);
-    out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, plan.sources[0]));
-    out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, plan.targets[0]));
+    const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
+    if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
+      out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));
+    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end())
+      out.mesh = reused_mesh(at->second, source, -up);
+    else
+      out.mesh = planar_face_mesh(source, size, name, normal);
+    orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
+    out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, source));
+    out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, target));
+    remember();
     return out;
   }
   gp_Trsf down;
@@ -364,13 +436,14 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     }
   }
   orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
+  remember();
   return out;
 }
 
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
-                        NodeMerger& merger, std::vector<MeshPoint>& nodes, double& surface_seconds) {
+                        NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds) {
   const auto start = std::chrono::steady_clock::now();
-  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance());
+  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance(), meshed);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
   for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
@@ -513,6 +586,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   NodeMerger merger(std::max(1e-9, 1e-7 * diagonal));
   std::map<int, std::vector<HexSide>> sides;
   std::map<int, int> surface_volumes;  // surface id -> volumes meshed that bound it
+  EndMeshes meshed;
   for (const auto& v : impl.volumes) {
     VolumeMeshReport report;
     const auto plan = plan_sweep(v.solid, impl.ids, v.id);
@@ -522,7 +596,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       // left out; the others are still meshed.
       VolumeMesh vm;
       try {
-        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, r.seconds_surfaces);
+        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, meshed, r.seconds_surfaces);
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();

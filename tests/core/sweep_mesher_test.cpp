@@ -12,6 +12,7 @@
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 
@@ -34,17 +35,20 @@ Model brick_model() {
   return s.model();
 }
 
-// The demo's decomposition: the two-hole block cut between its holes, imprinted and merged.
-Model decomposed_two_hole_block() {
-  const auto step = fs::temp_directory_path() / ("hexpen_mesh_block_" + std::to_string(::getpid()) + ".step");
-  export_step(make_two_hole_block(), step.string());
+// `model` through a STEP file into a session, cut with `webcut`, imprinted and merged.
+Model imported_and_cut(const Model& model, const std::string& webcut) {
+  const auto step = fs::temp_directory_path() / ("hexpen_mesh_cut_" + std::to_string(::getpid()) + ".step");
+  export_step(model, step.string());
   Session s;
   s.execute("import \"" + step.string() + "\"");
   fs::remove(step);
-  s.execute("webcut volume 1 with plane xplane offset 50");
-  s.execute("imprint volume all");
-  s.execute("merge volume all");
+  for (const std::string& c : {webcut, std::string("imprint volume all"), std::string("merge volume all")}) s.execute(c);
   return s.model();
+}
+
+// The demo's decomposition: the two-hole block cut between its holes, imprinted and merged.
+Model decomposed_two_hole_block() {
+  return imported_and_cut(make_two_hole_block(), "webcut volume 1 with plane xplane offset 50");
 }
 
 // How many hexes use each hex face (its sorted node IDs): 1 on the boundary, 2 inside.
@@ -245,13 +249,7 @@ Model cut_l(bool holed) {
   outline.Close();
   TopoDS_Shape l = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(), gp_Vec(0, 0, 20)).Shape();
   if (holed) l = BRepAlgoAPI_Cut(l, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 26, 10), gp::DX()), 4, 12).Shape()).Shape();
-  const auto step = temp_file("l.step");
-  export_step(model_from_shape(l), step.string());
-  Session s;
-  s.execute("import \"" + step.string() + "\"");
-  fs::remove(step);
-  for (const char* c : {"webcut volume 1 with plane xplane offset 10", "imprint volume all", "merge volume all"}) s.execute(c);
-  return s.model();
+  return imported_and_cut(model_from_shape(l), "webcut volume 1 with plane xplane offset 10");
 }
 
 // Sides per surface on the plane x = 10: (those below y = 10, those above).
@@ -297,6 +295,29 @@ TEST(SweepMesher, SweepsAVolumeWhoseTargetEndIsTwoFacesManyToOne) {
   }
   EXPECT_EQ(interface, 1);
   EXPECT_EQ(inner, 1);
+}
+
+TEST(SweepMesher, StackedVolumesMeshTheirCommonFaceOnce) {
+  // A holed plate cut through its thickness: the lower half's target is the upper half's source,
+  // an unstructured (Gmsh) mesh that both must share.
+  const TopoDS_Shape plate = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(40, 30, 10).Shape(),
+                                             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(16, 14, -1), gp::DZ()), 6, 12).Shape())
+                                 .Shape();
+  MeshOptions o;
+  o.size = 2;
+  const auto r = mesh_model(imported_and_cut(model_from_shape(plate), "webcut volume 1 with plane zplane offset 5"), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  EXPECT_EQ(r.volumes[0].hexes, r.volumes[1].hexes);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  // No hex face on the cut z = 5 is left on the boundary.
+  for (const auto& [q, n] : hex_face_uses(r.mesh)) {
+    bool on_cut = true;
+    for (int i : q) on_cut &= std::abs(r.mesh.nodes[i][2] - 5) < 1e-9;
+    if (on_cut) {
+      ASSERT_EQ(n, 2);
+    }
+    ASSERT_LE(n, 2);
+  }
 }
 
 TEST(SweepMesher, AnImprintedLinkingFaceGetsTheSidesOfTheLayersOnIt) {
