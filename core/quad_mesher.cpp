@@ -21,6 +21,8 @@
 namespace hexpen::core {
 namespace {
 
+constexpr double kMaxTurnPerInterval = M_PI / 6;  // 30 degrees: 12 intervals round a hole
+
 gp_Pnt edge_midpoint(const TopoDS_Edge& e) {
   BRepAdaptor_Curve c(e);
   return c.Value((c.FirstParameter() + c.LastParameter()) / 2);
@@ -95,6 +97,23 @@ int edge_intervals(double length, double size) {
   return 2 * std::max(1, int(std::lround(length / (2 * size))));
 }
 
+int edge_intervals(const TopoDS_Edge& edge, double size) {
+  BRepAdaptor_Curve c(edge);
+  const int by_length = edge_intervals(GCPnts_AbscissaPoint::Length(c), size);
+  // The tangent's turning, summed over 32 steps (exact for a circle's arc up to its chords).
+  double turning = 0;
+  gp_Pnt p;
+  gp_Vec previous, tangent;
+  const double u0 = c.FirstParameter(), u1 = c.LastParameter();
+  for (int i = 0; i <= 32; ++i) {
+    c.D1(u0 + (u1 - u0) * i / 32, p, tangent);
+    if (i > 0 && previous.Magnitude() > 0 && tangent.Magnitude() > 0) turning += previous.Angle(tangent);
+    previous = tangent;
+  }
+  const int by_turning = 2 * int(std::ceil(turning / kMaxTurnPerInterval / 2 - 1e-9));
+  return std::max(by_length, by_turning);
+}
+
 QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {
   const auto lock = lock_gmsh();
   gmsh::clear();
@@ -106,7 +125,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     if (BRep_Tool::Degenerated(e)) continue;
     BRepAdaptor_Curve c(e);
     const bool closed = TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
-    subdivide = edge_intervals(GCPnts_AbscissaPoint::Length(c), size) / 2 >= (closed ? 3 : 2);
+    subdivide = edge_intervals(e, size) / 2 >= (closed ? 3 : 2);
   }
   const int coarse = subdivide ? 2 : 1;
   result.subdivided = subdivide;
@@ -130,9 +149,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
       double best = std::numeric_limits<double>::max();
       for (const auto& e : edges)
         if (double d = edge_midpoint(e).Distance(mid); d < best) best = d, edge_of_curve[tag] = e;
-      BRepAdaptor_Curve c(edge_of_curve[tag]);
-      const double length = GCPnts_AbscissaPoint::Length(c);
-      gmsh::model::mesh::setTransfiniteCurve(tag, edge_intervals(length, size) / coarse + 1);
+      gmsh::model::mesh::setTransfiniteCurve(tag, edge_intervals(edge_of_curve[tag], size) / coarse + 1);
     }
     gmsh::option::setNumber("Mesh.MeshSizeMax", coarse * size);
     gmsh::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);

@@ -25,9 +25,14 @@ struct QuadMesh {
   bool subdivided = false;  // made at twice the size and split, see quad_mesh_face
 };
 
-// Intervals of an edge for target element size `size`: even (so any face's boundary has an
-// even count, which an all-quad mesh needs) and at least 2.
+// Intervals of a straight run of `length` for target element size `size`: even (so any face's
+// boundary has an even count, which an all-quad mesh needs) and at least 2.
 int edge_intervals(double length, double size);
+
+// Intervals of an edge: as above for its length, and at least one per kMaxTurnPerInterval of the
+// turning of its tangent, so a small hole is not a square. A function of the edge alone: every
+// face and sweep that meets the edge splits it the same way.
+int edge_intervals(const TopoDS_Edge& edge, double size);
 
 // With `subdivide`, Gmsh meshes at twice the size (quads, and triangles where the matching leaves
 // some) and every element is split into quads through its edge midpoints: all new nodes are

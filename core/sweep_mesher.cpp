@@ -195,8 +195,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double siz
   std::array<int, 4> n;
   std::array<std::vector<gp_Pnt>, 4> side;
   for (int i = 0; i < 4; ++i) {
-    BRepAdaptor_Curve c(edges[i]);
-    n[i] = edge_intervals(GCPnts_AbscissaPoint::Length(c), size);
+    n[i] = edge_intervals(edges[i], size);
     side[i] = edge_points(edges[i], n[i], starts[i]);
     if (side[i].empty()) return std::nullopt;
   }

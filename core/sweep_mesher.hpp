@@ -8,7 +8,7 @@
 //    surface that breaks the sweep.
 //  - Source faces: a four-sided face with matching opposite intervals gets a structured
 //    (transfinite) grid, any other an all-quad mesh from Gmsh. Every curve's interval count
-//    is a function of its length alone (core/quad_mesher.hpp), so faces shared by two volumes
+//    is a function of the curve alone (core/quad_mesher.hpp), so faces shared by two volumes
 //    get the same nodes from both sides, which are then merged; an end face shared by two
 //    volumes is meshed once, by the first swept, and the other reuses that mesh.
 #include <array>

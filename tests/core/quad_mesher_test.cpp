@@ -43,13 +43,21 @@ void expect_valid(const QuadMesh& m, const TopoDS_Face& face, double size) {
     EXPECT_LT(distance_to(s.edge, m.nodes[s.a]), 1e-6);
     EXPECT_LT(distance_to(s.edge, m.nodes[s.b]), 1e-6);
   }
-  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
-    BRepAdaptor_Curve c(TopoDS::Edge(ex.Current()));
-    EXPECT_EQ(segments[ex.Current().TShape().get()], edge_intervals(GCPnts_AbscissaPoint::Length(c), size));
-  }
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
+    EXPECT_EQ(segments[ex.Current().TShape().get()], edge_intervals(TopoDS::Edge(ex.Current()), size));
   auto quads = m.quads;
   orient_planar_quads(m.nodes, quads, {0, 0, 1});
   EXPECT_GT(planar_quad_quality(m.nodes, quads, {0, 0, 1}).min, 0) << "no quad turned over or flat";
+}
+
+TEST(EdgeIntervals, FollowTheLengthAndAtLeastOnePerThirtyDegreesOfTurning) {
+  EXPECT_EQ(edge_intervals(10.0, 1), 10);
+  EXPECT_EQ(edge_intervals(0.1, 1), 2);
+  EXPECT_EQ(edge_intervals(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0)).Edge(), 1), 10);
+  const gp_Circ unit(gp_Ax2(gp::Origin(), gp::DZ()), 1);
+  EXPECT_EQ(edge_intervals(BRepBuilderAPI_MakeEdge(unit).Edge(), 10), 12);             // a small hole
+  EXPECT_EQ(edge_intervals(BRepBuilderAPI_MakeEdge(unit, 0, M_PI).Edge(), 10), 6);     // half of one
+  EXPECT_EQ(edge_intervals(BRepBuilderAPI_MakeEdge(unit).Edge(), 0.1), 62);            // by length
 }
 
 TEST(QuadMeshFace, GmshGivesQuadsWithEachEdgeSplitIntoItsIntervals) {
@@ -81,11 +89,11 @@ TEST(QuadMeshFace, SubdividedMeshKeepsTheIntervalsAndHasFewerIrregularNodes) {
 }
 
 TEST(QuadMeshFace, ACurveTooShortToHalveLeavesTheFaceUnsplit) {
-  const auto face = plate_with_hole();
-  // At size 8 the hole (37.7 long) gets 4 intervals: halved, a closed curve of two segments.
-  const auto m = quad_mesh_face(face, 8, "plate", true);
+  // A 40 x 6 strip at size 4: its short sides get 2 intervals, halved a single segment.
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(gp::XOY()), 0, 40, 0, 6).Face();
+  const auto m = quad_mesh_face(face, 4, "strip", true);
   EXPECT_FALSE(m.subdivided);
-  expect_valid(m, face, 8);
+  expect_valid(m, face, 4);
 }
 
 }  // namespace

@@ -234,8 +234,8 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
     const auto r = mesh_model(import_cad(path), {});
     ASSERT_EQ(r.volumes.size(), 1u) << part;
     EXPECT_TRUE(r.volumes[0].verdict.sweepable) << part << ": " << r.volumes[0].verdict.reason;
-    // measured min 0.742 to 0.863, mean 0.920 (the rod) to 0.976 (`hexpen mesh PART --out m.vtu`)
-    EXPECT_GT(r.quality.min, 0.7) << part;
+    // measured min 0.634 to 0.863, mean 0.920 (the rod) to 0.976 (`hexpen mesh PART --out m.vtu`)
+    EXPECT_GT(r.quality.min, 0.6) << part;
     EXPECT_GT(r.quality.mean, 0.915) << part;
   }
 }
@@ -360,9 +360,9 @@ TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t i = 1; i < sorted.size(); ++i)
     ASSERT_GT(std::hypot(sorted[i][0] - sorted[i - 1][0], sorted[i][1] - sorted[i - 1][1], sorted[i][2] - sorted[i - 1][2]), 1e-6);
-  // measured 1864 hexes, min 0.459, mean 0.957 (`hexpen mesh --journal` with these commands)
-  EXPECT_GT(r.quality.mean, 0.95);
-  EXPECT_GT(r.quality.min, 0.4);
+  // measured 2296 hexes, min 0.664, mean 0.966 (`hexpen mesh --journal` with these commands)
+  EXPECT_GT(r.quality.mean, 0.96);
+  EXPECT_GT(r.quality.min, 0.6);
   // Cut at x = 10 alone, the upright leg keeps the corner and its far end is two faces: swept
   // many-to-one, with the same nodes.
   Session one_cut;
