@@ -25,6 +25,8 @@ double quad_scaled_jacobian(const std::array<MeshPoint, 4>& q, const MeshPoint& 
 
 namespace {
 
+constexpr double kSquareEnough = 0.99;  // worst corner sine above which a node skips the search
+
 // `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
 MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                          const MeshPoint& normal) {
@@ -132,7 +134,13 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       for (const MeshPoint& target : {mean, corners})
         for (double step : {1.0, 0.5})
           try_at({old[0] + step * (target[0] - old[0]), old[1] + step * (target[1] - old[1]), old[2] + step * (target[2] - old[2])});
-      // Then a compass search in the plane from the best so far, halving the step.
+      // Then a compass search in the plane from the best so far, halving the step; not where
+      // every quad around is already square to within 1 % (most of a regular mesh).
+      if (best_score.worst >= kSquareEnough) {
+        nodes[i] = best;
+        moved += best != old;
+        continue;
+      }
       double reach = 0;
       for (int j : neighbours[i])
         reach += std::sqrt((nodes[j][0] - old[0]) * (nodes[j][0] - old[0]) + (nodes[j][1] - old[1]) * (nodes[j][1] - old[1]) +

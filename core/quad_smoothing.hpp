@@ -31,6 +31,6 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
 
 // `fixed[i]`: node i stays (boundary nodes). Returns the number of moves accepted.
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 10);
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 5);
 
 }  // namespace hexpen::core

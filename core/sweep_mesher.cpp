@@ -635,20 +635,17 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   }
   r.quality = summarise_quality(r.scaled_jacobian);
   drop_unused_nodes(r.mesh);
-  // Conformity: every hex face on a surface meshed from both sides must be shared by two hexes.
-  std::vector<std::array<int, 4>> all_faces;
-  all_faces.reserve(6 * r.mesh.hexes.size());
-  for (const auto& h : r.mesh.hexes)
-    for (int s = 0; s < 6; ++s) all_faces.push_back(sorted_key(hex_side_nodes(h, s)));
-  std::sort(all_faces.begin(), all_faces.end());
-  auto uses = [&](const std::array<int, 4>& key) {
-    const auto range = std::equal_range(all_faces.begin(), all_faces.end(), key);
-    return range.second - range.first;
-  };
+  // Conformity: on a surface meshed from both sides, every hex face must be one of each side's,
+  // so each appears twice in the surface's sides (by its sorted nodes).
   for (const auto& [surface, list] : sides) {
     if (surface_volumes[surface] < 2) continue;
-    bool conformal = true;
-    for (const auto& s : list) conformal = conformal && uses(sorted_key(hex_side_nodes(r.mesh.hexes[s.hex], s.side))) == 2;
+    std::vector<std::array<int, 4>> keys;
+    keys.reserve(list.size());
+    for (const auto& s : list) keys.push_back(sorted_key(hex_side_nodes(r.mesh.hexes[s.hex], s.side)));
+    std::sort(keys.begin(), keys.end());
+    bool conformal = keys.size() % 2 == 0;
+    for (std::size_t i = 0; conformal && i < keys.size(); i += 2)
+      conformal = keys[i] == keys[i + 1] && (i + 2 >= keys.size() || keys[i + 2] != keys[i]);
     r.nonconformal_surfaces += !conformal;
   }
   for (auto& [surface, list] : sides) r.mesh.side_sets.push_back({surface, std::move(list)});
