@@ -4,22 +4,22 @@
 #include <cmath>
 
 namespace hexpen::core {
-namespace {
-
-double corner(const MeshPoint& prev, const MeshPoint& at, const MeshPoint& next, const MeshPoint& n) {
-  const double a[3] = {next[0] - at[0], next[1] - at[1], next[2] - at[2]};
-  const double b[3] = {prev[0] - at[0], prev[1] - at[1], prev[2] - at[2]};
-  const double c[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-  const double la = std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
-  const double lb = std::sqrt(b[0] * b[0] + b[1] * b[1] + b[2] * b[2]);
-  return la > 0 && lb > 0 ? (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) / (la * lb) : 0;
-}
-
-}  // namespace
 
 double quad_scaled_jacobian(const std::array<MeshPoint, 4>& q, const MeshPoint& n) {
+  // Edge i runs from corner i to corner i + 1; corner i's sine is edge i-1 reversed across edge i.
+  double e[4][3], length[4];
+  for (int i = 0; i < 4; ++i) {
+    for (int c = 0; c < 3; ++c) e[i][c] = q[(i + 1) % 4][c] - q[i][c];
+    length[i] = std::sqrt(e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
+  }
   double m = 1;
-  for (int i = 0; i < 4; ++i) m = std::min(m, corner(q[(i + 3) % 4], q[i], q[(i + 1) % 4], n));
+  for (int i = 0; i < 4; ++i) {
+    const double *a = e[i], *b = e[(i + 3) % 4];  // next - at, and at - prev (so b is reversed)
+    if (!(length[i] > 0 && length[(i + 3) % 4] > 0)) return std::min(m, 0.0);
+    // (a x -b) . n = (b x a) . n
+    const double cross = (b[1] * a[2] - b[2] * a[1]) * n[0] + (b[2] * a[0] - b[0] * a[2]) * n[1] + (b[0] * a[1] - b[1] * a[0]) * n[2];
+    m = std::min(m, cross / (length[i] * length[(i + 3) % 4]));
+  }
   return m;
 }
 
