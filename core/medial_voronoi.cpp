@@ -225,30 +225,66 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     Delaunay::Cell_handle cells[2];
     std::array<int, 3> samples;  // the triangle's corners: where its balls touch the boundary
   };
-  std::vector<Junction> junctions;
   // Each triangle between two kept cells once, from the cell with the lower ball index: the
   // cells' order, where CGAL's facet iterator goes by the cells' addresses, which change from
-  // run to run (and with them the junctions' order and the curves' numbers).
-  for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell)
-  for (int opposite = 0; opposite < 4; ++opposite) {
-    if (cell->info() < 0) break;
-    const auto other = cell->neighbor(opposite);
-    if (!kept(other) || other->info() < cell->info()) continue;
-    std::array<Delaunay::Vertex_handle, 3> v;
-    for (int i = 0, k = 0; i < 4; ++i)
-      if (i != opposite) v[k++] = cell->vertex(i);
-    std::array<int, 3> e;
-    for (int i = 0; i < 3; ++i) {
-      const auto it = facet_of_edge.find(pair_key(v[i]->info(), v[(i + 1) % 3]->info()));
-      e[i] = it == facet_of_edge.end() ? -1 : it->second;
+  // run to run (and with them the junctions' order and the curves' numbers). The cells are shared
+  // out among the threads as for the facets; the junctions are merged back in their cells' order.
+  struct TriangleList {
+    std::vector<std::pair<int, int>> unite;  // facets of one sheet across a triangle
+    std::vector<Junction> junctions;
+    std::vector<int> owners;  // the ball index of each junction's first cell
+  };
+  auto triangles_of_cells = [&](unsigned part, TriangleList& out) {
+    for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
+      const int own = cell->info();
+      if (own < 0 || unsigned(own) % parts != part) continue;
+      for (int opposite = 0; opposite < 4; ++opposite) {
+        const auto other = cell->neighbor(opposite);
+        if (!kept(other) || other->info() < own) continue;
+        std::array<Delaunay::Vertex_handle, 3> v;
+        for (int i = 0, k = 0; i < 4; ++i)
+          if (i != opposite) v[k++] = cell->vertex(i);
+        std::array<int, 3> e;
+        for (int i = 0; i < 3; ++i) {
+          const auto it = facet_of_edge.find(pair_key(v[i]->info(), v[(i + 1) % 3]->info()));
+          e[i] = it == facet_of_edge.end() ? -1 : it->second;
+        }
+        for (int i = 0; i < 3; ++i)
+          for (int j = i + 1; j < 3; ++j)
+            if (e[i] >= 0 && e[j] >= 0 && facets[e[i]].a == facets[e[j]].a && facets[e[i]].b == facets[e[j]].b)
+              out.unite.push_back({e[i], e[j]});
+        std::array<int, 3> l{label(v[0]), label(v[1]), label(v[2])};
+        if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2]) {
+          out.junctions.push_back({e, l, {cell, other}, {v[0]->info(), v[1]->info(), v[2]->info()}});
+          out.owners.push_back(own);
+        }
+      }
     }
-    for (int i = 0; i < 3; ++i)
-      for (int j = i + 1; j < 3; ++j)
-        if (e[i] >= 0 && e[j] >= 0 && facets[e[i]].a == facets[e[j]].a && facets[e[i]].b == facets[e[j]].b)
-          sheets.unite(e[i], e[j]);
-    std::array<int, 3> l{label(v[0]), label(v[1]), label(v[2])};
-    if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2])
-      junctions.push_back({e, l, {cell, other}, {v[0]->info(), v[1]->info(), v[2]->info()}});
+  };
+  std::vector<TriangleList> triangle_lists(parts);
+  {
+    std::vector<std::thread> threads;
+    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(triangles_of_cells, p, std::ref(triangle_lists[p]));
+    triangles_of_cells(0, triangle_lists[0]);
+    for (auto& t : threads) t.join();
+  }
+  // Which facets share a sheet does not depend on the order they are joined in.
+  for (const auto& l : triangle_lists)
+    for (const auto& [a, b] : l.unite) sheets.unite(a, b);
+  std::vector<Junction> junctions;
+  {
+    std::size_t total = 0;
+    for (const auto& l : triangle_lists) total += l.junctions.size();
+    junctions.reserve(total);
+    std::vector<std::size_t> next(parts, 0);
+    while (junctions.size() < total) {
+      unsigned best = parts;
+      for (unsigned p = 0; p < parts; ++p)
+        if (next[p] < triangle_lists[p].junctions.size() &&
+            (best == parts || triangle_lists[p].owners[next[p]] < triangle_lists[best].owners[next[best]]))
+          best = p;
+      junctions.push_back(triangle_lists[best].junctions[next[best]++]);
+    }
   }
   std::map<int, int> sheet_index;
   std::vector<MedialSheet> all_sheets;
