@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <unordered_map>
 
 #include "core/medial_grouping.hpp"
 #include "core/medial_voronoi.hpp"
@@ -85,10 +86,6 @@ double fold(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f
     if (inside.State() != TopAbs_IN) into.Reverse();
   }
   return gp_Vec(n[1]).Dot(into);
-}
-
-bool concave(const TopoDS_Edge& edge, const TopoDS_Face& f1, const TopoDS_Face& f2) {
-  return fold(edge, f1, f2) > 1e-6;
 }
 
 // An estimate of the thinnest wall: the nearest pair of facing parallel planes (outward normals
@@ -280,18 +277,32 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     }
     concave_edges.push_back({label, pts});
   }
+  // A face sample within h/2 of a concave curve's sample beside its face takes the curve's label
+  // (the first such curve in their order), the curves' samples found through a grid of h/2 cells.
+  const double cell = h / 2;
+  auto cell_key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
+    auto c = [&](double x, int d) { return std::uint64_t(std::int64_t(std::floor(x / cell)) + d) & 0x1fffff; };
+    return c(p[0], dx) << 42 | c(p[1], dy) << 21 | c(p[2], dz);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::pair<int, gp_Pnt>>> curve_samples;  // by cell: (curve, point)
+  for (int k = 0; k < int(concave_edges.size()); ++k)
+    for (const auto& q : concave_edges[k].second) curve_samples[cell_key(arr(q.XYZ()), 0, 0, 0)].push_back({k, q});
   for (auto& s : samples) {
     if (s.on_edge) continue;
-    for (const auto& [label, pts] : concave_edges) {
-      const auto& faces = faces_of_edge[label];
-      if (std::find(faces.begin(), faces.end(), s.label) == faces.end()) continue;
-      const gp_Pnt p(s.point[0], s.point[1], s.point[2]);
-      for (const auto& q : pts)
-        if (p.Distance(q) < h / 2) {
-          s.label = label;
-          break;
+    const gp_Pnt p(s.point[0], s.point[1], s.point[2]);
+    int first = int(concave_edges.size());
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = curve_samples.find(cell_key(s.point, dx, dy, dz));
+          if (it == curve_samples.end()) continue;
+          for (const auto& [k, q] : it->second) {
+            if (k >= first || p.Distance(q) >= h / 2) continue;
+            const auto& faces = faces_of_edge.at(concave_edges[k].first);
+            if (std::find(faces.begin(), faces.end(), s.label) != faces.end()) first = k;
+          }
         }
-    }
+    if (first < int(concave_edges.size())) s.label = concave_edges[first].first;
   }
   summary.samples = samples.size();
   const auto sampled = std::chrono::steady_clock::now();
