@@ -99,21 +99,41 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     Point centre;
     double radius = 0;
   };
-  std::vector<Ball> balls;
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    ++result.cells;
-    const Point centre = dt.dual(c);
-    const double r = std::sqrt(CGAL::squared_distance(centre, c->vertex(0)->point()));
-    bool inscribed = true;
-    for (int i = 0; i < 4 && inscribed; ++i) {
-      const auto& s = samples[c->vertex(i)->info()];
-      if (s.on_edge) continue;
-      const Vec d = c->vertex(i)->point() - centre;
-      inscribed = d.x() * s.normal[0] + d.y() * s.normal[1] + d.z() * s.normal[2] >= kInscribed * r;
+  // Each cell's ball on two threads (a radius of -1 for a cell not kept), then numbered in the
+  // cells' order.
+  std::vector<Delaunay::Cell_handle> cells;
+  cells.reserve(dt.number_of_finite_cells());
+  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) cells.push_back(c);
+  result.cells = cells.size();
+  const unsigned parts = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  std::vector<Ball> ball_of(cells.size());
+  auto balls_of_cells = [&](unsigned part) {
+    for (std::size_t k = part; k < cells.size(); k += parts) {
+      const auto c = cells[k];
+      const Point centre = dt.dual(c);
+      const double r = std::sqrt(CGAL::squared_distance(centre, c->vertex(0)->point()));
+      bool inscribed = true;
+      for (int i = 0; i < 4 && inscribed; ++i) {
+        const auto& s = samples[c->vertex(i)->info()];
+        if (s.on_edge) continue;
+        const Vec d = c->vertex(i)->point() - centre;
+        inscribed = d.x() * s.normal[0] + d.y() * s.normal[1] + d.z() * s.normal[2] >= kInscribed * r;
+      }
+      ball_of[k] = {centre, inscribed ? r : -1};
     }
-    c->info() = inscribed ? int(balls.size()) : -1;
-    if (inscribed) balls.push_back({centre, r});
+  };
+  {
+    std::vector<std::thread> threads;
+    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(balls_of_cells, p);
+    balls_of_cells(0);
+    for (auto& t : threads) t.join();
   }
+  std::vector<Ball> balls;
+  for (std::size_t k = 0; k < cells.size(); ++k) {
+    cells[k]->info() = ball_of[k].radius >= 0 ? int(balls.size()) : -1;
+    if (ball_of[k].radius >= 0) balls.push_back(ball_of[k]);
+  }
+  std::vector<Ball>().swap(ball_of);
   result.kept_cells = balls.size();
   auto kept = [&](Delaunay::Cell_handle c) { return !dt.is_infinite(c) && c->info() >= 0; };
   auto label = [&](Delaunay::Vertex_handle v) { return samples[v->info()].label; };
@@ -184,7 +204,6 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
       }
     }
   };
-  const unsigned parts = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
   std::vector<FacetList> lists(parts);
   {
     std::vector<std::thread> threads;
