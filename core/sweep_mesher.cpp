@@ -58,6 +58,10 @@ std::optional<gp_Dir> planar_outward_normal(const TopoDS_Face& face) {
 // Does the face contain the direction everywhere (a plane along it, a cylinder about it, an
 // extrusion along it)? Checked on a grid of normals across the face's parameter range.
 bool face_contains_direction(const TopoDS_Face& face, const gp_Dir& d) {
+  // Planes and cylinders, most of a part's faces, from their axis alone.
+  BRepAdaptor_Surface kind(face, false);
+  if (kind.GetType() == GeomAbs_Plane) return std::abs(kind.Plane().Axis().Direction().Dot(d)) <= kParallel;
+  if (kind.GetType() == GeomAbs_Cylinder) return gp_Vec(kind.Cylinder().Axis().Direction()).Crossed(gp_Vec(d)).Magnitude() <= kParallel;
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
   BRepAdaptor_Surface s(face, true);
