@@ -34,8 +34,13 @@ enum class Navigation { None, Orbit, Pan, Zoom };
 std::string verdict_text(const core::SweepVerdict& v) {
   std::string t = "volume " + std::to_string(v.volume_id) + ": ";
   if (!v.sweepable) return t + "not sweepable: " + v.reason;
-  return t + v.scheme + " from surface " + std::to_string(v.source_surface) + " to surface " +
-         std::to_string(v.target_surface);
+  // "surface 3" or, many-to-one, "surfaces 3, 7".
+  auto surfaces = [](const std::vector<int>& ids) {
+    std::string s = ids.size() == 1 ? "surface " : "surfaces ";
+    for (std::size_t i = 0; i < ids.size(); ++i) s += (i ? ", " : "") + std::to_string(ids[i]);
+    return s;
+  };
+  return t + v.scheme + " from " + surfaces(v.source_surfaces) + " to " + surfaces(v.target_surfaces);
 }
 
 class Viewer {
