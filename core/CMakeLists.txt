@@ -34,6 +34,7 @@ hexpen_library(hexpen_core
   gmsh_runtime.cpp
   mesh_import.cpp
   quad_smoothing.cpp
+  submap.cpp
   sweep_mesher.cpp
   mesh_export.cpp
   PRIVATE hexpen_occt CGAL::CGAL Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}

@@ -3,6 +3,7 @@
 #include <BRepAdaptor_Curve.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
+#include <GCPnts_UniformAbscissa.hxx>
 #include <Precision.hxx>
 #include <ShapeAnalysis_Curve.hxx>
 #include <TopExp.hxx>
@@ -11,6 +12,7 @@
 #include <TopoDS_Vertex.hxx>
 #include <gmsh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -112,6 +114,17 @@ int edge_intervals(const TopoDS_Edge& edge, double size) {
   }
   const int by_turning = 2 * int(std::ceil(turning / kMaxTurnPerInterval / 2 - 1e-9));
   return std::max(by_length, by_turning);
+}
+
+std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from) {
+  BRepAdaptor_Curve c(e);
+  GCPnts_UniformAbscissa ua(c, intervals + 1, c.FirstParameter(), c.LastParameter());
+  std::vector<gp_Pnt> pts;
+  for (int i = 1; i <= ua.NbPoints(); ++i) pts.push_back(c.Value(ua.Parameter(i)));
+  if (pts.size() != std::size_t(intervals + 1)) return {};
+  if (BRep_Tool::Pnt(from).Distance(pts.front()) > BRep_Tool::Pnt(from).Distance(pts.back()))
+    std::reverse(pts.begin(), pts.end());
+  return pts;
 }
 
 QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {

@@ -5,6 +5,8 @@
 // that share an edge (and sweeps along it) agree on its nodes.
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <gp_Pnt.hxx>
 
 #include <array>
 #include <functional>
@@ -33,6 +35,10 @@ int edge_intervals(double length, double size);
 // turning of its tangent, so a small hole is not a square. A function of the edge alone: every
 // face and sweep that meets the edge splits it the same way.
 int edge_intervals(const TopoDS_Edge& edge, double size);
+
+// The edge's points every equal arc length (`intervals` + 1 of them), from `from` (one of its
+// vertices) to the other end; empty if OpenCASCADE cannot space them.
+std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from);
 
 // With `subdivide`, Gmsh meshes at twice the size (quads, and triangles where the matching leaves
 // some) and every element is split into quads through its edge midpoints: all new nodes are

@@ -36,6 +36,7 @@
 #include "core/model_impl.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
+#include "core/submap.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -171,18 +172,6 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   return best;
 }
 
-// Points every equal arc length along an edge, from `from` (a vertex of it) to the other end.
-std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from) {
-  BRepAdaptor_Curve c(e);
-  GCPnts_UniformAbscissa ua(c, intervals + 1, c.FirstParameter(), c.LastParameter());
-  std::vector<gp_Pnt> pts;
-  for (int i = 1; i <= ua.NbPoints(); ++i) pts.push_back(c.Value(ua.Parameter(i)));
-  if (pts.size() != std::size_t(intervals + 1)) return {};
-  if (BRep_Tool::Pnt(from).Distance(pts.front()) > BRep_Tool::Pnt(from).Distance(pts.back()))
-    std::reverse(pts.begin(), pts.end());
-  return pts;
-}
-
 // A structured grid on a planar face of four edges whose opposite edges have equal intervals
 // (transfinite interpolation of the boundary), or nothing.
 std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double size) {
@@ -283,12 +272,13 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A quad mesh of one planar face, smoothed: a structured grid when the face maps, else the better
-// of Gmsh's quads and Gmsh's quads split from a mesh twice as coarse. The split one has fewer
-// irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 ->
-// 0.976), but a coarse triangle with two sides on a smooth curve splits into a quad with a flat
-// corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up to 0.5, then whose
-// mean is, is kept.
+// A quad mesh of one planar face, smoothed: a structured grid when the face maps, a submapped one
+// when the face submaps with its worst quad over 0.9 (core/submap.hpp), else the best of the
+// submapped grid, Gmsh's quads, and Gmsh's quads split from a mesh twice as coarse. The split
+// one has fewer irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963,
+// mal_ecrou 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into
+// a quad with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up
+// to 0.5, then whose mean is, is kept.
 QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal) {
   auto smoothed = [&](QuadMesh m) {
     orient_planar_quads(m.nodes, m.quads, normal);
@@ -298,13 +288,24 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
     return m;
   };
   if (auto grid = structured_face_mesh(face, size)) return smoothed(std::move(*grid));
-  QuadMesh plain = smoothed(quad_mesh_face(face, size, name));
-  QuadMesh split = smoothed(quad_mesh_face(face, size, name, true));
-  if (!split.subdivided) return plain;
-  const auto a = planar_quad_quality(plain.nodes, plain.quads, normal);
-  const auto b = planar_quad_quality(split.nodes, split.quads, normal);
-  const bool better = std::min(b.min, 0.5) > std::min(a.min, 0.5) || (std::min(b.min, 0.5) == std::min(a.min, 0.5) && b.mean > a.mean);
-  return better ? split : plain;
+  // A submapped grid that is square almost everywhere needs no free mesh to compare with.
+  std::optional<QuadMesh> submap = submap_face_mesh(face, size);
+  if (submap) {
+    submap = smoothed(std::move(*submap));
+    if (planar_quad_quality(submap->nodes, submap->quads, normal).min >= 0.9) return *submap;
+  }
+  std::vector<QuadMesh> candidates;
+  candidates.push_back(smoothed(quad_mesh_face(face, size, name)));
+  if (QuadMesh split = smoothed(quad_mesh_face(face, size, name, true)); split.subdivided) candidates.push_back(std::move(split));
+  if (submap) candidates.push_back(std::move(*submap));
+  auto score = [&](const QuadMesh& m) {
+    const auto q = planar_quad_quality(m.nodes, m.quads, normal);
+    return std::pair{std::min(q.min, 0.5), q.mean};
+  };
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < candidates.size(); ++k)
+    if (score(candidates[k]) > score(candidates[best])) best = k;
+  return std::move(candidates[best]);
 }
 
 // The source end's mesh, with the source and target surface of each quad. Several faces at

@@ -271,15 +271,20 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
 }
 
 // An L of two 10 mm legs (x 0..10 upright to y = 40, foot to x = 30), 20 high, optionally with
-// a hole through the upright along x, cut at x = 10, imprinted and merged.
-Model cut_l(bool holed) {
+// a hole through the upright along x.
+TopoDS_Shape l_prism(bool holed) {
   BRepBuilderAPI_MakePolygon outline;
   for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {30, 0}, {30, 10}, {10, 10}, {10, 40}, {0, 40}})
     outline.Add(gp_Pnt(x, y, 0));
   outline.Close();
   TopoDS_Shape l = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(), gp_Vec(0, 0, 20)).Shape();
   if (holed) l = BRepAlgoAPI_Cut(l, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 26, 10), gp::DX()), 4, 12).Shape()).Shape();
-  return imported_and_cut(model_from_shape(l), "webcut volume 1 with plane xplane offset 10");
+  return l;
+}
+
+// The L cut at x = 10, imprinted and merged.
+Model cut_l(bool holed) {
+  return imported_and_cut(model_from_shape(l_prism(holed)), "webcut volume 1 with plane xplane offset 10");
 }
 
 // Sides per surface on the plane x = 10: (those below y = 10, those above).
@@ -325,6 +330,16 @@ TEST(SweepMesher, SweepsAVolumeWhoseTargetEndIsTwoFacesManyToOne) {
   }
   EXPECT_EQ(interface, 1);
   EXPECT_EQ(inner, 1);
+}
+
+TEST(SweepMesher, SubmapsAnLShapedSourceIntoPerfectHexes) {
+  MeshOptions o;
+  o.size = 2.5;
+  const auto r = mesh_model(model_from_shape(l_prism(false)), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  EXPECT_TRUE(r.volumes[0].verdict.sweepable);
+  EXPECT_NEAR(r.quality.min, 1, 1e-9);
+  EXPECT_EQ(r.mesh.hexes.size(), 96u * 8);  // 600 mm^2 in 2.5 mm cells, 8 layers
 }
 
 TEST(SweepMesher, StackedVolumesMeshTheirCommonFaceOnce) {
