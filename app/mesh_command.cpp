@@ -46,7 +46,8 @@ void mesh(const MeshCommandOptions& opt) {
   nlohmann::json volumes = nlohmann::json::array(), unmeshed = nlohmann::json::array();
   for (const auto& v : r.volumes) {
     volumes.push_back({{"id", v.verdict.volume_id}, {"scheme", v.verdict.scheme}, {"hexes", v.hexes},
-                       {"sj_min", v.sj_min}, {"sj_mean", v.sj_mean}, {"source_surface", v.verdict.source_surface},
+                       {"sj_min", v.sj_min}, {"sj_mean", v.sj_mean}, {"sj_histogram", v.sj_histogram},
+                       {"source_surface", v.verdict.source_surface},
                        {"sweep_direction", v.verdict.direction}});
     if (!v.verdict.sweepable) unmeshed.push_back({{"id", v.verdict.volume_id}, {"reason", v.verdict.reason}});
   }

@@ -626,7 +626,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
           r.mesh.hexes.push_back(h);
         }
         r.scaled_jacobian.insert(r.scaled_jacobian.end(), sj.begin(), sj.end());
-        report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean;
+        report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean, report.sj_histogram = q.histogram;
         for (const auto& [surface, list] : vm.sides) {
           ++surface_volumes[surface];
           for (const auto& s : list) sides[surface].push_back({first + s.hex, s.side});

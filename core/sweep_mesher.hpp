@@ -42,6 +42,7 @@ struct VolumeMeshReport {
   SweepVerdict verdict;
   int hexes = 0;
   double sj_min = 0, sj_mean = 0;
+  std::array<int, 20> sj_histogram{};  // as QualitySummary's: bins of 0.1 from -1 to 1
 };
 
 struct MeshResult {

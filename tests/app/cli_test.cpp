@@ -242,10 +242,18 @@ TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
   for (const char* key : {"hexes", "nodes", "volumes", "sj_min", "sj_mean", "sj_below_0_2", "sj_below_0_5", "seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["volumes"].size(), 2u);
+  int binned = 0;
   for (const auto& v : j["volumes"]) {
     EXPECT_EQ(v["scheme"], "sweep");
     EXPECT_GT(v["sj_min"].get<double>(), 0.5);
+    // Each volume's histogram counts its own hexes, in 20 bins; together, the whole mesh's.
+    ASSERT_EQ(v["sj_histogram"].size(), 20u);
+    int count = 0;
+    for (int n : v["sj_histogram"]) count += n;
+    EXPECT_EQ(count, v["hexes"].get<int>());
+    binned += count;
   }
+  EXPECT_EQ(binned, j["hexes"].get<int>());
   EXPECT_EQ(j["nonconformal_surfaces"], 0);
   EXPECT_TRUE(std::filesystem::exists(out));
   // The uncut block cannot be swept: exit 1, and the reason names a surface.
