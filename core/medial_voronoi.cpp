@@ -81,6 +81,32 @@ void join_broken_curves(std::vector<MedialCurve>& curves, double gap) {
   }
 }
 
+// Runs work(0) .. work(parts - 1), each part but the first on a thread of its own.
+template <class Work>
+void on_threads(unsigned parts, Work&& work) {
+  std::vector<std::thread> threads;
+  for (unsigned p = 1; p < parts; ++p) threads.emplace_back(work, p);
+  work(0u);
+  for (auto& t : threads) t.join();
+}
+
+// Visits the entries of per-thread lists in their owners' order (each list's `owners` ascending),
+// as emit(list, index): the same entries in the same order however many threads made them.
+template <class List, class Emit>
+void in_owner_order(const std::vector<List>& lists, Emit&& emit) {
+  std::size_t total = 0;
+  for (const auto& l : lists) total += l.owners.size();
+  std::vector<std::size_t> next(lists.size(), 0);
+  for (std::size_t done = 0; done < total; ++done) {
+    std::size_t best = lists.size();
+    for (std::size_t p = 0; p < lists.size(); ++p)
+      if (next[p] < lists[p].owners.size() &&
+          (best == lists.size() || lists[p].owners[next[p]] < lists[best].owners[next[best]]))
+        best = p;
+    emit(lists[best], next[best]++);
+  }
+}
+
 }  // namespace
 
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
@@ -122,12 +148,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
       ball_of[k] = {centre, inscribed ? r : -1};
     }
   };
-  {
-    std::vector<std::thread> threads;
-    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(balls_of_cells, p);
-    balls_of_cells(0);
-    for (auto& t : threads) t.join();
-  }
+  on_threads(parts, balls_of_cells);
   std::vector<Ball> balls;
   for (std::size_t k = 0; k < cells.size(); ++k) {
     cells[k]->info() = ball_of[k].radius >= 0 ? int(balls.size()) : -1;
@@ -205,32 +226,21 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     }
   };
   std::vector<FacetList> lists(parts);
-  {
-    std::vector<std::thread> threads;
-    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(facets_of_cells, p, parts, std::ref(lists[p]));
-    facets_of_cells(0, parts, lists[0]);
-    for (auto& t : threads) t.join();
-  }
-  // Merged in their owners' order: the same facets, in the same order, however many threads.
+  on_threads(parts, [&](unsigned part) { facets_of_cells(part, parts, lists[part]); });
   std::vector<Facet> facets;
   std::vector<Point> rings;
   {
     std::size_t total = 0, points = 0;
     for (const auto& l : lists) total += l.facets.size(), points += l.rings.size();
     facets.reserve(total), rings.reserve(points);
-    std::vector<std::size_t> next(parts, 0);
-    while (facets.size() < total) {
-      unsigned best = parts;
-      for (unsigned p = 0; p < parts; ++p)
-        if (next[p] < lists[p].facets.size() && (best == parts || lists[p].owners[next[p]] < lists[best].owners[next[best]]))
-          best = p;
-      Facet f = lists[best].facets[next[best]++];
-      const Point* ring = lists[best].rings.data() + f.ring_begin;
-      f.ring_begin = rings.size();
-      rings.insert(rings.end(), ring, ring + f.ring_size);
-      facets.push_back(f);
-    }
   }
+  in_owner_order(lists, [&](const FacetList& list, std::size_t i) {
+    Facet f = list.facets[i];
+    const Point* ring = list.rings.data() + f.ring_begin;
+    f.ring_begin = rings.size();
+    rings.insert(rings.end(), ring, ring + f.ring_size);
+    facets.push_back(f);
+  });
   std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
   facet_of_edge.reserve(facets.size());
   for (int i = 0; i < int(facets.size()); ++i) facet_of_edge.emplace(facets[i].edge, i);
@@ -281,30 +291,12 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     }
   };
   std::vector<TriangleList> triangle_lists(parts);
-  {
-    std::vector<std::thread> threads;
-    for (unsigned p = 1; p < parts; ++p) threads.emplace_back(triangles_of_cells, p, std::ref(triangle_lists[p]));
-    triangles_of_cells(0, triangle_lists[0]);
-    for (auto& t : threads) t.join();
-  }
+  on_threads(parts, [&](unsigned part) { triangles_of_cells(part, triangle_lists[part]); });
   // Which facets share a sheet does not depend on the order they are joined in.
   for (const auto& l : triangle_lists)
     for (const auto& [a, b] : l.unite) sheets.unite(a, b);
   std::vector<Junction> junctions;
-  {
-    std::size_t total = 0;
-    for (const auto& l : triangle_lists) total += l.junctions.size();
-    junctions.reserve(total);
-    std::vector<std::size_t> next(parts, 0);
-    while (junctions.size() < total) {
-      unsigned best = parts;
-      for (unsigned p = 0; p < parts; ++p)
-        if (next[p] < triangle_lists[p].junctions.size() &&
-            (best == parts || triangle_lists[p].owners[next[p]] < triangle_lists[best].owners[next[best]]))
-          best = p;
-      junctions.push_back(triangle_lists[best].junctions[next[best]++]);
-    }
-  }
+  in_owner_order(triangle_lists, [&](const TriangleList& list, std::size_t i) { junctions.push_back(list.junctions[i]); });
   std::map<int, int> sheet_index;
   std::vector<MedialSheet> all_sheets;
   for (int i = 0; i < int(facets.size()); ++i) {

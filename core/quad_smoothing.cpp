@@ -119,11 +119,11 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
           }
       for (int c = 0; c < 3; ++c) corners[c] /= std::max(1, count);
       const MeshPoint old = nodes[i];
-      const double worst_before = score(i).worst;
-      // A place is better when it raises the quads' summed quality without lowering the worst.
-      auto better = [&](const Score& a, const Score& b) { return a.worst >= worst_before && a.sum > b.sum + 1e-12; };
       MeshPoint best = old;
       Score best_score = score(i);
+      const double worst_before = best_score.worst;
+      // A place is better when it raises the quads' summed quality without lowering the worst.
+      auto better = [&](const Score& a, const Score& b) { return a.worst >= worst_before && a.sum > b.sum + 1e-12; };
       auto try_at = [&](const MeshPoint& p) {
         nodes[i] = p;
         const Score s = score(i);

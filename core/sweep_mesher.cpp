@@ -289,23 +289,26 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   };
   if (auto grid = structured_face_mesh(face, size)) return smoothed(std::move(*grid));
   // A submapped grid that is square almost everywhere needs no free mesh to compare with.
-  std::optional<QuadMesh> submap = submap_face_mesh(face, size);
-  if (submap) {
-    submap = smoothed(std::move(*submap));
-    if (planar_quad_quality(submap->nodes, submap->quads, normal).min >= 0.9) return *submap;
-  }
-  std::vector<QuadMesh> candidates;
-  candidates.push_back(smoothed(quad_mesh_face(face, size, name)));
-  if (QuadMesh split = smoothed(quad_mesh_face(face, size, name, true)); split.subdivided) candidates.push_back(std::move(split));
-  if (submap) candidates.push_back(std::move(*submap));
-  auto score = [&](const QuadMesh& m) {
+  using Candidate = std::pair<QuadMesh, QuadQuality>;
+  auto rated = [&](QuadMesh m) {
+    m = smoothed(std::move(m));
     const auto q = planar_quad_quality(m.nodes, m.quads, normal);
-    return std::pair{std::min(q.min, 0.5), q.mean};
+    return Candidate{std::move(m), q};
   };
+  std::optional<Candidate> submap;
+  if (auto grid = submap_face_mesh(face, size)) {
+    submap = rated(std::move(*grid));
+    if (submap->second.min >= 0.9) return std::move(submap->first);
+  }
+  std::vector<Candidate> candidates;
+  candidates.push_back(rated(quad_mesh_face(face, size, name)));
+  if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
+  if (submap) candidates.push_back(std::move(*submap));
+  auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
-    if (score(candidates[k]) > score(candidates[best])) best = k;
-  return std::move(candidates[best]);
+    if (score(candidates[k].second) > score(candidates[best].second)) best = k;
+  return std::move(candidates[best].first);
 }
 
 // The source end's mesh, with the source and target surface of each quad. Several faces at
@@ -399,7 +402,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     return out;
   }
   gp_Trsf down;
-  down.SetTranslation(gp_Vec(plan.direction) * -plan.verdict.height);
+  down.SetTranslation(-up);
   TopTools_ListOfShape objects, tools;
   for (const auto& f : plan.sources) objects.Append(f);
   for (const auto& f : plan.targets) tools.Append(BRepBuilderAPI_Transform(f, down, true).Shape());
@@ -422,8 +425,13 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
   for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next(), ++piece) {
     const TopoDS_Face face = TopoDS::Face(ex.Current());
     const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal);
-    std::vector<int> id(m.nodes.size());
-    for (std::size_t i = 0; i < m.nodes.size(); ++i) id[i] = merger.add(m.nodes[i], out.mesh.nodes);
+    // Only a piece's boundary nodes can be another piece's.
+    std::vector<int> id(m.nodes.size(), -1);
+    for (const auto& seg : m.boundary)
+      for (int n : {seg.a, seg.b})
+        if (id[n] < 0) id[n] = merger.add(m.nodes[n], out.mesh.nodes);
+    for (std::size_t i = 0; i < m.nodes.size(); ++i)
+      if (id[i] < 0) id[i] = int(out.mesh.nodes.size()), out.mesh.nodes.push_back(m.nodes[i]);
     // Which surfaces the piece belongs to, from a point inside it: its first quad's centre.
     const auto& q0 = m.quads.at(0);
     gp_XYZ centre(0, 0, 0);
