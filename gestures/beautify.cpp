@@ -139,16 +139,30 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
   Stroke2D s = laplacian_smooth(resample(trim_light_ends(raw), opt.resample_points));
   auto corners = find_corners(s, opt.corner_angle_deg * std::numbers::pi / 180);
   // A corner this near an end is the pen landing or lifting (a hook), not a segment: cut it off.
-  const double hook = opt.hook_fraction * double(s.size() - 1);
-  if (!corners.empty() && double(s.size() - 1 - corners.back()) < hook) {
-    s.resize(corners.back() + 1);
-    corners.pop_back();
-  }
-  if (!corners.empty() && double(corners.front()) < hook) {
+  const double last_index = double(s.size() - 1);
+  auto cut_back = [&] { s.resize(corners.back() + 1), corners.pop_back(); };
+  auto cut_front = [&] {
     const std::size_t cut = corners.front();
     s.erase(s.begin(), s.begin() + long(cut));
     corners.erase(corners.begin());
     for (auto& c : corners) c -= cut;
+  };
+  if (!corners.empty() && last_index - double(corners.back()) < opt.hook_fraction * last_index) cut_back();
+  if (!corners.empty() && double(corners.front()) < opt.hook_fraction * last_index) cut_front();
+  // On a stroke that is otherwise one piece, a hook that turns sharply may be longer: a quick
+  // hand flicks the pen on or off (an arrow's barbs, with corners between, are kept).
+  const double n = double(s.size() - 1);
+  auto long_hook = [&](std::size_t corner, double from_end) {
+    const double turn = turning_angle(s, corner, 3) * 180 / std::numbers::pi;
+    return (turn > opt.doubling_back_deg && from_end < opt.doubling_back_hook_fraction * n) ||
+           (turn > opt.sharp_hook_deg && from_end < opt.sharp_hook_fraction * n);
+  };
+  if (corners.size() == 1 || corners.size() == 2) {
+    const bool front = long_hook(corners.front(), double(corners.front()));
+    const bool back = long_hook(corners.back(), n - double(corners.back()));
+    if (corners.size() == 1 && front) cut_front();
+    else if (corners.size() == 1 && back) cut_back();
+    else if (corners.size() == 2 && front && back) cut_back(), cut_front();
   }
   const double length = path_length(s);
   const double gap = std::hypot(s.back().x - s.front().x, s.back().y - s.front().y) / length;
@@ -175,6 +189,14 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     const EllipseFit ellipse = fit_ellipse(s);
     const double ellipse_res = ellipse.ok ? ellipse.rms / length : 1e9;
     if (ellipse_res < opt.ellipse_tolerance && corners.size() < 2) {
+      // A hand-drawn circle comes out squashed by up to a third; only a flatter oval is meant
+      // as an ellipse. The circle is the one of the same area, on the ellipse's centre.
+      if (ellipse.b >= opt.circle_min_aspect * ellipse.a) {
+        out.kind = PrimitiveKind::Circle;
+        out.cx = ellipse.cx, out.cy = ellipse.cy, out.radius = std::sqrt(ellipse.a * ellipse.b);
+        out.residual = ellipse_res;
+        return out;
+      }
       out.kind = PrimitiveKind::Ellipse;
       out.cx = ellipse.cx, out.cy = ellipse.cy, out.a = ellipse.a, out.b = ellipse.b;
       out.rotation = ellipse.rotation;

@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <random>
+#include <set>
 
 #include "gestures/fit_circle.hpp"
 #include "gestures/fit_ellipse.hpp"
@@ -104,6 +105,30 @@ TEST(Beautify, AHookAtAnEndIsCutOffNotMadeASegment) {
   EXPECT_NEAR(p.points[1].x, 94, 2);
 }
 
+TEST(Beautify, AQuickFlickThatDoublesBackIsAHookThoughLonger) {
+  // A line whose last 18 % turns back sharply (150 degrees) as a quick hand lifts the pen.
+  auto flick = drawn([](double t) {
+    if (t < 0.82) return std::pair{100 * t / 0.82, 0.0};
+    const double u = (t - 0.82) / 0.18, a = 150 * kPi / 180;
+    return std::pair{100 - 22 * u * std::cos(kPi - a), 22 * u * std::sin(kPi - a)};
+  }, 90, 0.2);
+  for (auto& p : flick) p.pressure = 0;
+  const auto line = beautify(flick);
+  EXPECT_EQ(line.kind, PrimitiveKind::Line);
+  EXPECT_NEAR(std::max(line.points[0].x, line.points[1].x), 100, 4);
+  // An arrow's barbs turn as sharply, but the stroke has corners between them: all are kept.
+  const std::vector<std::pair<double, double>> arrow = {{0, 0}, {100, 0}, {82, 12}, {100, 0}, {82, -12}};
+  auto arrow_stroke = drawn([&](double t) {
+    const double at = t * 4, k = std::min(std::floor(at), 3.0), u = at - k;
+    const auto [x0, y0] = arrow[std::size_t(k)];
+    const auto [x1, y1] = arrow[std::size_t(k) + 1];
+    return std::pair{x0 + u * (x1 - x0), y0 + u * (y1 - y0)};
+  }, 120, 0.1);
+  const auto barbs = beautify(arrow_stroke);
+  EXPECT_EQ(barbs.kind, PrimitiveKind::Polyline);
+  EXPECT_GE(barbs.points.size(), 4u);
+}
+
 TEST(Beautify, ALineDrawnBackOverItselfIsStillALine) {
   // Out to 100 and back to 70: the reversal is a corner, but every point lies on the line.
   auto s = drawn([](double t) { return std::pair{t < 0.77 ? 130 * t : 100 - 130 * (t - 0.77), 0.0}; }, 80, 0.2);
@@ -117,9 +142,24 @@ TEST(Beautify, ALineBowsALittleAndStaysALine) {
   auto bowed = drawn([](double t) { const double a = (t - 0.5) * 20 * kPi / 180;
                                     return std::pair{287 * std::sin(a), 287 * std::cos(a)}; }, 60, 0.2);
   EXPECT_EQ(beautify(bowed).kind, PrimitiveKind::Line);
+  // 40 degrees, as letters' strokes drawn quickly bow (MMG set): still a line.
+  auto quick = drawn([](double t) { const double a = (t - 0.5) * 40 * kPi / 180;
+                                    return std::pair{143 * std::sin(a), 143 * std::cos(a)}; }, 60, 0.2);
+  EXPECT_EQ(beautify(quick).kind, PrimitiveKind::Line);
   auto arc = drawn([](double t) { const double a = (t - 0.5) * 60 * kPi / 180;
                                   return std::pair{100 * std::sin(a), 100 * std::cos(a)}; }, 60, 0.2);
   EXPECT_EQ(beautify(arc).kind, PrimitiveKind::Arc);
+}
+
+TEST(Beautify, ACircleDrawnSquashedIsStillACircleAndAFlatOvalAnEllipse) {
+  auto oval = [](double a, double b) {
+    return drawn([=](double t) { return std::pair{a * std::cos(2 * kPi * t), b * std::sin(2 * kPi * t)}; }, 90, 0.3);
+  };
+  const auto squashed = beautify(oval(40, 30));
+  ASSERT_EQ(squashed.kind, PrimitiveKind::Circle);
+  EXPECT_NEAR(squashed.radius, std::sqrt(40.0 * 30), 1.5);  // the circle of the oval's area
+  EXPECT_NEAR(squashed.cx, 0, 1);
+  EXPECT_EQ(beautify(oval(40, 22)).kind, PrimitiveKind::Ellipse);
 }
 
 TEST(Beautify, ACircleThatOverlapsOrFallsShortIsClosed) {
@@ -158,12 +198,33 @@ TEST(Beautify, OnTheDollarOneSetChecksWithBowedArmsArePolylinesAndBracesStayCurv
     ++all;
   }
   auto share = [&](const std::string& label) { return double(as_meant[label].first) / as_meant[label].second; };
-  // Measured 0.933, 0.985, 0.921, 0.906 (`hexpen strokes classify ...dollar1_unistroke.tsv`);
-  // checks were 0.752 when a bowed arm had to be as straight as any polyline's side.
-  EXPECT_GT(share("check"), 0.92);
+  // Measured 0.921, 0.985, 0.921, 0.906 (`hexpen strokes classify ...dollar1_unistroke.tsv`);
+  // checks were 0.752 when a bowed arm had to be as straight as any polyline's side, 0.933
+  // before a sharp turn at 15 % of the length counted as a hook.
+  EXPECT_GT(share("check"), 0.91);
   EXPECT_GT(share("v"), 0.97);
   EXPECT_GT(share("left_curly_brace"), 0.9);
   EXPECT_GT(share("right_curly_brace"), 0.89);
+}
+
+TEST(Beautify, OnTheMmgSetLettersStrokesAreLinesAndNullsCirclesAndLines) {
+  const auto path = test::shared_data("gestures/mmg_pen.tsv");
+  HEXPEN_REQUIRE_SHARED(path);
+  const std::set<std::string> letters = {"H", "I", "N", "T", "X", "asterisk", "line"};
+  int lines = 0, letter_samples = 0, nulls = 0, null_samples = 0;
+  for (const auto& sample : read_stroke_dataset_file(path)) {
+    std::multiset<PrimitiveKind> kinds;
+    for (const auto& stroke : sample.strokes) kinds.insert(beautify(stroke).kind);
+    if (letters.count(sample.label)) {
+      lines += kinds.count(PrimitiveKind::Line) == kinds.size(), ++letter_samples;
+    } else if (sample.label == "null") {
+      nulls += kinds == std::multiset{PrimitiveKind::Line, PrimitiveKind::Circle}, ++null_samples;
+    }
+  }
+  // Measured 0.987 and 0.807 (`hexpen strokes classify ...mmg_pen.tsv`): a null drawn as a flat
+  // oval (minor axis under 0.65 of the major) is an ellipse, which is what it looks like.
+  EXPECT_GT(double(lines) / letter_samples, 0.98);
+  EXPECT_GT(double(nulls) / null_samples, 0.79);
 }
 
 TEST(Beautify, TheSeedRuleIsKeptForComparison) {
