@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace hexpen::core {
 namespace {
@@ -34,6 +35,31 @@ std::array<double, 3> point_at(const std::vector<std::array<double, 3>>& line, d
   return {p.x(), p.y(), p.z()};
 }
 
+// Moves a curve's points by `distance` sideways towards the stroke, in the plane the two span
+// (the surface drawn on): the parallel offset of the curve. False when no such plane shows (the
+// stroke runs along the curve's own line).
+bool offset_towards(std::vector<std::array<double, 3>>& curve, const std::vector<std::array<double, 3>>& stroke,
+                    double distance) {
+  if (curve.size() < 2) return false;
+  std::vector<Eigen::Vector3d> tangent(curve.size()), to_stroke(curve.size());
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    tangent[i] = (vec(curve[std::min(i + 1, curve.size() - 1)]) - vec(curve[i > 0 ? i - 1 : 0])).normalized();
+    const Foot f = foot_on(stroke, vec(curve[i]));
+    to_stroke[i] = vec(point_at(stroke, f.at)) - vec(curve[i]);
+    normal += tangent[i].cross(to_stroke[i]);
+  }
+  if (normal.norm() < 1e-12 || !normal.allFinite()) return false;
+  normal.normalize();
+  for (std::size_t i = 0; i < curve.size(); ++i) {
+    const Eigen::Vector3d side = normal.cross(tangent[i]).normalized();  // towards the stroke
+    if (!side.allFinite()) return false;
+    const Eigen::Vector3d p = vec(curve[i]) + distance * side;
+    curve[i] = {p.x(), p.y(), p.z()};
+  }
+  return true;
+}
+
 }  // namespace
 
 SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<double, 3>>& stroke,
@@ -56,8 +82,9 @@ SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<doub
     const std::vector<std::array<double, 3>>* points = nullptr;
   };
   std::vector<Candidate> candidates;
-  if (align && tol.overlap > 0) {
-    for (const SnapCurve* c : index.near(stroke, tol.overlap))
+  const double reach = std::max(tol.overlap, tol.offset);
+  if (align && reach > 0) {
+    for (const SnapCurve* c : index.near(stroke, reach))
       if (c->kind == SnapCurve::Kind::Other && c->samples.size() >= 2)
         candidates.push_back({"curve " + std::to_string(c->id), c->id, &c->samples});
     for (const auto& e : extra)
@@ -68,7 +95,7 @@ SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<doub
     double sum = 0;
     for (const auto& p : stroke) sum += foot_on(*c.points, vec(p)).distance;
     const double d_avg = sum / double(stroke.size());
-    if (d_avg < tol.overlap && (!best || d_avg < snap.distance)) best = &c, snap.distance = d_avg;
+    if (d_avg < reach && (!best || d_avg < snap.distance)) best = &c, snap.distance = d_avg;
   }
   if (!best) {
     snap.decision = "spline kept as drawn";
@@ -84,6 +111,17 @@ SplineSnap snap_spline(const SnapIndex& index, const std::vector<std::array<doub
   snap.points.push_back(point_at(line, to));
   snap.curve = best->curve, snap.candidate = best->name, snap.alignment = "overlap";
   char text[200];
+  if (snap.distance >= tol.overlap && offset_towards(snap.points, stroke, snap.distance)) {
+    snap.alignment = "offset";
+    std::snprintf(text, sizeof text, "spline made parallel to %s, %.3g from it", best->name.c_str(), snap.distance);
+    snap.decision = text;
+    return snap;
+  }
+  if (snap.distance >= tol.overlap) {
+    snap.points = stroke, snap.curve = 0, snap.candidate.clear(), snap.alignment = "none";
+    snap.decision = "spline kept as drawn (no side to offset " + best->name + " to)";
+    return snap;
+  }
   std::snprintf(text, sizeof text, "spline laid on %s (%.3g from it)", best->name.c_str(), snap.distance);
   snap.decision = text;
   return snap;

@@ -224,7 +224,8 @@ StrokeOutcome PenSession::geometry(const gestures::Stroke2D& stroke) {
       snapped = "; not snapped: the stroke does not lie in a plane";
     }
   }
-  // A spline is laid on a curved model curve (a B-spline...) or touching site it was drawn along.
+  // A spline is laid on a curved model curve (a B-spline...) or touching site it was drawn along,
+  // or made parallel to one drawn a little way off.
   if (primitive.kind == gestures::PrimitiveKind::Spline && current.volume && current.points.size() >= 2) {
     const auto& a = current.points.front();
     const auto& b = current.points.back();

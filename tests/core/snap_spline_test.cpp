@@ -74,11 +74,39 @@ TEST(SnapSpline, AMedialTouchingSiteIsACandidateToo) {
   EXPECT_NEAR(s.points.back()[0], 70, 0.7);
 }
 
-TEST(SnapSpline, FartherThanTheOverlapToleranceOrWithSnappingOffItIsKept) {
+// The distance from p to the wave y = 3 sin(x pi / 25) in the plane z = 10.
+double distance_to_wave(const std::array<double, 3>& p) {
+  double best = 1e300;
+  for (double x = 0; x <= 100; x += 0.01) best = std::min(best, std::hypot(p[0] - x, p[1] - 3 * std::sin(x * M_PI / 25)));
+  return std::hypot(best, p[2] - 10);
+}
+
+TEST(SnapSpline, BetweenTheOverlapAndOffsetTolerancesItIsMadeParallelToTheCurve) {
   const Model slab = wavy_slab();
   const SnapIndex index(slab);
   const SnapTolerances tol{5, 1.5, 6, 0};
-  EXPECT_EQ(snap_spline(index, drawn_wave(4, 20, 70), tol).alignment, "none");
+  const auto s = snap_spline(index, drawn_wave(4, 20, 70), tol);
+  ASSERT_EQ(s.alignment, "offset") << s.decision;
+  EXPECT_NE(s.curve, 0);
+  EXPECT_NEAR(s.distance, 3.8, 0.3);  // 4 across the wave is a little less along its normal
+  EXPECT_GT(s.points.size(), 5u);
+  for (const auto& p : s.points) {
+    EXPECT_NEAR(distance_to_wave(p), s.distance, 0.05) << p[0];  // parallel: the same distance all along
+    EXPECT_GT(p[1], 3 * std::sin(p[0] * M_PI / 25));             // on the side it was drawn
+    EXPECT_NEAR(p[2], 10, 1e-9);                                 // in the surface drawn on
+  }
+  // Drawn on the other side, it goes there.
+  const auto below = snap_spline(index, drawn_wave(-4, 20, 70), tol);
+  ASSERT_EQ(below.alignment, "offset") << below.decision;
+  for (const auto& p : below.points) EXPECT_LT(p[1], 3 * std::sin(p[0] * M_PI / 25));
+}
+
+TEST(SnapSpline, FartherThanTheOffsetToleranceOrWithSnappingOffItIsKept) {
+  const Model slab = wavy_slab();
+  const SnapIndex index(slab);
+  const SnapTolerances tol{5, 1.5, 6, 0};
+  EXPECT_EQ(snap_spline(index, drawn_wave(8, 20, 70), tol).alignment, "none");
+  EXPECT_EQ(snap_spline(index, drawn_wave(4, 20, 70), SnapTolerances{5, 1.5, 0, 0}).alignment, "none");
   EXPECT_EQ(snap_spline(index, drawn_wave(0.8, 20, 70), tol, false).alignment, "none");
   EXPECT_NE(snap_spline(index, {{0, 0, 0}}, tol).decision.find("no snap"), std::string::npos);
   EXPECT_NE(snap_spline(index, {{0, 0, 0}, {NAN, 0, 0}}, tol).decision.find("no snap"), std::string::npos);
