@@ -174,21 +174,27 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
   // hand-drawn circles often overlap their start or stop a little short of it.
   const double sweep = circle.ok ? sweep_angle(s, circle.cx, circle.cy) : 0;
   const bool round = circle_res < opt.circle_tolerance;
-  const bool closed = gap < opt.closed_gap || (round && std::abs(sweep) > opt.closed_sweep_deg * std::numbers::pi / 180);
+  const double closed_sweep = opt.closed_sweep_deg * std::numbers::pi / 180;
+  bool closed = gap < opt.closed_gap || (round && std::abs(sweep) > closed_sweep);
   // A round stroke may show a corner where an overlap or a pen-up hook turns; a polygon shows
   // two or more, unless it is very round.
   const bool no_polygon = corners.size() < 2 || circle_res < 0.5 * opt.circle_tolerance;
-
+  if (closed && round && no_polygon) {
+    out.kind = PrimitiveKind::Circle;
+    out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
+    out.residual = circle_res;
+    return out;
+  }
+  // The ellipse fit (costly: its RMS is sampled), for strokes that may be closed: a flat oval is
+  // no circle, and one that stops a tenth of a turn short leaves a wide gap.
+  const EllipseFit ellipse = closed || gap < 0.5 ? fit_ellipse(s) : EllipseFit{};
+  const double ellipse_res = ellipse.ok ? ellipse.rms / length : 1e9;
+  const bool oval = ellipse_res < opt.ellipse_tolerance;
+  closed = closed || (oval && std::abs(sweep_angle(s, ellipse.cx, ellipse.cy)) > closed_sweep);
   if (closed) {
-    if (round && no_polygon) {
-      out.kind = PrimitiveKind::Circle;
-      out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
-      out.residual = circle_res;
-      return out;
-    }
-    const EllipseFit ellipse = fit_ellipse(s);
-    const double ellipse_res = ellipse.ok ? ellipse.rms / length : 1e9;
-    if (ellipse_res < opt.ellipse_tolerance && corners.size() < 2) {
+    // A flat oval's narrow ends may turn sharply enough to show as corners: two, when the
+    // ellipse explains it closely.
+    if (oval && (corners.size() < 2 || (corners.size() == 2 && ellipse_res < 0.5 * opt.ellipse_tolerance))) {
       // A hand-drawn circle comes out squashed by up to a third; only a flatter oval is meant
       // as an ellipse. The circle is the one of the same area, on the ellipse's centre.
       if (ellipse.b >= opt.circle_min_aspect * ellipse.a) {
@@ -220,19 +226,15 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     out.residual = line_res;
     return out;
   }
-  if (corners.empty()) {
-    if (round) {
-      if (std::abs(sweep) < 2 * std::numbers::pi * 0.95) {
-        out.kind = PrimitiveKind::Arc;
-        out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
-        out.start_angle = std::atan2(s.front().y - circle.cy, s.front().x - circle.cx);
-        out.end_angle = out.start_angle + sweep;
-        out.residual = circle_res;
-        return out;
-      }
-    }
-    return spline_of(s, std::min(line_res, circle_res));
+  if (corners.empty() && round && std::abs(sweep) < 2 * std::numbers::pi * 0.95) {
+    out.kind = PrimitiveKind::Arc;
+    out.cx = circle.cx, out.cy = circle.cy, out.radius = circle.radius;
+    out.start_angle = std::atan2(s.front().y - circle.cy, s.front().x - circle.cx);
+    out.end_angle = out.start_angle + sweep;
+    out.residual = circle_res;
+    return out;
   }
+  // Without corners, a quick stroke's corner may still be a blunt one (below); else a spline.
   // Pieces between corners: a polyline when each is straight.
   std::vector<std::size_t> cuts = {0};
   cuts.insert(cuts.end(), corners.begin(), corners.end());
@@ -256,6 +258,7 @@ Primitive2D beautify(const Stroke2D& raw, const BeautifyOptions& opt) {
     if (turn > opt.blunt_corner_angle_deg * std::numbers::pi / 180 && concentrated)
       cuts.insert(cuts.begin() + long(k), far), --k;  // and look at the first half again
   }
+  if (cuts.size() == 2) return spline_of(s, std::min(line_res, circle_res));
   double sum_sq = 0, worst = 0;
   bool bowed_arms = cuts.size() == 3;  // one corner, and both arms bowed one way, moderately
   std::size_t count = 0;

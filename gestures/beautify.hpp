@@ -10,10 +10,12 @@
 //     centre): circle if the circle fit explains it (and at most one corner shows), else
 //     an ellipse fit that explains it is a circle when its axes are within a third of each
 //     other (a hand's circle comes out squashed) and an ellipse when flatter, else a closed
-//     polyline if it has corners, else a spline;
+//     polyline if it has corners, else a spline; an oval may show its two narrow ends as
+//     corners, and one going 300 degrees round the ellipse's centre is closed though its gap is wide;
 //   open without corners: line (also when bowed, turning under 45 degrees round its circle),
 //     else arc (a circle fit that explains it), else spline;
-//   open with corners: polyline if every piece is straight (RMS under 5 % of the piece's
+//   open with corners (or without, when a blunt turn shows, as a quick pen rounds its
+//     corners): polyline if every piece is straight (RMS under 5 % of the piece's
 //     length, leaving out the rounded point beside each corner; with one corner, under 8 % for
 //     arms that bow one way), else spline.
 // The seed's rule (end gap over length above 0.99: line, below 0.06: circle, else spline) is

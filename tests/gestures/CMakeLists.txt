@@ -6,6 +6,6 @@ hexpen_test(test_gestures
   LABEL sanitize)
 # Across layers: the virtual pen's captures through the input layer into the recogniser.
 hexpen_test(test_builtin_gestures
-  SOURCES builtin_gestures_test.cpp
+  SOURCES builtin_gestures_test.cpp primitive_captures_test.cpp
   LIBS hexpen_gestures hexpen_input hexpen_pen
   LABEL sanitize)

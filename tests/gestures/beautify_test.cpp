@@ -198,7 +198,7 @@ TEST(Beautify, OnTheDollarOneSetChecksWithBowedArmsArePolylinesAndBracesStayCurv
     ++all;
   }
   auto share = [&](const std::string& label) { return double(as_meant[label].first) / as_meant[label].second; };
-  // Measured 0.921, 0.985, 0.921, 0.906 (`hexpen strokes classify ...dollar1_unistroke.tsv`);
+  // Measured 0.921, 0.985, 0.918, 0.906 (`hexpen strokes classify ...dollar1_unistroke.tsv`);
   // checks were 0.752 when a bowed arm had to be as straight as any polyline's side, 0.933
   // before a sharp turn at 15 % of the length counted as a hook.
   EXPECT_GT(share("check"), 0.91);
@@ -221,7 +221,7 @@ TEST(Beautify, OnTheMmgSetLettersStrokesAreLinesAndNullsCirclesAndLines) {
       nulls += kinds == std::multiset{PrimitiveKind::Line, PrimitiveKind::Circle}, ++null_samples;
     }
   }
-  // Measured 0.987 and 0.807 (`hexpen strokes classify ...mmg_pen.tsv`): a null drawn as a flat
+  // Measured 0.987 and 0.813 (`hexpen strokes classify ...mmg_pen.tsv`): a null drawn as a flat
   // oval (minor axis under 0.65 of the major) is an ellipse, which is what it looks like.
   EXPECT_GT(double(lines) / letter_samples, 0.98);
   EXPECT_GT(double(nulls) / null_samples, 0.79);

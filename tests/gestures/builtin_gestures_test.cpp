@@ -15,6 +15,7 @@
 #include "input/evemu_writer.hpp"
 #include "input/replay_summary.hpp"
 #include "tests/gestures/gesture_session.hpp"
+#include "tests/gestures/through_a_capture.hpp"
 #include "tests/gestures/virtual_hand.hpp"
 #include "tests/shared_data.hpp"
 
@@ -23,20 +24,6 @@ namespace {
 
 const std::string kTemplates = test::source_path("data/gestures/templates.tsv");
 const std::string kBindings = test::source_path("data/gestures/bindings.conf");
-
-// Writes the recording as an evemu capture and reads it back the way `hexpen` does.
-std::vector<DrawnStroke> through_a_capture(const input::EvdevRecording& rec, const std::string& name) {
-  const auto path = (std::filesystem::temp_directory_path() / ("hexpen_" + name + ".evemu")).string();
-  {
-    input::EvemuWriter writer(path, rec.device);
-    for (const auto& e : rec.events) writer.write(e);
-  }
-  const auto replay = input::replay_recording(path, input::RecordingFormat::Auto, true);
-  std::filesystem::remove(path);
-  std::vector<DrawnStroke> strokes;
-  for (const auto& s : replay.devices.at(0).stroke_list) strokes.push_back(app::drawn_stroke(s));
-  return strokes;
-}
 
 TEST(BuiltinGestures, EveryBindingHasTemplatesAndEveryActionABinding) {
   const auto templates = read_stroke_dataset_file(kTemplates);
@@ -67,7 +54,7 @@ TEST(BuiltinGestures, HandDrawnWithTheVirtualPenTheyRunTheirActions) {
     for (int i = 0; i < kDrawings; ++i) {
       // Drawn with the barrel button: every binding must then fire.
       test::HandVariation hand{std::min(12.0, b.rotation_deg), true};
-      const auto strokes = through_a_capture(input::draw_with_virtual_pen(test::hand_drawn(ideal->strokes, hand, rng)),
+      const auto strokes = test::through_a_capture(input::draw_with_virtual_pen(test::hand_drawn(ideal->strokes, hand, rng)),
                                              b.gesture);
       const auto groups = group_gesture_strokes(strokes);
       ASSERT_EQ(groups.size(), 1u) << b.gesture << ": strokes of one gesture were split";
@@ -97,7 +84,7 @@ TEST(BuiltinGestures, WithoutTheButtonGeometryShapesStayGeometry) {
     for (const auto& t : templates)
       if (t.label == name) { shapes.push_back(t.strokes); break; }
   for (const auto& shape : shapes) {
-    const auto strokes = through_a_capture(input::draw_with_virtual_pen(test::hand_drawn(shape, {10, false}, rng)), "geometry");
+    const auto strokes = test::through_a_capture(input::draw_with_virtual_pen(test::hand_drawn(shape, {10, false}, rng)), "geometry");
     ASSERT_EQ(strokes.size(), 1u);
     const auto role = decide_stroke_role(recogniser.recognise({strokes[0].points}), false, bindings);
     EXPECT_EQ(role.kind, StrokeRole::Kind::Geometry) << role.reason;
