@@ -204,6 +204,9 @@ std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary&
   BRepBndLib::Add(volume->solid, box);
   const double size = std::sqrt(box.SquareExtent());
   std::vector<CutSuggestion> out;
+  // First the sheets between holes that cross: a cut there must be made whatever else is.
+  add_separating_sheets(model, summary, out);
+  const std::size_t separating = out.size();
   for (const auto& j : summary.junctions) {
     if (j.kind != 'M') continue;
     const auto& curve = summary.curves[j.curve];
@@ -224,10 +227,9 @@ std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary&
     out.push_back(std::move(s));
   }
   // The longest junctions first: the largest interfaces between regions.
-  std::stable_sort(out.begin(), out.end(), [&](const CutSuggestion& a, const CutSuggestion& b) {
+  std::stable_sort(out.begin() + long(separating), out.end(), [&](const CutSuggestion& a, const CutSuggestion& b) {
     return summary.curves[a.curve].length > summary.curves[b.curve].length;
   });
-  add_separating_sheets(model, summary, out);
   return out;
 }
 

@@ -35,8 +35,8 @@ struct CutSuggestion {
   std::vector<std::string> commands;  // journal commands that cut there, best first
 };
 
-// One suggestion per M-junction of the volume, the longest junctions first, then one per
-// separating sheet.
+// One suggestion per separating sheet (between holes whose axes cross), then one per
+// M-junction of the volume, the longest junctions first.
 std::vector<CutSuggestion> suggest_cuts(const Model& model, const MedialSummary& summary);
 
 }  // namespace hexpen::core

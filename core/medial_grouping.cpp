@@ -1,6 +1,7 @@
 #include "core/medial_grouping.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <set>
 
@@ -24,14 +25,22 @@ void sides_of_sweep(const std::vector<MedialSheetInfo>& sheets, MedialGroup& g) 
   }
 }
 
-std::vector<MedialGroup> two_manifold_groups(const MedialSummary& summary) {
+void add_surfaces(std::vector<std::string>& out, const MedialSheetInfo& sheet) {
+  for (const auto* e : {&sheet.entity_a, &sheet.entity_b}) add_once(out, *e);
+}
+
+std::vector<MedialGroup> two_manifold_groups(const MedialSummary& summary, const SurfaceRuns& runs) {
   const auto& sheets = summary.sheets;
-  std::vector<std::vector<int>> across(sheets.size());
-  for (const auto& c : summary.curves)
-    if (c.valence == 2 && c.sheets.size() == 2) {
-      const int a = c.sheets[0], b = c.sheets[1];
-      if (!sheets[a].flap && !sheets[b].flap) across[a].push_back(b), across[b].push_back(a);
-    }
+  // smooth: the trimmed MO's own valence-2 curves; over_flaps: two trimmed sheets and flaps.
+  std::vector<std::vector<int>> smooth(sheets.size()), over_flaps(sheets.size());
+  for (const auto& c : summary.curves) {
+    std::vector<int> trimmed;
+    for (int s : c.sheets)
+      if (!sheets[s].flap) trimmed.push_back(s);
+    if (trimmed.size() != 2) continue;
+    auto& across = c.valence == 2 && c.sheets.size() == 2 ? smooth : over_flaps;
+    across[trimmed[0]].push_back(trimmed[1]), across[trimmed[1]].push_back(trimmed[0]);
+  }
   std::vector<int> order;
   for (int i = 0; i < int(sheets.size()); ++i)
     if (!sheets[i].flap) order.push_back(i);
@@ -41,19 +50,84 @@ std::vector<MedialGroup> two_manifold_groups(const MedialSummary& summary) {
   for (int seed : order) {
     if (grouped[seed]) continue;
     MedialGroup g;
+    std::vector<std::string> surfaces;  // that define the group's sheets
+    add_surfaces(surfaces, sheets[seed]);
     std::vector<int> queue{seed};
     grouped[seed] = true;
     for (std::size_t k = 0; k < queue.size(); ++k) {
       g.sheets.push_back(queue[k]);
-      for (int next : across[queue[k]])
-        if (!grouped[next]) grouped[next] = true, queue.push_back(next);
+      for (int next : smooth[queue[k]])
+        if (!grouped[next]) grouped[next] = true, queue.push_back(next), add_surfaces(surfaces, sheets[next]);
+      if (runs.empty()) continue;
+      for (int next : over_flaps[queue[k]]) {
+        if (grouped[next]) continue;
+        auto with = surfaces;
+        add_surfaces(with, sheets[next]);
+        if (!common_run(runs, with)) continue;
+        grouped[next] = true, queue.push_back(next), surfaces = std::move(with), g.round_a_feature = true;
+      }
     }
     groups.push_back(std::move(g));
   }
   return groups;
 }
 
+// A group round a feature is swept along the direction its surfaces run, from the planar
+// surfaces about it facing back to those facing along (when there are both).
+void sweep_round_the_feature(const MedialSummary& summary, const SurfaceRuns& runs, MedialGroup& g) {
+  std::vector<std::string> surfaces;
+  for (int s : g.sheets) add_surfaces(surfaces, summary.sheets[s]);
+  const auto along = common_run(runs, surfaces);
+  if (!along) return;
+  const std::set<int> mine(g.sheets.begin(), g.sheets.end());
+  std::vector<std::string> back, ahead;
+  for (const auto& c : summary.curves) {
+    if (std::none_of(c.sheets.begin(), c.sheets.end(), [&](int s) { return mine.count(s) > 0; })) continue;
+    for (const auto& e : c.entities) {
+      const auto run = runs.find(e);
+      if (run == runs.end() || run->second.kind != SurfaceRun::Kind::Plane) continue;
+      const auto& n = run->second.direction;
+      const double facing = n[0] * (*along)[0] + n[1] * (*along)[1] + n[2] * (*along)[2];
+      if (std::abs(facing) > 1 - 1e-6) add_once(facing < 0 ? back : ahead, e);
+    }
+  }
+  if (back.empty() || ahead.empty()) return;
+  g.source_faces = back, g.target_faces = ahead, g.sweep_direction = *along;
+}
+
 }  // namespace
+
+std::optional<std::array<double, 3>> common_run(const SurfaceRuns& runs, const std::vector<std::string>& surfaces) {
+  using V = std::array<double, 3>;
+  auto dot = [](const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
+  auto cross = [](const V& a, const V& b) {
+    return V{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+  };
+  constexpr double kSquare = 1e-6;  // |cos| under this: square
+  std::vector<V> normals;
+  std::optional<V> axis;
+  for (const auto& e : surfaces) {
+    const auto run = runs.find(e);
+    if (run == runs.end() || run->second.kind == SurfaceRun::Kind::Other) return std::nullopt;
+    const V& d = run->second.direction;
+    if (run->second.kind == SurfaceRun::Kind::Plane) normals.push_back(d);
+    else if (axis && std::abs(dot(*axis, d)) < 1 - kSquare) return std::nullopt;
+    else axis = d;
+  }
+  V d{};
+  if (axis) {
+    d = *axis;
+  } else {
+    for (std::size_t i = 1; i < normals.size() && dot(d, d) == 0; ++i)
+      if (const V c = cross(normals[0], normals[i]); dot(c, c) > 1e-6) d = c;
+    if (dot(d, d) == 0) return std::nullopt;  // parallel planes run along a whole plane of directions
+  }
+  const double length = std::sqrt(dot(d, d));
+  for (auto& x : d) x /= length;
+  for (const auto& n : normals)
+    if (std::abs(dot(n, d)) > kSquare) return std::nullopt;
+  return d;
+}
 
 std::vector<std::string> linking_faces(const MedialSummary& summary, const MedialGroup& group) {
   std::set<int> mine(group.sheets.begin(), group.sheets.end());
@@ -72,13 +146,13 @@ std::vector<std::string> linking_faces(const MedialSummary& summary, const Media
   return out;
 }
 
-void group_medial_sheets(MedialSummary& summary) {
+void group_medial_sheets(MedialSummary& summary, const SurfaceRuns& runs) {
   auto& sheets = summary.sheets;
   for (auto& s : sheets) s.sides = 0;
   for (const auto& c : summary.curves)
     for (int s : c.sheets) ++sheets[s].sides;
 
-  auto groups = two_manifold_groups(summary);
+  auto groups = two_manifold_groups(summary, runs);
   std::vector<int> group_of(sheets.size(), -1);
   for (int g = 0; g < int(groups.size()); ++g)
     for (int s : groups[g].sheets) group_of[s] = g;
@@ -122,6 +196,10 @@ void group_medial_sheets(MedialSummary& summary) {
       m.n_junctions.erase(std::unique(m.n_junctions.begin(), m.n_junctions.end()), m.n_junctions.end());
     }
     sides_of_sweep(sheets, m);
+    m.round_a_feature = m.kind == "two_manifold" && std::any_of(groups.begin(), groups.end(), [&](const MedialGroup& g) {
+      return g.round_a_feature && g.sheets.front() == m.sheets.front();
+    });
+    if (m.round_a_feature) sweep_round_the_feature(summary, runs, m);
   }
   summary.groups = std::move(merged);
 

@@ -131,11 +131,36 @@ double smallest_radius(const TopoDS_Shape& solid) {
   return r;
 }
 
+// What each surface that defines a sheet runs along (core/medial_grouping.hpp).
+SurfaceRuns surface_runs(const Model& model, const MedialSummary& summary) {
+  SurfaceRuns runs;
+  const auto& impl = model.impl();
+  for (const auto& sheet : summary.sheets)
+    for (const auto* e : {&sheet.entity_a, &sheet.entity_b}) {
+      if (e->rfind("surface ", 0) != 0 || runs.count(*e)) continue;
+      SurfaceRun& run = runs[*e];
+      const TopoDS_Shape shape = impl.ids.find(EntityKind::Surface, std::stoi(e->substr(8)), impl.compound());
+      if (shape.IsNull()) continue;
+      BRepAdaptor_Surface surface(TopoDS::Face(shape), false);
+      if (surface.GetType() == GeomAbs_Plane) {
+        gp_Dir n = surface.Plane().Axis().Direction();
+        if (shape.Orientation() == TopAbs_REVERSED) n.Reverse();
+        run = {SurfaceRun::Kind::Plane, {n.X(), n.Y(), n.Z()}};
+      } else if (surface.GetType() == GeomAbs_Cylinder) {
+        const gp_Dir a = surface.Cylinder().Axis().Direction();
+        run = {SurfaceRun::Kind::Cylinder, {a.X(), a.Y(), a.Z()}};
+      }
+    }
+  return runs;
+}
+
 // The sweep direction of each group: a two-manifold group's from its largest sheet's source
 // surface inwards; a non-manifold group's along its N-junction, from the surface at its start to
-// the one at its end, which are then its source and target.
+// the one at its end, which are then its source and target. (A group round a feature has its
+// direction from the grouping.)
 void orient_sweeps(const Model& model, MedialSummary& summary) {
   for (auto& g : summary.groups) {
+    if (g.round_a_feature && g.sweep_direction != std::array<double, 3>{}) continue;
     if (g.kind == "non_manifold") {
       const auto& line = summary.curves[g.n_junctions.front()].polyline;
       if (line.size() < 2) continue;
@@ -330,7 +355,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   if (summary.trimmed_sheets() == 0 && !summary.sheets.empty()) summary.degenerate.push_back({"no_trimmed_sheet", {}, {}});
   const auto computed = std::chrono::steady_clock::now();
   summary.seconds_medial = std::chrono::duration<double>(computed - sampled).count();
-  group_medial_sheets(summary);
+  group_medial_sheets(summary, surface_runs(model, summary));
   orient_sweeps(model, summary);
   for (auto& g : summary.groups) g.linking_faces = linking_faces(summary, g);
   summary.seconds_grouping = std::chrono::duration<double>(std::chrono::steady_clock::now() - computed).count();

@@ -51,6 +51,7 @@ struct MedialGroup {
   std::vector<std::string> linking_faces;   // the other surfaces around it: the sweep's sides
   std::array<double, 3> sweep_direction{};  // unit; from the sources towards the targets
   std::vector<int> n_junctions;             // indices into MedialSummary::curves
+  bool round_a_feature = false;  // joined where flaps meet (sheets round a hole), swept along it
 };
 
 // A junction curve by the part it plays (seed 000, section 5.1): an M-junction splits different

@@ -6,6 +6,8 @@
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <gtest/gtest.h>
+
+#include <set>
 #include <unistd.h>
 
 #include <filesystem>
@@ -111,6 +113,30 @@ TEST(CutSuggestions, TheTwoHoleBlockIsCutBetweenItsHolesAndThroughTheTouchingSit
   }
   EXPECT_EQ(cutting, commands);
   fs::remove_all(dir);
+}
+
+TEST(CutSuggestions, TheTwoHoleBlockIsTwoRegionsRoundItsHolesWithTheCutBetweenThemFirst) {
+  const Model model = make_two_hole_block();
+  const auto m = medial_object(model, 1);
+  // Round each hole, its sheets to the block's sides are one region swept along its axis, from
+  // one of the hole's ends to the other; the sheet between the holes is a third group.
+  std::vector<const MedialGroup*> regions;
+  for (const auto& g : m.groups)
+    if (g.round_a_feature) regions.push_back(&g);
+  ASSERT_EQ(regions.size(), 2u);
+  ASSERT_EQ(m.groups.size(), 3u);
+  std::set<int> axes;
+  for (const auto* g : regions) {
+    EXPECT_EQ(g->sheets.size(), 3u);
+    ASSERT_EQ(g->source_faces.size(), 1u);
+    ASSERT_EQ(g->target_faces.size(), 1u);
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(g->sweep_direction[k]) > 1 - 1e-9) axes.insert(k);
+  }
+  EXPECT_EQ(axes, (std::set<int>{1, 2}));  // the holes run along y and z
+  const auto cuts = suggest_cuts(model, m);
+  ASSERT_FALSE(cuts.empty());
+  EXPECT_EQ(cuts.front().kind, "separating_sheet");
 }
 
 TEST(CutSuggestions, ABoxHasNothingToCut) {

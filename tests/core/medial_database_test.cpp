@@ -39,7 +39,9 @@ TEST(MedialDatabase, MapsTheBoxsCentreSheetToItsGroupCurvesAndFacesBothWays) {
     for (int c : centre->curves) EXPECT_TRUE(has(db.of_brep.at(e).curves, c)) << e << " curve " << c;
   }
   for (const auto& f : db.faces)
-    if (f.flap) EXPECT_EQ(f.group, 0);
+    if (f.flap) {
+      EXPECT_EQ(f.group, 0);
+    }
 }
 
 }  // namespace

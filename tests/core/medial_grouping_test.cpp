@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hexpen::core {
 namespace {
 
@@ -70,6 +72,80 @@ TEST(MedialGrouping, ValenceTwoCurvesJoinSheetsLargestFirst) {
   // other side "surface 1" is a target.
   EXPECT_EQ(m.groups[0].source_faces, (std::vector<std::string>{"surface 2"}));
   EXPECT_EQ(m.groups[0].target_faces, (std::vector<std::string>{"surface 3", "surface 1"}));
+}
+
+// A block with a hole along y (surface 7) beside a hole along z (surface 8), as the medial
+// object draws it: round the y hole, sheets to the top (3), the bottom (5) and the end (6),
+// meeting where the block's corner flaps end; round the z hole, sheets to the sides 1, 2 and 4;
+// between the holes, the sheet from one to the other. Faces 2 and 4 (y = 0, y = 60) are the y
+// hole's ends, 5 and 3 (z = 0, z = 40) the z hole's.
+MedialSummary block_with_crossing_holes() {
+  MedialSummary m;
+  m.sheets = {sheet("surface 3", "surface 7", 6), sheet("surface 5", "surface 7", 6), sheet("surface 6", "surface 7", 5),
+              sheet("surface 1", "surface 8", 6), sheet("surface 2", "surface 8", 5), sheet("surface 4", "surface 8", 5),
+              sheet("surface 7", "surface 8", 4),
+              sheet("surface 3", "surface 6", 1, true), sheet("surface 5", "surface 6", 1, true),
+              sheet("surface 1", "surface 2", 1, true), sheet("surface 1", "surface 4", 1, true),
+              sheet("surface 3", "surface 8", 1, true), sheet("surface 2", "surface 7", 1, true)};
+  auto add = [&](std::vector<int> sheets, std::vector<std::string> entities) {
+    m.curves.push_back(curve(std::move(sheets)));
+    m.curves.back().entities = std::move(entities);
+  };
+  add({0, 2, 7}, {"surface 3", "surface 6", "surface 7", "surface 2", "surface 4"});  // the corner flaps' ends
+  add({1, 2, 8}, {"surface 5", "surface 6", "surface 7", "surface 2", "surface 4"});
+  add({3, 4, 9}, {"surface 1", "surface 2", "surface 8", "surface 5", "surface 3"});
+  add({3, 5, 10}, {"surface 1", "surface 4", "surface 8", "surface 5", "surface 3"});
+  add({0, 6, 11}, {"surface 3", "surface 7", "surface 8"});  // where the sheet between the holes meets them
+  add({4, 6, 12}, {"surface 2", "surface 7", "surface 8"});
+  return m;
+}
+
+SurfaceRuns block_runs() {
+  using K = SurfaceRun::Kind;
+  return {{"surface 1", {K::Plane, {1, 0, 0}}},  {"surface 6", {K::Plane, {-1, 0, 0}}},
+          {"surface 2", {K::Plane, {0, -1, 0}}}, {"surface 4", {K::Plane, {0, 1, 0}}},
+          {"surface 5", {K::Plane, {0, 0, -1}}}, {"surface 3", {K::Plane, {0, 0, 1}}},
+          {"surface 7", {K::Cylinder, {0, 1, 0}}}, {"surface 8", {K::Cylinder, {0, 0, 1}}}};
+}
+
+TEST(MedialGrouping, SheetsRoundAHoleJoinWhereFlapsMeetThemAndSweepAlongItsAxis) {
+  auto m = block_with_crossing_holes();
+  group_medial_sheets(m, block_runs());
+  ASSERT_EQ(m.groups.size(), 3u);  // round the y hole, round the z hole, and the sheet between
+  EXPECT_EQ(m.groups[0].sheets, (std::vector<int>{0, 2, 1}));
+  EXPECT_TRUE(m.groups[0].round_a_feature);
+  EXPECT_EQ(m.groups[0].source_faces, (std::vector<std::string>{"surface 2"}));  // from y = 0
+  EXPECT_EQ(m.groups[0].target_faces, (std::vector<std::string>{"surface 4"}));  // to y = 60
+  EXPECT_NEAR(std::abs(m.groups[0].sweep_direction[1]), 1, 1e-12);
+  EXPECT_EQ(m.groups[1].sheets, (std::vector<int>{3, 4, 5}));
+  EXPECT_EQ(m.groups[1].source_faces, (std::vector<std::string>{"surface 5"}));
+  EXPECT_EQ(m.groups[1].target_faces, (std::vector<std::string>{"surface 3"}));
+  // The sheet between the holes runs along neither axis: its own group, split off by M-junctions.
+  EXPECT_EQ(m.groups[2].sheets, (std::vector<int>{6}));
+  EXPECT_FALSE(m.groups[2].round_a_feature);
+  ASSERT_EQ(m.junctions.size(), 2u);
+  for (const auto& j : m.junctions) EXPECT_EQ(j.kind, 'M');
+}
+
+TEST(MedialGrouping, WithoutTheSurfacesOnlySmoothCurvesJoin) {
+  auto m = block_with_crossing_holes();
+  group_medial_sheets(m);
+  EXPECT_EQ(m.groups.size(), 7u);
+  for (const auto& g : m.groups) EXPECT_FALSE(g.round_a_feature);
+}
+
+TEST(MedialGrouping, SurfacesRunAlongOneDirectionOrNone) {
+  const auto runs = block_runs();
+  const auto y = common_run(runs, {"surface 3", "surface 6", "surface 7"});
+  ASSERT_TRUE(y);
+  EXPECT_NEAR(std::abs((*y)[1]), 1, 1e-12);
+  const auto x = common_run(runs, {"surface 3", "surface 4"});  // two planes: along their line
+  ASSERT_TRUE(x);
+  EXPECT_NEAR(std::abs((*x)[0]), 1, 1e-12);
+  EXPECT_FALSE(common_run(runs, {"surface 7", "surface 8"}));  // crossing axes
+  EXPECT_FALSE(common_run(runs, {"surface 3", "surface 5"}));  // parallel planes: a whole plane of directions
+  EXPECT_FALSE(common_run(runs, {"surface 2", "surface 7"}));  // a plane across the axis
+  EXPECT_FALSE(common_run(runs, {"surface 3", "curve 9"}));    // a concave curve defines it
 }
 
 }  // namespace
