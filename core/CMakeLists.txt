@@ -35,6 +35,7 @@ hexpen_library(hexpen_core
   mesh_import.cpp
   quad_smoothing.cpp
   submap.cpp
+  ring_mesh.cpp
   sweep_mesher.cpp
   mesh_export.cpp
   PRIVATE hexpen_occt CGAL::CGAL Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}

@@ -36,6 +36,7 @@
 #include "core/model_impl.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
+#include "core/ring_mesh.hpp"
 #include "core/submap.hpp"
 
 namespace hexpen::core {
@@ -274,8 +275,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // A quad mesh of one planar face, smoothed: a structured grid when the face maps, a submapped one
 // when the face submaps with its worst quad over 0.9 (core/submap.hpp), else the best of the
-// submapped grid, Gmsh's quads, and Gmsh's quads split from a mesh twice as coarse. The split
-// one has fewer irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963,
+// submapped grid, the ring round a single hole (core/ring_mesh.hpp: the demo's block halves,
+// mean 0.931 -> 0.952), Gmsh's quads, and Gmsh's quads split from a mesh twice as coarse. The
+// split one has fewer irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963,
 // mal_ecrou 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into
 // a quad with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up
 // to 0.5, then whose mean is, is kept.
@@ -304,6 +306,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   candidates.push_back(rated(quad_mesh_face(face, size, name)));
   if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
   if (submap) candidates.push_back(std::move(*submap));
+  if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
