@@ -281,7 +281,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // mal_ecrou 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into
 // a quad with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up
 // to 0.5, then whose mean is, is kept.
-QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal) {
+QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal,
+                          bool rings) {
   auto smoothed = [&](QuadMesh m) {
     orient_planar_quads(m.nodes, m.quads, normal);
     std::vector<bool> fixed(m.nodes.size(), false);
@@ -306,7 +307,8 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   candidates.push_back(rated(quad_mesh_face(face, size, name)));
   if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
   if (submap) candidates.push_back(std::move(*submap));
-  if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
+  if (rings)
+    if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
@@ -378,7 +380,8 @@ QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int 
   return part;
 }
 
-SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance, EndMeshes& meshed) {
+SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance, EndMeshes& meshed,
+                       bool rings) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
   const std::string name = surface_name(ids, plan.sources[0]);
   const gp_Vec up = gp_Vec(plan.direction) * plan.verdict.height;
@@ -397,7 +400,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end())
       out.mesh = reused_mesh(at->second, source, -up);
     else
-      out.mesh = planar_face_mesh(source, size, name, normal);
+      out.mesh = planar_face_mesh(source, size, name, normal, rings);
     orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
     out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, source));
     out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, target));
@@ -427,7 +430,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
   int piece = 0;
   for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next(), ++piece) {
     const TopoDS_Face face = TopoDS::Face(ex.Current());
-    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal);
+    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal, rings);
     // Only a piece's boundary nodes can be another piece's.
     std::vector<int> id(m.nodes.size(), -1);
     for (const auto& seg : m.boundary)
@@ -456,9 +459,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
 }
 
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
-                        NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds) {
+                        NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
+                        bool rings) {
   const auto start = std::chrono::steady_clock::now();
-  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance(), meshed);
+  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
   for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
@@ -611,7 +615,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       // left out; the others are still meshed.
       VolumeMesh vm;
       try {
-        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, meshed, r.seconds_surfaces);
+        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();
@@ -665,6 +669,17 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     r.nonconformal_surfaces += !conformal;
   }
   for (auto& [surface, list] : sides) r.mesh.side_sets.push_back({surface, std::move(list)});
+  // A ring round a hole has as many nodes round it as its outline; when the hole's surface is
+  // shared (a pin in it), the other side's count differs: then again without rings.
+  if (r.nonconformal_surfaces > 0 && options.rings) {
+    MeshOptions without = options;
+    without.rings = false;
+    MeshResult again = mesh_model(model, without);
+    if (again.nonconformal_surfaces < r.nonconformal_surfaces) {
+      again.seconds = seconds_since(start);
+      return again;
+    }
+  }
   r.seconds = seconds_since(start);
   return r;
 }

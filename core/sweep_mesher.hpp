@@ -36,6 +36,8 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id);
 
 struct MeshOptions {
   double size = 0;  // target edge length; 0: automatic (about 2000 hexes for the whole model)
+  bool rings = true;  // may mesh ends with one hole as a ring (mesh_model retries without when
+                      // that leaves a shared surface nonconformal)
 };
 
 struct VolumeMeshReport {

@@ -1,5 +1,7 @@
 #include "core/sweep_mesher.hpp"
 
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
 #include <gtest/gtest.h>
 #include <gmsh.h>
 #include <exodusII.h>
@@ -363,6 +365,33 @@ TEST(SweepMesher, StackedVolumesMeshTheirCommonFaceOnce) {
     }
     ASSERT_LE(n, 2);
   }
+}
+
+TEST(SweepMesher, APinInAHoleSharesItsCylinderConformally) {
+  // A plate with a hole and the pin that fills it, merged: the plate's end face would get a ring
+  // round the hole with as many nodes as its outline, the pin's end disc as many as its circle
+  // alone; meshing retries without rings, so the shared cylinder matches.
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(30, 30, 10).Shape();
+  const TopoDS_Shape pin = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(15, 15, 0), gp::DZ()), 9, 10).Shape();
+  TopoDS_Compound both;
+  BRep_Builder builder;
+  builder.MakeCompound(both);
+  builder.Add(both, BRepAlgoAPI_Cut(box, pin).Shape());
+  builder.Add(both, pin);
+  const auto step = temp_file("pin.step");
+  export_step(model_from_shape(both), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  s.execute("imprint volume all");
+  s.execute("merge volume all");
+  ASSERT_EQ(s.model().volumes().size(), 2u);
+  MeshOptions o;
+  o.size = 2;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.mesh.blocks.size(), 2u);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
 }
 
 TEST(SweepMesher, AnImprintedLinkingFaceGetsTheSidesOfTheLayersOnIt) {
