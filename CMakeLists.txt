@@ -60,6 +60,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED CONFIG)
+# TBB lets CGAL build the medial object's Delaunay triangulation on every core.
+find_package(TBB REQUIRED CONFIG)
+include(CGAL_TBB_support)
 # Gmsh (quad meshing of source faces) and Exodus II (mesh export) ship no CMake config in Debian.
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)

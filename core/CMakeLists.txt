@@ -38,5 +38,5 @@ hexpen_library(hexpen_core
   ring_mesh.cpp
   sweep_mesher.cpp
   mesh_export.cpp
-  PRIVATE hexpen_occt CGAL::CGAL Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
+  PRIVATE hexpen_occt CGAL::CGAL CGAL::TBB_support Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
 )

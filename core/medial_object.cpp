@@ -333,7 +333,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   const auto sampled = std::chrono::steady_clock::now();
   summary.seconds_sampling = std::chrono::duration<double>(sampled - start).count();
 
-  const MedialResult mo = medial_from_samples(samples, faces_of_edge, convex_neighbours, h);
+  const MedialResult mo = medial_from_samples(samples, faces_of_edge, convex_neighbours, h, options.threads);
   auto entity = [](int label) {
     return label >= kEdgeLabel ? "curve " + std::to_string(label - kEdgeLabel) : "surface " + std::to_string(label);
   };

@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +21,10 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_3<int, K>;
 using Cb = CGAL::Triangulation_cell_base_with_info_3<int, K, CGAL::Delaunay_triangulation_cell_base_3<K>>;
-using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb>;
+// Parallel_tag: the triangulation is built on every core (TBB); it is the same triangulation
+// however many threads build it, but its cells lie in memory in a different order each time,
+// so everything below goes by a canonical order of the cells, never by CGAL's.
+using Tds = CGAL::Triangulation_data_structure_3<Vb, Cb, CGAL::Parallel_tag>;
 using Delaunay = CGAL::Delaunay_triangulation_3<K, Tds>;
 using Point = K::Point_3;
 using Vec = K::Vector_3;
@@ -111,14 +115,20 @@ void in_owner_order(const std::vector<List>& lists, Emit&& emit) {
 
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
                                  const std::map<int, std::vector<int>>& faces_of_edge,
-                                 const std::set<std::pair<int, int>>& convex_neighbours, double h) {
+                                 const std::set<std::pair<int, int>>& convex_neighbours, double h,
+                                 unsigned threads) {
+  const unsigned parts = threads > 0 ? threads : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  const tbb::global_control tbb_threads(tbb::global_control::max_allowed_parallelism, parts);
   MedialResult result;
   result.samples = samples.size();
   std::vector<std::pair<Point, int>> points;
   points.reserve(samples.size());
   for (int i = 0; i < int(samples.size()); ++i)
     points.push_back({Point(samples[i].point[0], samples[i].point[1], samples[i].point[2]), i});
-  Delaunay dt(points.begin(), points.end());
+  CGAL::Bbox_3 bbox;
+  for (const auto& p : points) bbox += p.first.bbox();
+  Delaunay::Lock_data_structure locks(bbox, 50);  // CGAL's suggested grid of 50^3 locks
+  Delaunay dt(points.begin(), points.end(), &locks);
 
   // Cells whose circumscribed ball is (nearly) inscribed in the solid: the medial balls.
   struct Ball {
@@ -126,18 +136,27 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     double radius = 0;
   };
   // Each cell's ball on two threads (a radius of -1 for a cell not kept), then numbered in the
-  // cells' order.
+  // canonical order of the kept cells: by their samples' indices, lowest first.
   std::vector<Delaunay::Cell_handle> cells;
   cells.reserve(dt.number_of_finite_cells());
   for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) cells.push_back(c);
   result.cells = cells.size();
-  const unsigned parts = std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  // A cell's vertex slots in the order of their samples' indices: the slots themselves depend
+  // on how the triangulation was built.
+  auto slots_of = [](Delaunay::Cell_handle c) {
+    std::array<int, 4> slot{0, 1, 2, 3};
+    std::sort(slot.begin(), slot.end(), [&](int a, int b) { return c->vertex(a)->info() < c->vertex(b)->info(); });
+    return slot;
+  };
   std::vector<Ball> ball_of(cells.size());
+  std::vector<std::array<int, 4>> key_of(cells.size());  // a cell's samples' indices, ascending
   auto balls_of_cells = [&](unsigned part) {
     for (std::size_t k = part; k < cells.size(); k += parts) {
       const auto c = cells[k];
-      const Point centre = dt.dual(c);
-      const double r = std::sqrt(CGAL::squared_distance(centre, c->vertex(0)->point()));
+      const auto slot = slots_of(c);  // the centre's rounding follows the corners' order
+      const Point centre = CGAL::circumcenter(c->vertex(slot[0])->point(), c->vertex(slot[1])->point(),
+                                              c->vertex(slot[2])->point(), c->vertex(slot[3])->point());
+      const double r = std::sqrt(CGAL::squared_distance(centre, c->vertex(slot[0])->point()));
       bool inscribed = true;
       for (int i = 0; i < 4 && inscribed; ++i) {
         const auto& s = samples[c->vertex(i)->info()];
@@ -146,15 +165,36 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
         inscribed = d.x() * s.normal[0] + d.y() * s.normal[1] + d.z() * s.normal[2] >= kInscribed * r;
       }
       ball_of[k] = {centre, inscribed ? r : -1};
+      for (int i = 0; i < 4; ++i) key_of[k][i] = c->vertex(slot[i])->info();
     }
   };
   on_threads(parts, balls_of_cells);
+  // The kept cells sorted by their keys: bucketed by their lowest sample, then sorted within
+  // each bucket (a few cells).
+  std::vector<std::size_t> bucket_start(samples.size() + 1, 0);
+  for (std::size_t k = 0; k < cells.size(); ++k)
+    if (ball_of[k].radius >= 0) ++bucket_start[key_of[k][0] + 1];
+  std::partial_sum(bucket_start.begin(), bucket_start.end(), bucket_start.begin());
+  std::vector<std::size_t> order(bucket_start.back());
+  {
+    std::vector<std::size_t> next(bucket_start.begin(), bucket_start.end() - 1);
+    for (std::size_t k = 0; k < cells.size(); ++k)
+      if (ball_of[k].radius >= 0) order[next[key_of[k][0]]++] = k;
+  }
+  for (std::size_t b = 0; b + 1 < bucket_start.size(); ++b)
+    std::sort(order.begin() + bucket_start[b], order.begin() + bucket_start[b + 1],
+              [&](std::size_t x, std::size_t y) { return key_of[x] < key_of[y]; });
   std::vector<Ball> balls;
-  for (std::size_t k = 0; k < cells.size(); ++k) {
-    cells[k]->info() = ball_of[k].radius >= 0 ? int(balls.size()) : -1;
-    if (ball_of[k].radius >= 0) balls.push_back(ball_of[k]);
+  std::vector<Delaunay::Cell_handle> cell_of_ball;  // the kept cells in their balls' order
+  balls.reserve(order.size()), cell_of_ball.reserve(order.size());
+  for (auto& c : cells) c->info() = -1;
+  for (std::size_t k : order) {
+    cells[k]->info() = int(balls.size());
+    balls.push_back(ball_of[k]);
+    cell_of_ball.push_back(cells[k]);
   }
   std::vector<Ball>().swap(ball_of);
+  std::vector<std::array<int, 4>>().swap(key_of);
   result.kept_cells = balls.size();
   auto kept = [&](Delaunay::Cell_handle c) { return !dt.is_infinite(c) && c->info() >= 0; };
   auto label = [&](Delaunay::Vertex_handle v) { return samples[v->info()].label; };
@@ -172,8 +212,9 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     int a, b;  // labels
     double area = 0, rmin = 0, rmax = 0;
     Point centre;
-    std::size_t ring_begin = 0, ring_size = 0;  // its ball centres in `rings`
+    std::size_t ring_begin = 0, ring_size = 0;  // its ball centres in its list's `rings`
     std::uint64_t edge = 0;                     // pair_key of its Delaunay edge's samples
+    const Point* ring = nullptr;                // its ball centres, once the lists are merged
   };
   static constexpr int kEdge[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
   struct FacetList {
@@ -181,11 +222,12 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     std::vector<Point> rings;
     std::vector<int> owners;  // the owner cell's ball index of each facet, for merging in order
   };
-  auto facets_of_cells = [&](unsigned part, unsigned parts, FacetList& out) {
-    for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
-      const int own = cell->info();
-      if (own < 0 || unsigned(own) % parts != part) continue;
-      for (const auto& [i0, i1] : kEdge) {
+  auto facets_of_cells = [&](unsigned part, FacetList& out) {
+    for (std::size_t own = part; own < cell_of_ball.size(); own += parts) {
+      const auto cell = cell_of_ball[own];
+      const auto slot = slots_of(cell);
+      for (const auto& [e0, e1] : kEdge) {
+        const int i0 = slot[e0], i1 = slot[e1];
         const auto v0 = cell->vertex(i0), v1 = cell->vertex(i1);
         const int la = label(v0), lb = label(v1);
         const auto &s0 = samples[v0->info()], &s1 = samples[v1->info()];
@@ -201,7 +243,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
         std::size_t ring_size = 0;
         auto circ = dt.incident_cells(e), done = circ;
         do {
-          if (!kept(circ) || circ->info() < own) owner = false;
+          if (!kept(circ) || circ->info() < int(own)) owner = false;
           ++ring_size;
         } while (owner && ++circ != done);
         if (!owner || ring_size < 3) continue;
@@ -221,25 +263,21 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
         f.area = 0.5 * std::sqrt(area.squared_length());
         f.centre = CGAL::ORIGIN + mid / double(ring_size);
         out.facets.push_back(f);
-        out.owners.push_back(own);
+        out.owners.push_back(int(own));
       }
     }
   };
   std::vector<FacetList> lists(parts);
-  on_threads(parts, [&](unsigned part) { facets_of_cells(part, parts, lists[part]); });
-  std::vector<Facet> facets;
-  std::vector<Point> rings;
+  on_threads(parts, [&](unsigned part) { facets_of_cells(part, lists[part]); });
+  std::vector<Facet> facets;  // their rings stay in the lists
   {
-    std::size_t total = 0, points = 0;
-    for (const auto& l : lists) total += l.facets.size(), points += l.rings.size();
-    facets.reserve(total), rings.reserve(points);
+    std::size_t total = 0;
+    for (const auto& l : lists) total += l.facets.size();
+    facets.reserve(total);
   }
   in_owner_order(lists, [&](const FacetList& list, std::size_t i) {
-    Facet f = list.facets[i];
-    const Point* ring = list.rings.data() + f.ring_begin;
-    f.ring_begin = rings.size();
-    rings.insert(rings.end(), ring, ring + f.ring_size);
-    facets.push_back(f);
+    facets.push_back(list.facets[i]);
+    facets.back().ring = list.rings.data() + facets.back().ring_begin;
   });
   std::unordered_map<std::uint64_t, int> facet_of_edge;  // by sample indices
   facet_of_edge.reserve(facets.size());
@@ -254,25 +292,25 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     Delaunay::Cell_handle cells[2];
     std::array<int, 3> samples;  // the triangle's corners: where its balls touch the boundary
   };
-  // Each triangle between two kept cells once, from the cell with the lower ball index: the
-  // cells' order, where CGAL's facet iterator goes by the cells' addresses, which change from
-  // run to run (and with them the junctions' order and the curves' numbers). The cells are shared
-  // out among the threads as for the facets; the junctions are merged back in their cells' order.
+  // Each triangle between two kept cells once, from the cell with the lower ball index (CGAL's
+  // facet iterator goes by the cells' addresses, which change from run to run, and with them the
+  // junctions' order and the curves' numbers). The cells are shared out among the threads as for
+  // the facets; the junctions are merged back in their cells' order.
   struct TriangleList {
     std::vector<std::pair<int, int>> unite;  // facets of one sheet across a triangle
     std::vector<Junction> junctions;
     std::vector<int> owners;  // the ball index of each junction's first cell
   };
   auto triangles_of_cells = [&](unsigned part, TriangleList& out) {
-    for (auto cell = dt.finite_cells_begin(); cell != dt.finite_cells_end(); ++cell) {
-      const int own = cell->info();
-      if (own < 0 || unsigned(own) % parts != part) continue;
-      for (int opposite = 0; opposite < 4; ++opposite) {
+    for (std::size_t own = part; own < cell_of_ball.size(); own += parts) {
+      const auto cell = cell_of_ball[own];
+      const auto slot = slots_of(cell);
+      for (int opposite : slot) {
         const auto other = cell->neighbor(opposite);
-        if (!kept(other) || other->info() < own) continue;
+        if (!kept(other) || other->info() < int(own)) continue;
         std::array<Delaunay::Vertex_handle, 3> v;
         for (int i = 0, k = 0; i < 4; ++i)
-          if (i != opposite) v[k++] = cell->vertex(i);
+          if (slot[i] != opposite) v[k++] = cell->vertex(slot[i]);
         std::array<int, 3> e;
         for (int i = 0; i < 3; ++i) {
           const auto it = facet_of_edge.find(pair_key(v[i]->info(), v[(i + 1) % 3]->info()));
@@ -285,7 +323,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
         std::array<int, 3> l{label(v[0]), label(v[1]), label(v[2])};
         if (l[0] != l[1] && l[1] != l[2] && l[0] != l[2]) {
           out.junctions.push_back({e, l, {cell, other}, {v[0]->info(), v[1]->info(), v[2]->info()}});
-          out.owners.push_back(own);
+          out.owners.push_back(int(own));
         }
       }
     }
@@ -297,18 +335,20 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (const auto& [a, b] : l.unite) sheets.unite(a, b);
   std::vector<Junction> junctions;
   in_owner_order(triangle_lists, [&](const TriangleList& list, std::size_t i) { junctions.push_back(list.junctions[i]); });
-  std::map<int, int> sheet_index;
+  std::vector<int> sheet_index(facets.size(), -1);  // by the facets' root
   std::vector<MedialSheet> all_sheets;
   for (int i = 0; i < int(facets.size()); ++i) {
-    const int root = sheets.find(i);
-    auto [it, fresh] = sheet_index.try_emplace(root, int(all_sheets.size()));
-    if (fresh) all_sheets.push_back({facets[i].a, facets[i].b, 0, 0, 1e300, 0, {0, 0, 0}, false, {}});
-    auto& s = all_sheets[it->second];
+    int& index = sheet_index[sheets.find(i)];
+    if (index < 0) {
+      index = int(all_sheets.size());
+      all_sheets.push_back({facets[i].a, facets[i].b, 0, 0, 1e300, 0, {0, 0, 0}, false, {}});
+    }
+    auto& s = all_sheets[index];
     s.facets += 1;
     s.area += facets[i].area;
     s.min_radius = std::min(s.min_radius, facets[i].rmin), s.max_radius = std::max(s.max_radius, facets[i].rmax);
     for (int c = 0; c < 3; ++c) s.centre[c] += facets[i].area * (facets[i].centre[c]);
-    const Point* ring = rings.data() + facets[i].ring_begin;
+    const Point* ring = facets[i].ring;
     auto corner = [](const Point& p) { return std::array<float, 3>{float(p.x()), float(p.y()), float(p.z())}; };
     for (std::size_t k = 1; k + 1 < facets[i].ring_size; ++k)
       s.triangles.insert(s.triangles.end(), {corner(ring[0]), corner(ring[k]), corner(ring[k + 1])});
@@ -325,9 +365,9 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (auto& c : s.centre) c /= s.area;
     s.flap = convex_neighbours.count(std::minmax(s.label_a, s.label_b)) > 0 || s.min_radius < 1.5 * h;
     final_index[i] = int(result.sheets.size());
-    result.sheets.push_back(s);
+    result.sheets.push_back(std::move(s));
   }
-  auto sheet_of_facet = [&](int facet) { return facet < 0 ? -1 : final_index[sheet_index.at(sheets.find(facet))]; };
+  auto sheet_of_facet = [&](int facet) { return facet < 0 ? -1 : final_index[sheet_index[sheets.find(facet)]]; };
 
   // Junction curves: Voronoi edges of three-label triangles, joined through the cells they share.
   std::map<std::pair<std::array<int, 3>, int>, int> curve_of;  // (labels, cell) -> junction
@@ -402,11 +442,10 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
 
   // Medial vertices: kept cells touching four entities, clustered by their labels and adjacency.
   std::vector<Delaunay::Cell_handle> four;
-  for (auto c = dt.finite_cells_begin(); c != dt.finite_cells_end(); ++c) {
-    if (c->info() < 0) continue;
-    std::set<int> l;
-    for (int i = 0; i < 4; ++i) l.insert(label(c->vertex(i)));
-    if (l.size() == 4) four.push_back(c);
+  for (const auto c : cell_of_ball) {
+    std::array<int, 4> l{label(c->vertex(0)), label(c->vertex(1)), label(c->vertex(2)), label(c->vertex(3))};
+    std::sort(l.begin(), l.end());
+    if (std::adjacent_find(l.begin(), l.end()) == l.end()) four.push_back(c);
   }
   std::map<Delaunay::Cell_handle, int> index_of;
   for (int i = 0; i < int(four.size()); ++i) index_of[four[i]] = i;

@@ -13,6 +13,7 @@
 #include <algorithm>
 
 #include "core/model_impl.hpp"
+#include "core/two_hole_block.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -130,6 +131,34 @@ TEST(MedialObject, LBlock) {
   // four-entity cell are joined again) and 10 (four-entity cells near the concave edge's ends).
   EXPECT_NEAR(m.curves_by_valence()[3], 21, 1);
   EXPECT_LE(m.vertices, 10);
+}
+
+// The triangulation's cells lie in memory in a different order for every number of threads
+// that builds it; the medial object must not follow them. The block's faces are sampled on
+// grids, whose cospherical samples are where a different order would show.
+TEST(MedialObject, IsTheSameOnOneThreadOrTwo) {
+  const Model model = make_two_hole_block();
+  MedialOptions one, two;
+  one.threads = 1, two.threads = 2;
+  const auto a = medial_object(model, 1, one), b = medial_object(model, 1, two);
+  ASSERT_EQ(a.sheets.size(), b.sheets.size());
+  for (std::size_t i = 0; i < a.sheets.size(); ++i) {
+    EXPECT_EQ(a.sheets[i].entity_a, b.sheets[i].entity_a) << "sheet " << i;
+    EXPECT_EQ(a.sheets[i].entity_b, b.sheets[i].entity_b) << "sheet " << i;
+    EXPECT_EQ(a.sheets[i].area, b.sheets[i].area) << "sheet " << i;
+    EXPECT_EQ(a.sheets[i].min_radius, b.sheets[i].min_radius) << "sheet " << i;
+    EXPECT_EQ(a.sheets[i].max_radius, b.sheets[i].max_radius) << "sheet " << i;
+    EXPECT_EQ(a.sheets[i].triangles, b.sheets[i].triangles) << "sheet " << i;
+  }
+  ASSERT_EQ(a.curves.size(), b.curves.size());
+  for (std::size_t i = 0; i < a.curves.size(); ++i) {
+    EXPECT_EQ(a.curves[i].entities, b.curves[i].entities) << "curve " << i;
+    EXPECT_EQ(a.curves[i].polyline, b.curves[i].polyline) << "curve " << i;
+    EXPECT_EQ(a.curves[i].touching, b.curves[i].touching) << "curve " << i;
+  }
+  EXPECT_EQ(a.vertices, b.vertices);
+  ASSERT_EQ(a.groups.size(), b.groups.size());
+  for (std::size_t i = 0; i < a.groups.size(); ++i) EXPECT_EQ(a.groups[i].sheets, b.groups[i].sheets) << "group " << i;
 }
 
 }  // namespace
