@@ -276,11 +276,11 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // A quad mesh of one planar face, smoothed: a structured grid when the face maps, a submapped one
 // when the face submaps with its worst quad over 0.9 (core/submap.hpp), else the best of the
 // submapped grid, the ring round a single hole (core/ring_mesh.hpp: the demo's block halves,
-// mean 0.931 -> 0.952), Gmsh's quads, and Gmsh's quads split from a mesh twice as coarse. The
-// split one has fewer irregular nodes and mostly the better mean (the shared nut 0.947 -> 0.963,
-// mal_ecrou 0.940 -> 0.976), but a coarse triangle with two sides on a smooth curve splits into
-// a quad with a flat corner there (mal_tige: 0.17), so the mesh whose worst quad is better, up
-// to 0.5, then whose mean is, is kept.
+// mean 0.931 -> 0.952), Gmsh's quads split from a mesh twice as coarse and, when that one has a
+// quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better
+// mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976), but a coarse triangle with two
+// sides on a smooth curve splits into a quad with a flat corner there (mal_tige: 0.17), so the
+// mesh whose worst quad is better, up to 0.5, then whose mean is, is kept.
 QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal,
                           bool rings) {
   auto smoothed = [&](QuadMesh m) {
@@ -304,8 +304,10 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
     if (submap->second.min >= 0.9) return std::move(submap->first);
   }
   std::vector<Candidate> candidates;
-  candidates.push_back(rated(quad_mesh_face(face, size, name)));
+  // The split mesh first: Gmsh at full size costs about four times as much (half the bench's
+  // time), and is only made when the split one has a quad under 0.5.
   if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
+  if (candidates.empty() || candidates[0].second.min < 0.5) candidates.push_back(rated(quad_mesh_face(face, size, name)));
   if (submap) candidates.push_back(std::move(*submap));
   if (rings)
     if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
