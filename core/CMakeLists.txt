@@ -37,6 +37,7 @@ hexpen_library(hexpen_core
   submap.cpp
   ring_mesh.cpp
   sweep_mesher.cpp
+  affine_fit.cpp
   mesh_export.cpp
   PRIVATE hexpen_occt CGAL::CGAL CGAL::TBB_support Eigen3::Eigen ${GMSH_LIBRARY} ${EXODUS_LIBRARY}
 )

@@ -7,6 +7,7 @@
 #include <Precision.hxx>
 #include <ShapeAnalysis_Curve.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <gp_Trsf.hxx>
 #include <BRepBndLib.hxx>
@@ -33,6 +34,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "core/affine_fit.hpp"
 #include "core/model_impl.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
@@ -85,12 +87,47 @@ double face_area(const TopoDS_Face& f) {
 
 // A translational sweep: source faces in one plane facing back along the direction, target
 // faces in another facing along it, every other face containing the direction. Several source
-// or target faces (an end imprinted by a neighbour) make a many-to-one sweep.
+// or target faces (an end imprinted by a neighbour) make a many-to-one sweep. A tapered sweep
+// (a frustum, a drafted boss) has one source and one target face, parallel, and linking faces
+// that each bridge them (one edge on either end, the others from end to end), not all
+// containing the direction.
 struct SweepPlan {
   SweepVerdict verdict;
   std::vector<TopoDS_Face> sources, targets;
   gp_Dir direction;
+  bool tapered = false;
 };
+
+// The edges of `face` on `end`, or none.
+std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Face& end) {
+  TopTools_IndexedMapOfShape end_edges;
+  TopExp::MapShapes(end, TopAbs_EDGE, end_edges);
+  std::vector<TopoDS_Edge> out;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
+    if (end_edges.Contains(ex.Current()) &&
+        std::none_of(out.begin(), out.end(), [&](const TopoDS_Edge& e) { return e.IsSame(ex.Current()); }))
+      out.push_back(TopoDS::Edge(ex.Current()));
+  return out;
+}
+
+// Does the linking face bridge the two ends: one edge on each, every other edge running from a
+// vertex of one end to a vertex of the other?
+bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Face& target) {
+  if (edges_on(face, source).size() != 1 || edges_on(face, target).size() != 1) return false;
+  TopTools_IndexedMapOfShape on_source, on_target;
+  TopExp::MapShapes(source, TopAbs_VERTEX, on_source);
+  TopExp::MapShapes(target, TopAbs_VERTEX, on_target);
+  TopTools_IndexedMapOfShape end_edges;
+  TopExp::MapShapes(source, TopAbs_EDGE, end_edges);
+  TopExp::MapShapes(target, TopAbs_EDGE, end_edges);
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    if (end_edges.Contains(ex.Current())) continue;
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    const TopoDS_Vertex a = TopExp::FirstVertex(e), b = TopExp::LastVertex(e);
+    if (!((on_source.Contains(a) && on_target.Contains(b)) || (on_source.Contains(b) && on_target.Contains(a)))) return false;
+  }
+  return true;
+}
 
 // Where a planar face perpendicular to `d` lies along it.
 double level(const TopoDS_Face& f, const gp_Dir& d) {
@@ -108,12 +145,13 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   BRepBndLib::Add(solid, box);
   const double tolerance = 1e-7 * std::sqrt(box.SquareExtent());  // of levels along the sweep
   int best_passing = -1;
+  double best_source_area = 0;
   for (int i = 1; i <= faces.Extent(); ++i) {
     const auto n = planar_outward_normal(TopoDS::Face(faces(i)));
     if (!n) continue;
     const gp_Dir d = n->Reversed();  // into the volume
     const double base = level(TopoDS::Face(faces(i)), d);
-    std::vector<TopoDS_Face> sources, targets;
+    std::vector<TopoDS_Face> sources, targets, slanted;  // slanted: linking faces not along d
     int passing = 0;
     std::string broken;
     for (int j = 1; j <= faces.Extent(); ++j) {
@@ -126,21 +164,36 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
       } else if (m && m->Dot(d) > 1 - 1e-9) {
         ok = targets.empty() || std::abs(level(f, d) - level(targets[0], d)) <= tolerance;
         if (ok) targets.push_back(f);
-      } else {
-        ok = face_contains_direction(f, d);
+      } else if (!face_contains_direction(f, d)) {
+        slanted.push_back(f);
+        continue;
       }
       if (ok && j != i) ++passing;
       if (!ok && broken.empty()) broken = surface_name(ids, f);
+    }
+    // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
+    bool tapered = false;
+    if (!slanted.empty()) {
+      tapered = broken.empty() && sources.size() == 1 && targets.size() == 1;
+      for (int j = 1; j <= faces.Extent() && tapered; ++j) {
+        const TopoDS_Face f = TopoDS::Face(faces(j));
+        if (!f.IsSame(sources[0]) && !f.IsSame(targets[0])) tapered = bridges(f, sources[0], targets[0]);
+      }
+      if (tapered) passing += int(slanted.size());
+      else if (broken.empty()) broken = surface_name(ids, slanted[0]);
     }
     double source_area = 0, target_area = 0;
     for (const auto& f : sources) source_area += face_area(f);
     for (const auto& f : targets) target_area += face_area(f);
     if (targets.empty() && broken.empty()) broken = "no planar target opposite";
-    if (broken.empty() && std::abs(source_area - target_area) > 1e-6 * source_area)
+    if (broken.empty() && !tapered && std::abs(source_area - target_area) > 1e-6 * source_area)
       broken = surface_name(ids, targets[0]) + " (target) differs from the source in area";
-    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable)) continue;
-    best_passing = passing;
-    best.sources = sources, best.targets = targets, best.direction = d;
+    // A tapered sweep goes from its larger end, whose curves' intervals then serve the smaller.
+    const bool larger_end = tapered && broken.empty() && best.tapered && best.verdict.sweepable &&
+                            passing == best_passing && source_area > best_source_area * (1 + 1e-9);
+    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end) continue;
+    best_passing = passing, best_source_area = source_area;
+    best.sources = sources, best.targets = targets, best.direction = d, best.tapered = tapered;
     const TopoDS_Face& source = TopoDS::Face(faces(i));
     best.verdict.source_surface = ids.id(EntityKind::Surface, source);
     best.verdict.target_surface = targets.empty() ? 0 : ids.id(EntityKind::Surface, targets[0]);
@@ -159,7 +212,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
         mapped = planar_outward_normal(TopoDS::Face(faces(j))).has_value() && edges.Extent() == 4;
       }
       best.verdict.scheme = mapped ? "map" : "sweep";
-      if (mapped) break;
+      if (mapped && !tapered) break;
     } else {
       best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: from " +
                             surface_name(ids, source) + " along its normal, " + broken + " is not parallel to the sweep";
@@ -399,7 +452,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
     if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
       out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));
-    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end())
+    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end() && plan.tapered)
+      throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a tapered sweep to " +
+                       surface_name(ids, target) + " cannot take that surface's mesh from a volume meshed before");
+    else if (at != meshed.end())
       out.mesh = reused_mesh(at->second, source, -up);
     else
       out.mesh = planar_face_mesh(source, size, name, normal, rings);
@@ -460,6 +516,38 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
   return out;
 }
 
+// Where a node of the source's boundary goes on the target in a tapered sweep: across its linking
+// face, to the same share of the length along the face's target edge as it lies along its
+// source edge, from the end the face's side edge joins.
+gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_Face& linking, const TopoDS_Face& target) {
+  const TopoDS_Edge on_target = edges_on(linking, target).at(0);
+  BRepAdaptor_Curve from(on_source), to(on_target);
+  double u = 0;
+  gp_Pnt foot;
+  ShapeAnalysis_Curve().Project(from, p, Precision::Confusion(), foot, u, false);
+  const double share = GCPnts_AbscissaPoint::Length(from, from.FirstParameter(), u) / GCPnts_AbscissaPoint::Length(from);
+  auto at = [&](double s) {
+    return to.Value(GCPnts_AbscissaPoint(to, s * GCPnts_AbscissaPoint::Length(to), to.FirstParameter()).Parameter());
+  };
+  bool same_way;
+  const TopoDS_Vertex start = TopExp::FirstVertex(on_source);
+  if (!start.IsSame(TopExp::LastVertex(on_source))) {
+    // The side edge from the source edge's first vertex ends at the target edge's first vertex?
+    same_way = false;
+    for (TopExp_Explorer ex(linking, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge side = TopoDS::Edge(ex.Current());
+      if (side.IsSame(on_source) || side.IsSame(on_target)) continue;
+      const TopoDS_Vertex a = TopExp::FirstVertex(side), b = TopExp::LastVertex(side);
+      if (a.IsSame(start) || b.IsSame(start)) same_way = (a.IsSame(start) ? b : a).IsSame(TopExp::FirstVertex(on_target));
+    }
+  } else {
+    // A closed edge (a drafted hole's circle): the way round whose quarter point lies nearer.
+    const gp_Pnt quarter = from.Value(GCPnts_AbscissaPoint(from, 0.25 * GCPnts_AbscissaPoint::Length(from), from.FirstParameter()).Parameter());
+    same_way = quarter.Distance(at(0.25)) <= quarter.Distance(at(0.75));
+  }
+  return at(same_way ? share : 1 - share);
+}
+
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
                         bool rings) {
@@ -471,23 +559,6 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   surface_seconds += seconds_since(start);
   const gp_Vec d(plan.direction);
   const double h = plan.verdict.height;
-  const int layers = edge_intervals(std::abs(h), size);
-  const std::size_t n = source.nodes.size();
-  std::vector<int> id(n * (layers + 1));
-  // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
-  for (int k = 0; k <= layers; ++k)
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& p = source.nodes[i];
-      const double t = h * k / layers;
-      const MeshPoint q{p[0] + t * d.X(), p[1] + t * d.Y(), p[2] + t * d.Z()};
-      if (k == 0 || k == layers || fixed[i]) {
-        id[k * n + i] = merger.add(q, nodes);
-      } else {
-        id[k * n + i] = int(nodes.size());
-        nodes.push_back(q);
-      }
-    }
-  VolumeMesh vm;
   // Linking surface of each source edge: the solid's other face on that edge. One imprinted
   // across the sweep (by a neighbour that meets only part of the height) stops short of the
   // target: then each layer's side goes to the linking face it lies on.
@@ -508,6 +579,61 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         if (!is_end(f)) return TopoDS::Face(f);
     return TopoDS_Face();
   };
+  const int layers = edge_intervals(std::abs(h), size);
+  const std::size_t n = source.nodes.size();
+  // Where each source node ends on the target: moved by the height, or in a tapered sweep, the
+  // boundary's nodes across their linking faces and the others by the least-squares affine map
+  // of the boundary's move (Knupp), each layer a share of the way.
+  std::vector<MeshPoint> top(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
+  std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not ruled
+  if (plan.tapered) {
+    std::vector<bool> placed(n, false);
+    std::vector<MeshPoint> from, to;
+    for (const auto& seg : source.boundary) {
+      const TopoDS_Face face = linking_face(seg.edge);
+      if (face.IsNull()) continue;
+      const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
+      const bool ruled = type == GeomAbs_Plane || type == GeomAbs_Cylinder || type == GeomAbs_Cone;
+      for (int node : {seg.a, seg.b}) {
+        if (placed[node]) continue;
+        const auto& p = source.nodes[node];
+        const gp_Pnt q = counterpart(gp_Pnt(p[0], p[1], p[2]), seg.edge, face, plan.targets[0]);
+        top[node] = {q.X(), q.Y(), q.Z()};
+        if (!ruled) curved_side[node] = BRep_Tool::Surface(face);
+        placed[node] = true;
+        from.push_back(p), to.push_back(top[node]);
+      }
+    }
+    const auto map = AffineMap::fit(from, to);
+    if (!map) throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": the source's boundary is on one line");
+    for (std::size_t i = 0; i < n; ++i)
+      if (!placed[i]) top[i] = (*map)(source.nodes[i]);
+    QuadMesh target_mesh = source;  // for a volume sharing the target, in place of the moved source
+    target_mesh.nodes = top;
+    meshed[plan.targets[0].TShape().get()] =
+        quads_on(target_mesh, end.target_surface, ids.id(EntityKind::Surface, plan.targets[0]), gp_Vec(0, 0, 0));
+  }
+  std::vector<int> id(n * (layers + 1));
+  // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
+  for (int k = 0; k <= layers; ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& p = source.nodes[i];
+      const double t = double(k) / layers;
+      MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
+      if (!curved_side[i].IsNull() && k > 0 && k < layers) {
+        GeomAPI_ProjectPointOnSurf onto(gp_Pnt(q[0], q[1], q[2]), curved_side[i]);
+        if (onto.NbPoints() > 0) q = {onto.NearestPoint().X(), onto.NearestPoint().Y(), onto.NearestPoint().Z()};
+      }
+      if (k == 0 || k == layers || fixed[i]) {
+        id[k * n + i] = merger.add(q, nodes);
+      } else {
+        id[k * n + i] = int(nodes.size());
+        nodes.push_back(q);
+      }
+    }
+  VolumeMesh vm;
   const double tol = 10 * merger.tolerance();
   const double base = level(plan.sources[0], plan.direction);
   auto spans_sweep = [&](const TopoDS_Face& f) {

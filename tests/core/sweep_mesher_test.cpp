@@ -10,13 +10,16 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepOffsetAPI_ThruSections.hxx>
 
 #include "core/cad_io.hpp"
 #include "core/mesh_export.hpp"
@@ -462,6 +465,88 @@ TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) 
   EXPECT_GT(r.mesh.hexes.size(), 0u);
   for (const auto& h : r.mesh.hexes)
     for (int n : h) ASSERT_LT(n, int(r.mesh.nodes.size()));
+}
+
+// A hex's volume: its six faces' triangles against its centre (the faces may be non-planar).
+double hex_volume(const HexMesh& mesh, const Hex& h) {
+  MeshPoint c{0, 0, 0};
+  for (int n : h)
+    for (int k = 0; k < 3; ++k) c[k] += mesh.nodes[n][k] / 8;
+  double v = 0;
+  for (int s = 0; s < 6; ++s) {
+    const auto q = hex_side_nodes(h, s);
+    for (int t : {1, 2}) {
+      const auto &a = mesh.nodes[q[0]], &b = mesh.nodes[q[t]], &d = mesh.nodes[q[t + 1]];
+      const double u[3] = {a[0] - c[0], a[1] - c[1], a[2] - c[2]}, w[3] = {b[0] - c[0], b[1] - c[1], b[2] - c[2]},
+                   x[3] = {d[0] - c[0], d[1] - c[1], d[2] - c[2]};
+      v += (u[0] * (w[1] * x[2] - w[2] * x[1]) - u[1] * (w[0] * x[2] - w[2] * x[0]) + u[2] * (w[0] * x[1] - w[1] * x[0])) / 6;
+    }
+  }
+  return v;
+}
+
+// A frustum of a square pyramid: 40 x 40 at z = 0 to 20 x 20 at z = 20, about (20, 20).
+TopoDS_Shape square_frustum() {
+  BRepOffsetAPI_ThruSections loft(true, true);
+  for (auto [half, z] : {std::pair{20.0, 0.0}, {10.0, 20.0}}) {
+    BRepBuilderAPI_MakePolygon square;
+    for (auto [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) square.Add(gp_Pnt(20 + x * half, 20 + y * half, z));
+    square.Close();
+    loft.AddWire(square.Wire());
+  }
+  return loft.Shape();
+}
+
+TEST(SweepMesher, SweepsAFrustumTaperedLayerByLayer) {
+  MeshOptions o;
+  o.size = 4;
+  const auto r = mesh_model(model_from_shape(square_frustum()), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  EXPECT_GT(r.quality.min, 0.5);
+  std::printf("frustum: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  // Every layer is the source scaled about the axis: the top's nodes are the bottom's halved.
+  std::vector<MeshPoint> bottom, top;
+  for (const auto& p : r.mesh.nodes) {
+    if (std::abs(p[2]) < 1e-9) bottom.push_back(p);
+    if (std::abs(p[2] - 20) < 1e-9) top.push_back(p);
+  }
+  ASSERT_EQ(bottom.size(), top.size());
+  ASSERT_FALSE(bottom.empty());
+  for (const auto& p : bottom) {
+    const MeshPoint want{20 + (p[0] - 20) / 2, 20 + (p[1] - 20) / 2, 20};
+    const double nearest = std::accumulate(top.begin(), top.end(), 1e300, [&](double m, const MeshPoint& q) {
+      return std::min(m, std::hypot(q[0] - want[0], q[1] - want[1]));
+    });
+    EXPECT_LT(nearest, 1e-6) << "bottom node " << p[0] << " " << p[1];
+  }
+  // The hexes fill the frustum: (h / 3)(A + sqrt(A a) + a).
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  EXPECT_NEAR(volume, 20.0 / 3 * (1600 + 800 + 400), 1e-6 * 18667);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
+  // Radius 10 at z = 0 to 5 at z = 10: the cone's nodes stay on it, layer by layer.
+  MeshOptions o;
+  o.size = 1.5;
+  const auto r = mesh_model(model_from_shape(BRepPrimAPI_MakeCone(10, 5, 10).Shape()), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  EXPECT_GT(r.quality.min, 0.5);
+  std::printf("drafted boss: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  int on_cone = 0;
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0], p[1]), cone = 10 - p[2] / 2;
+    EXPECT_LE(radius, cone + 1e-6);
+    on_cone += std::abs(radius - cone) < 1e-6;
+  }
+  EXPECT_GT(on_cone, 0);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double exact = M_PI * 10 / 3 * (100 + 50 + 25);
+  EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
 
 }  // namespace
