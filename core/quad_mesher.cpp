@@ -166,13 +166,23 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     }
     gmsh::option::setNumber("Mesh.MeshSizeMax", coarse * size);
     gmsh::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);
-    gmsh::option::setNumber("Mesh.Algorithm", 6);              // Frontal-Delaunay
     gmsh::option::setNumber("Mesh.RecombineAll", 1);
     gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
     // Laplacian passes over the quads: 5 lift the demo's worst hex from 0.59 to 0.69 and its
     // mean from 0.914 to 0.919; more change nothing.
     gmsh::option::setNumber("Mesh.Smoothing", 5);
-    gmsh::model::mesh::generate(2);
+    // Frontal-Delaunay first; where Blossom leaves triangles in its mesh (a flange of i01o_m1
+    // with nine holes, coarsely: 4), Delaunay, then MeshAdapt. (Gmsh 4.8's frontal mesh for
+    // quads, 8, crashes in its cross field on that flange.)
+    for (int algorithm : {6, 5, 1}) {
+      gmsh::option::setNumber("Mesh.Algorithm", algorithm);
+      gmsh::model::mesh::generate(2);
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> elements, element_nodes;
+      gmsh::model::mesh::getElements(types, elements, element_nodes, 2);
+      if (coarse == 2 || std::all_of(types.begin(), types.end(), [](int t) { return t == 3; })) break;
+      if (algorithm != 1) gmsh::model::mesh::clear();
+    }
 
     std::vector<std::size_t> tags;
     std::vector<double> coords, params;

@@ -467,6 +467,29 @@ TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) 
     for (int n : h) ASSERT_LT(n, int(r.mesh.nodes.size()));
 }
 
+TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
+  // HexMe's i01o_m1: a flange with nine holes under a slotted boss. Cut where they meet, each
+  // sweeps down its holes; coarsely, Blossom leaves triangles in the flange's Frontal-Delaunay
+  // mesh, and Gmsh's Delaunay mesh is recombined instead.
+  const auto path = test::shared_data("cad/hexme/i01o_m1.step");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume all with plane zplane offset 20", "imprint volume all", "merge volume all"}) s.execute(c);
+  for (double size : {0.0, 4.0}) {
+    MeshOptions o;
+    o.size = size;
+    const auto r = mesh_model(s.model(), o);
+    ASSERT_EQ(r.volumes.size(), 2u);
+    for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_EQ(r.mesh.blocks.size(), 2u) << "size " << size;
+    EXPECT_EQ(r.nonconformal_surfaces, 0);
+    for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+    // measured at size 4: 8112 hexes, min 0.464, mean 0.906; at 2.5 (bench/mesh_quality) 0.523, 0.948
+    EXPECT_GT(r.quality.min, 0.4);
+  }
+}
+
 // A hex's volume: its six faces' triangles against its centre (the faces may be non-planar).
 double hex_volume(const HexMesh& mesh, const Hex& h) {
   MeshPoint c{0, 0, 0};
