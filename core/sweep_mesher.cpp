@@ -9,6 +9,8 @@
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
+#include <gp_Lin.hxx>
+#include <gp_Pln.hxx>
 #include <gp_Trsf.hxx>
 #include <BRepBndLib.hxx>
 #include <Bnd_Box.hxx>
@@ -91,12 +93,84 @@ double face_area(const TopoDS_Face& f) {
 // (a frustum, a drafted boss) has one source and one target face, parallel, and linking faces
 // that each bridge them (one edge on either end, the others from end to end), not all
 // containing the direction.
+// A rotational sweep (a bend): one planar source face and one target face, both in planes
+// through an axis, the target the source turned about it, every other face a surface of
+// revolution about it (a torus, a coaxial cylinder, a plane across the axis).
 struct SweepPlan {
   SweepVerdict verdict;
   std::vector<TopoDS_Face> sources, targets;
   gp_Dir direction;
   bool tapered = false;
+  std::optional<gp_Ax1> axis;  // a rotational sweep's, turning the source by `angle` onto the target
+  double angle = 0;
 };
+
+// The axis of a face that is a surface of revolution (torus, cylinder, cone, revolved curve).
+std::optional<gp_Ax1> revolution_axis(const TopoDS_Face& face) {
+  BRepAdaptor_Surface s(face, false);
+  switch (s.GetType()) {
+    case GeomAbs_Torus: return s.Torus().Axis();
+    case GeomAbs_Cylinder: return s.Cylinder().Axis();
+    case GeomAbs_Cone: return s.Cone().Axis();
+    case GeomAbs_SurfaceOfRevolution: return s.AxeOfRevolution();
+    default: return std::nullopt;
+  }
+}
+
+bool same_axis(const gp_Ax1& a, const gp_Ax1& b, double tolerance) {
+  return a.Direction().IsParallel(b.Direction(), 1e-6) && gp_Lin(a).Distance(b.Location()) <= tolerance;
+}
+
+// Does the face stay on itself when turned about the axis?
+bool revolves_about(const TopoDS_Face& face, const gp_Ax1& axis, double tolerance) {
+  if (const auto n = planar_outward_normal(face)) return n->IsParallel(axis.Direction(), 1e-6);
+  const auto own = revolution_axis(face);
+  return own && same_axis(*own, axis, tolerance);
+}
+
+// A rotational sweep from `source`, or nothing: the axis from the first linking face that has
+// one, the target the planar face the source turns onto about it.
+std::optional<SweepPlan> rotational_plan(const TopoDS_Face& source, const TopTools_IndexedMapOfShape& faces,
+                                         double tolerance) {
+  const auto n = planar_outward_normal(source);
+  if (!n) return std::nullopt;
+  const gp_Dir d = n->Reversed();  // into the volume
+  std::optional<gp_Ax1> axis;
+  for (int j = 1; j <= faces.Extent() && !axis; ++j) axis = revolution_axis(TopoDS::Face(faces(j)));
+  if (!axis) return std::nullopt;
+  const gp_Pln plane = BRepAdaptor_Surface(source).Plane();
+  if (std::abs(plane.Axis().Direction().Dot(axis->Direction())) > 1e-6 || plane.Distance(axis->Location()) > tolerance)
+    return std::nullopt;  // the axis is not in the source's plane
+  GProp_GProps props;
+  BRepGProp::SurfaceProperties(source, props);
+  const gp_Pnt centre = props.CentreOfMass();  // of a ring, in its hole
+  const BRepAdaptor_Curve first_edge(TopoDS::Edge(TopExp_Explorer(source, TopAbs_EDGE).Current()));
+  const gp_Pnt on_source = first_edge.Value((first_edge.FirstParameter() + first_edge.LastParameter()) / 2);
+  // Turning about `a` must move the source's centre into the volume.
+  gp_Dir a = axis->Direction();
+  if (gp_Vec(a).Crossed(gp_Vec(axis->Location(), centre)).Dot(gp_Vec(d)) < 0) a.Reverse();
+  const gp_Ax1 turn(axis->Location(), a);
+  std::optional<SweepPlan> plan;
+  for (int j = 1; j <= faces.Extent(); ++j) {
+    const TopoDS_Face f = TopoDS::Face(faces(j));
+    if (f.IsSame(source)) continue;
+    if (revolves_about(f, turn, tolerance)) continue;
+    const auto m = planar_outward_normal(f);
+    if (!m || plan) return std::nullopt;  // a second end, or a face the turn does not keep
+    // The target's outward normal is the source's inward one turned by the sweep's angle.
+    double angle = gp_Vec(d).AngleWithRef(gp_Vec(*m), gp_Vec(a));
+    if (angle <= 1e-9) angle += 2 * M_PI;
+    gp_Trsf rotation;
+    rotation.SetRotation(turn, angle);
+    if (std::abs(face_area(f) - face_area(source)) > 1e-6 * face_area(source) ||
+        BRepClass_FaceClassifier(f, on_source.Transformed(rotation), tolerance).State() == TopAbs_OUT)
+      return std::nullopt;
+    plan = SweepPlan{};
+    plan->sources = {source}, plan->targets = {f}, plan->direction = d, plan->axis = turn, plan->angle = angle;
+  }
+  if (plan) plan->verdict.height = gp_Lin(turn).Distance(centre) * plan->angle;  // the centre's path
+  return plan;
+}
 
 // The edges of `face` on `end`, or none.
 std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Face& end) {
@@ -223,6 +297,18 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   }
   if (best_passing < 0)
     best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: it has no planar surface";
+  // No straight sweep: a bend, turned about an axis?
+  for (int i = 1; i <= faces.Extent() && !best.verdict.sweepable; ++i) {
+    auto turned = rotational_plan(TopoDS::Face(faces(i)), faces, 1e3 * tolerance);
+    if (!turned) continue;
+    SweepVerdict& v = turned->verdict;
+    v.volume_id = volume_id, v.sweepable = true, v.scheme = "sweep";
+    v.source_surface = ids.id(EntityKind::Surface, turned->sources[0]);
+    v.target_surface = ids.id(EntityKind::Surface, turned->targets[0]);
+    v.source_surfaces = {v.source_surface}, v.target_surfaces = {v.target_surface};
+    v.direction = {turned->direction.X(), turned->direction.Y(), turned->direction.Z()};
+    best = std::move(*turned);
+  }
   return best;
 }
 
@@ -452,8 +538,8 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
     if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
       out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));
-    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end() && plan.tapered)
-      throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a tapered sweep to " +
+    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end() && (plan.tapered || plan.axis))
+      throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a tapered or turning sweep to " +
                        surface_name(ids, target) + " cannot take that surface's mesh from a volume meshed before");
     else if (at != meshed.end())
       out.mesh = reused_mesh(at->second, source, -up);
@@ -581,9 +667,10 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   };
   const int layers = edge_intervals(std::abs(h), size);
   const std::size_t n = source.nodes.size();
-  // Where each source node ends on the target: moved by the height, or in a tapered sweep, the
+  // Where each source node ends on the target: moved by the height; in a tapered sweep, the
   // boundary's nodes across their linking faces and the others by the least-squares affine map
-  // of the boundary's move (Knupp), each layer a share of the way.
+  // of the boundary's move (Knupp), each layer a share of the way; in a rotational one, turned
+  // about the axis, each layer a share of the angle.
   std::vector<MeshPoint> top(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
@@ -610,18 +697,38 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     if (!map) throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": the source's boundary is on one line");
     for (std::size_t i = 0; i < n; ++i)
       if (!placed[i]) top[i] = (*map)(source.nodes[i]);
+  }
+  gp_Trsf step;  // a rotational sweep's turn from one layer to the next
+  if (plan.axis) {
+    step.SetRotation(*plan.axis, plan.angle / layers);
+    gp_Trsf whole;
+    whole.SetRotation(*plan.axis, plan.angle);
+    for (std::size_t i = 0; i < n; ++i) {
+      const gp_Pnt q = gp_Pnt(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]).Transformed(whole);
+      top[i] = {q.X(), q.Y(), q.Z()};
+    }
+  }
+  if (plan.tapered || plan.axis) {
     QuadMesh target_mesh = source;  // for a volume sharing the target, in place of the moved source
     target_mesh.nodes = top;
     meshed[plan.targets[0].TShape().get()] =
         quads_on(target_mesh, end.target_surface, ids.id(EntityKind::Surface, plan.targets[0]), gp_Vec(0, 0, 0));
   }
   std::vector<int> id(n * (layers + 1));
+  std::vector<MeshPoint> turned = source.nodes;  // a rotational sweep's layer k
   // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
   for (int k = 0; k <= layers; ++k)
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
       const double t = double(k) / layers;
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
+      if (plan.axis) {
+        if (k > 0) {
+          const gp_Pnt r = gp_Pnt(turned[i][0], turned[i][1], turned[i][2]).Transformed(step);
+          turned[i] = {r.X(), r.Y(), r.Z()};
+        }
+        q = k == layers ? top[i] : turned[i];
+      }
       if (!curved_side[i].IsNull() && k > 0 && k < layers) {
         GeomAPI_ProjectPointOnSurf onto(gp_Pnt(q[0], q[1], q[2]), curved_side[i]);
         if (onto.NbPoints() > 0) q = {onto.NearestPoint().X(), onto.NearestPoint().Y(), onto.NearestPoint().Z()};
@@ -681,7 +788,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const auto it = quad_of_edge.find({std::min(seg.a, seg.b), std::max(seg.a, seg.b)});
     const TopoDS_Face face = linking_face(seg.edge);
     if (it == quad_of_edge.end() || face.IsNull()) continue;
-    const bool whole = spans_sweep(face);
+    const bool whole = plan.axis || spans_sweep(face);
     const auto &pa = source.nodes[seg.a], &pb = source.nodes[seg.b];
     const gp_Pnt mid((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2);
     for (int k = 0; k < layers; ++k) {

@@ -19,6 +19,11 @@
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
+#include <BRepPrimAPI_MakeRevol.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <TopoDS.hxx>
+#include <gp_Circ.hxx>
 #include <BRepOffsetAPI_ThruSections.hxx>
 
 #include "core/cad_io.hpp"
@@ -569,6 +574,59 @@ TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
   double volume = 0;
   for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
   const double exact = M_PI * 10 / 3 * (100 + 50 + 25);
+  EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
+}
+
+// A section in the plane y = 0 turned a quarter round the z axis: a bend.
+Model bend(const TopoDS_Face& section) {
+  return model_from_shape(BRepPrimAPI_MakeRevol(section, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), M_PI / 2).Shape());
+}
+
+TEST(SweepMesher, TurnsABentBarRoundItsAxis) {
+  // A 10 x 6 rectangle from x = 15 to 25: inner and outer cylinders, top and bottom planes.
+  BRepBuilderAPI_MakePolygon rectangle;
+  for (auto [x, z] : {std::pair{15.0, 0.0}, {25.0, 0.0}, {25.0, 6.0}, {15.0, 6.0}}) rectangle.Add(gp_Pnt(x, 0, z));
+  rectangle.Close();
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(bend(BRepBuilderAPI_MakeFace(rectangle.Wire()).Face()), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  std::printf("bent bar: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.9);  // the layers' wedge: the inner side is shorter than the outer
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0], p[1]);
+    EXPECT_GE(radius, 15 - 1e-6);
+    EXPECT_LE(radius, 25 + 1e-6);
+  }
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double exact = 60 * 20 * M_PI / 2;  // the section's area along its centre's path
+  EXPECT_NEAR(volume, exact, 0.005 * exact);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
+  // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
+  const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
+  BRepBuilderAPI_MakeFace ring(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(plane, 5)).Edge()).Wire());
+  ring.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(plane, 3)).Edge()).Wire().Reversed()));
+  MeshOptions o;
+  o.size = 0.8;
+  const auto r = mesh_model(bend(ring.Face()), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  std::printf("bent pipe: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.5);
+  // Every node lies in the wall: between the radii from the tube's centre circle.
+  for (const auto& p : r.mesh.nodes) {
+    const double from_centre = std::hypot(std::hypot(p[0], p[1]) - 20, p[2]);
+    EXPECT_GE(from_centre, 3 - 1e-6);
+    EXPECT_LE(from_centre, 5 + 1e-6);
+  }
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double exact = M_PI * (25 - 9) * 20 * M_PI / 2;
   EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
 
