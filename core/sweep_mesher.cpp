@@ -695,8 +695,29 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
     const auto map = AffineMap::fit(from, to);
     if (!map) throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": the source's boundary is on one line");
-    for (std::size_t i = 0; i < n; ++i)
-      if (!placed[i]) top[i] = (*map)(source.nodes[i]);
+    // What the map misses at the boundary (a tube whose inner wall stands while its outer one
+    // draws in), spread inwards by the inverse fourth power of distance (after Roca and
+    // Sarrate's correction; the drawn-in tube: mean 0.866, 0.864 by the square; none: inverted).
+    std::vector<MeshPoint> missed(from.size());
+    for (std::size_t b = 0; b < from.size(); ++b) {
+      const MeshPoint fit = (*map)(from[b]);
+      for (int c = 0; c < 3; ++c) missed[b][c] = to[b][c] - fit[c];
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (placed[i]) continue;
+      const auto& x = source.nodes[i];
+      MeshPoint correction{0, 0, 0};
+      double weights = 0;
+      for (std::size_t b = 0; b < from.size(); ++b) {
+        const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
+                          (x[2] - from[b][2]) * (x[2] - from[b][2]);
+        const double w = 1 / std::max(d2 * d2, 1e-300);
+        weights += w;
+        for (int c = 0; c < 3; ++c) correction[c] += w * missed[b][c];
+      }
+      top[i] = (*map)(x);
+      for (int c = 0; c < 3; ++c) top[i][c] += correction[c] / weights;
+    }
   }
   gp_Trsf step;  // a rotational sweep's turn from one layer to the next
   if (plan.axis) {

@@ -577,6 +577,25 @@ TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
   EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
 
+TEST(SweepMesher, SweepsATubeWhoseOuterWallDrawsInWhileItsBoreStands) {
+  // A chamfered flange's ring: the outer cone from radius 20 to 16 over 4, the bore at 8 upright.
+  // No affine map moves both walls; the inner nodes follow what it misses at each.
+  const TopoDS_Shape ring = BRepAlgoAPI_Cut(BRepPrimAPI_MakeCone(20, 16, 4).Shape(),
+                                            BRepPrimAPI_MakeCylinder(8, 4).Shape()).Shape();
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(model_from_shape(ring), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  std::printf("drawn-in tube: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.5);
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0], p[1]);
+    EXPECT_GE(radius, 8 - 1e-6);
+    EXPECT_LE(radius, 20 - p[2] + 1e-6);
+  }
+}
+
 // A section in the plane y = 0 turned a quarter round the z axis: a bend.
 Model bend(const TopoDS_Face& section) {
   return model_from_shape(BRepPrimAPI_MakeRevol(section, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), M_PI / 2).Shape());
