@@ -4,8 +4,11 @@
 //    plane and planar target faces in another (a translational sweep) is swept along it; a
 //    six-sided volume of four-sided planar faces is the special case "map". Several faces at an
 //    end (imprinted by neighbours) sweep many-to-one: the source is split along the targets'
-//    outlines and meshed piece by piece. Other volumes are not meshed: the verdict names the
-//    surface that breaks the sweep.
+//    outlines and meshed piece by piece. One source and one parallel target joined by linking
+//    faces that each run from end to end sweep tapered (a frustum: the inner nodes by the
+//    least-squares affine map of the boundary's move, core/affine_fit.hpp); a source in a plane
+//    through the axis of every other face turns about it (a bend). Other volumes are not
+//    meshed: the verdict names the surface that breaks the sweep.
 //  - Source faces: a four-sided face with matching opposite intervals gets a structured
 //    (transfinite) grid, any other an all-quad mesh from Gmsh. Every curve's interval count
 //    is a function of the curve alone (core/quad_mesher.hpp), so faces shared by two volumes
