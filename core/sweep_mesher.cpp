@@ -128,16 +128,13 @@ bool revolves_about(const TopoDS_Face& face, const gp_Ax1& axis, double toleranc
   return own && same_axis(*own, axis, tolerance);
 }
 
-// A rotational sweep from `source`, or nothing: the axis from the first linking face that has
-// one, the target the planar face the source turns onto about it.
-std::optional<SweepPlan> rotational_plan(const TopoDS_Face& source, const TopTools_IndexedMapOfShape& faces,
-                                         double tolerance) {
+// A rotational sweep from `source` about `axis`, or nothing: the target is the planar face the
+// source turns onto about it.
+std::optional<SweepPlan> rotational_plan(const TopoDS_Face& source, const std::optional<gp_Ax1>& axis,
+                                         const TopTools_IndexedMapOfShape& faces, double tolerance) {
   const auto n = planar_outward_normal(source);
-  if (!n) return std::nullopt;
+  if (!n || !axis) return std::nullopt;
   const gp_Dir d = n->Reversed();  // into the volume
-  std::optional<gp_Ax1> axis;
-  for (int j = 1; j <= faces.Extent() && !axis; ++j) axis = revolution_axis(TopoDS::Face(faces(j)));
-  if (!axis) return std::nullopt;
   const gp_Pln plane = BRepAdaptor_Surface(source).Plane();
   if (std::abs(plane.Axis().Direction().Dot(axis->Direction())) > 1e-6 || plane.Distance(axis->Location()) > tolerance)
     return std::nullopt;  // the axis is not in the source's plane
@@ -297,9 +294,16 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   }
   if (best_passing < 0)
     best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: it has no planar surface";
-  // No straight sweep: a bend, turned about an axis?
+  // No straight sweep: a bend, turned about the axis of one of its faces?
+  std::vector<gp_Ax1> axes;
+  for (int j = 1; j <= faces.Extent(); ++j)
+    if (const auto a = revolution_axis(TopoDS::Face(faces(j))))
+      if (std::none_of(axes.begin(), axes.end(), [&](const gp_Ax1& b) { return same_axis(*a, b, 1e3 * tolerance); }))
+        axes.push_back(*a);
   for (int i = 1; i <= faces.Extent() && !best.verdict.sweepable; ++i) {
-    auto turned = rotational_plan(TopoDS::Face(faces(i)), faces, 1e3 * tolerance);
+    std::optional<SweepPlan> turned;
+    for (std::size_t k = 0; k < axes.size() && !turned; ++k)
+      turned = rotational_plan(TopoDS::Face(faces(i)), axes[k], faces, 1e3 * tolerance);
     if (!turned) continue;
     SweepVerdict& v = turned->verdict;
     v.volume_id = volume_id, v.sweepable = true, v.scheme = "sweep";
