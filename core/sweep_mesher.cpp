@@ -450,7 +450,16 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   // The split mesh first: Gmsh at full size costs about four times as much (half the bench's
   // time), and is only made when the split one has a quad under 0.5.
   if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
-  if (candidates.empty() || candidates[0].second.min < 0.5) candidates.push_back(rated(quad_mesh_face(face, size, name)));
+  if (candidates.empty()) {
+    candidates.push_back(rated(quad_mesh_face(face, size, name)));
+  } else if (candidates[0].second.min < 0.5) {
+    try {
+      candidates.push_back(rated(quad_mesh_face(face, size, name)));
+    } catch (const ModelError&) {
+      // Blossom left triangles (a piece of the shared bolt's head, cut from its shank): the
+      // split mesh stands.
+    }
+  }
   if (submap) candidates.push_back(std::move(*submap));
   if (rings)
     if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));

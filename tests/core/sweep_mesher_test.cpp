@@ -56,6 +56,14 @@ Model imported_and_cut(const Model& model, const std::string& webcut) {
   return s.model();
 }
 
+// A shared part imported, cut with `webcut`, imprinted and merged, as a journal would.
+Model shared_part_cut(const std::string& path, const std::string& webcut) {
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const std::string& c : {webcut, std::string("imprint volume all"), std::string("merge volume all")}) s.execute(c);
+  return s.model();
+}
+
 // The demo's decomposition: the two-hole block cut between its holes, imprinted and merged.
 Model decomposed_two_hole_block() {
   return imported_and_cut(make_two_hole_block(), "webcut volume 1 with plane xplane offset 50");
@@ -478,13 +486,11 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
   // mesh, and Gmsh's Delaunay mesh is recombined instead.
   const auto path = test::shared_data("cad/hexme/i01o_m1.step");
   HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume all with plane zplane offset 20", "imprint volume all", "merge volume all"}) s.execute(c);
+  const Model model = shared_part_cut(path, "webcut volume all with plane zplane offset 20");
   for (double size : {0.0, 4.0}) {
     MeshOptions o;
     o.size = size;
-    const auto r = mesh_model(s.model(), o);
+    const auto r = mesh_model(model, o);
     ASSERT_EQ(r.volumes.size(), 2u);
     for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
     EXPECT_EQ(r.mesh.blocks.size(), 2u) << "size " << size;
@@ -493,6 +499,20 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
     // measured at size 4: 8112 hexes, min 0.464, mean 0.906; at 2.5 (bench/mesh_quality) 0.523, 0.948
     EXPECT_GT(r.quality.min, 0.4);
   }
+}
+
+TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
+  // Cut at the head, the head's top is two faces (the shank's end imprinted): many-to-one, and
+  // Gmsh's full-size quads of one piece keep triangles, so the split mesh is used alone.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_bolt.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  const auto r = mesh_model(shared_part_cut(path, "webcut volume all with plane zplane offset 3"), {});
+  ASSERT_EQ(r.volumes.size(), 2u);
+  EXPECT_EQ(r.mesh.blocks.size(), 2u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  // measured 2624 hexes, min 0.828, mean 0.944
+  EXPECT_GT(r.quality.min, 0.7);
 }
 
 // A hex's volume: its six faces' triangles against its centre (the faces may be non-planar).
