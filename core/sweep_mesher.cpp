@@ -260,9 +260,11 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     if (broken.empty() && !tapered && std::abs(source_area - target_area) > 1e-6 * source_area)
       broken = surface_name(ids, targets[0]) + " (target) differs from the source in area";
     // A tapered sweep goes from its larger end, whose curves' intervals then serve the smaller.
+    // A straight sweep beats a tapered one (an extruded trapezoid sweeps either way).
     const bool larger_end = tapered && broken.empty() && best.tapered && best.verdict.sweepable &&
                             passing == best_passing && source_area > best_source_area * (1 + 1e-9);
-    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end) continue;
+    const bool straight = !tapered && broken.empty() && best.tapered && passing == best_passing;
+    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end && !straight) continue;
     best_passing = passing, best_source_area = source_area;
     best.sources = sources, best.targets = targets, best.direction = d, best.tapered = tapered;
     const TopoDS_Face& source = TopoDS::Face(faces(i));

@@ -575,6 +575,20 @@ TEST(SweepMesher, SweepsAFrustumTaperedLayerByLayer) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
 
+TEST(SweepMesher, AnExtrudedTrapezoidIsSweptStraightNotTapered) {
+  // Its two parallel sides would also sweep tapered; along the extrusion every hex is a prism.
+  BRepBuilderAPI_MakePolygon trapezoid;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {10.0, 0.0}, {10.0, 10.0}, {0.0, 6.0}}) trapezoid.Add(gp_Pnt(x, y, 0));
+  trapezoid.Close();
+  for (double height : {4.0, 20.0}) {
+    const TopoDS_Shape prism =
+        BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(trapezoid.Wire()).Face(), gp_Vec(0, 0, height)).Shape();
+    const auto v = sweep_verdict(model_from_shape(prism), 1);
+    ASSERT_TRUE(v.sweepable) << v.reason;
+    EXPECT_NEAR(std::abs(v.direction[2]), 1, 1e-9) << "height " << height;
+  }
+}
+
 TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
   // Radius 10 at z = 0 to 5 at z = 10: the cone's nodes stay on it, layer by layer.
   MeshOptions o;
