@@ -4,22 +4,31 @@
 
 namespace hexpen::core {
 
+// Fixed-size Eigen types only: libgmsh exports its own instantiations of Eigen's dynamic-size
+// solvers (ColPivHouseholderQR<MatrixXd>), and one of ours would be bound in their place.
 std::optional<AffineMap> AffineMap::fit(const std::vector<MeshPoint>& from, const std::vector<MeshPoint>& to) {
-  const auto n = Eigen::Index(from.size());
-  if (n < 3 || to.size() != from.size()) return std::nullopt;
-  Eigen::MatrixXd p(n, 3), q(n, 3);
-  for (Eigen::Index i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) p(i, c) = from[i][c], q(i, c) = to[i][c];
-  const Eigen::RowVector3d centre = p.colwise().mean();
-  const Eigen::MatrixXd centred = p.rowwise() - centre;
+  if (from.size() < 3 || to.size() != from.size()) return std::nullopt;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : from) centre += Eigen::Vector3d(p[0], p[1], p[2]) / double(from.size());
   // The plane's axes: the two principal directions of the `from` points.
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(centred, Eigen::ComputeThinV);
-  const auto& s = svd.singularValues();
-  if (s(0) <= 0 || s(1) < 1e-9 * s(0)) return std::nullopt;
-  const Eigen::Vector3d u = svd.matrixV().col(0), v = svd.matrixV().col(1);
-  Eigen::MatrixXd a(n, 3);
-  a.col(0) = centred * u, a.col(1) = centred * v, a.col(2).setOnes();
-  const Eigen::MatrixXd m = a.colPivHouseholderQr().solve(q);  // 3 x 3: rows u, v, 1
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const auto& p : from) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - centre;
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(scatter);  // eigenvalues ascending
+  const auto& spread = principal.eigenvalues();
+  if (!(spread(2) > 0) || spread(1) < 1e-18 * spread(2)) return std::nullopt;
+  const Eigen::Vector3d u = principal.eigenvectors().col(2), v = principal.eigenvectors().col(1);
+  // Least squares through the normal equations: rows (x, y, 1) of the plane's coordinates.
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero(), atq = Eigen::Matrix3d::Zero();
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const Eigen::Vector3d d = Eigen::Vector3d(from[i][0], from[i][1], from[i][2]) - centre;
+    const Eigen::Vector3d row(d.dot(u), d.dot(v), 1);
+    ata += row * row.transpose();
+    atq += row * Eigen::RowVector3d(to[i][0], to[i][1], to[i][2]);
+  }
+  const Eigen::Matrix3d m = ata.ldlt().solve(atq);  // rows: the images of x, y and 1
   AffineMap map;
   for (int c = 0; c < 3; ++c) {
     map.origin_[c] = centre(c), map.u_[c] = u(c), map.v_[c] = v(c);
