@@ -450,11 +450,12 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   }
   std::vector<Candidate> candidates;
   // The split mesh first: Gmsh at full size costs about four times as much (half the bench's
-  // time), and is only made when the split one has a quad under 0.5.
-  if (QuadMesh split = quad_mesh_face(face, size, name, true); split.subdivided) candidates.push_back(rated(std::move(split)));
-  if (candidates.empty()) {
-    candidates.push_back(rated(quad_mesh_face(face, size, name)));
-  } else if (candidates[0].second.min < 0.5) {
+  // time), and is only made when the split one has a quad under 0.5. A face whose curves are
+  // too short to halve gets no split mesh: the first call then made the full-size one.
+  QuadMesh split = quad_mesh_face(face, size, name, true);
+  const bool subdivided = split.subdivided;
+  candidates.push_back(rated(std::move(split)));
+  if (subdivided && candidates[0].second.min < 0.5) {
     try {
       candidates.push_back(rated(quad_mesh_face(face, size, name)));
     } catch (const ModelError&) {
