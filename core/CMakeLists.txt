@@ -36,6 +36,7 @@ hexpen_library(hexpen_core
   quad_smoothing.cpp
   submap.cpp
   ring_mesh.cpp
+  disk_mesh.cpp
   sweep_mesher.cpp
   affine_fit.cpp
   mesh_export.cpp

@@ -1,6 +1,7 @@
 #include "core/quad_mesher.hpp"
 
 #include <BRepAdaptor_Curve.hxx>
+#include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GCPnts_UniformAbscissa.hxx>
@@ -125,6 +126,17 @@ std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoD
   if (BRep_Tool::Pnt(from).Distance(pts.front()) > BRep_Tool::Pnt(from).Distance(pts.back()))
     std::reverse(pts.begin(), pts.end());
   return pts;
+}
+
+std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, double size) {
+  WireNodes nodes;
+  for (BRepTools_WireExplorer w(wire, face); w.More(); w.Next()) {
+    const auto points = edge_points(w.Current(), edge_intervals(w.Current(), size), w.CurrentVertex());
+    if (points.size() < 2) return std::nullopt;
+    nodes.points.insert(nodes.points.end(), points.begin(), points.end() - 1);
+    nodes.edges.insert(nodes.edges.end(), points.size() - 1, w.Current());
+  }
+  return nodes;
 }
 
 QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {

@@ -6,10 +6,12 @@
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
 #include <gp_Pnt.hxx>
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/hex_mesh.hpp"
@@ -39,6 +41,15 @@ int edge_intervals(const TopoDS_Edge& edge, double size);
 // The edge's points every equal arc length (`intervals` + 1 of them), from `from` (one of its
 // vertices) to the other end; empty if OpenCASCADE cannot space them.
 std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from);
+
+// A wire's boundary nodes in the face's order round it, each edge split by edge_intervals: each
+// node once (the first of each edge's), and the edge of the segment from each node to the next.
+struct WireNodes {
+  std::vector<gp_Pnt> points;
+  std::vector<TopoDS_Edge> edges;
+};
+// Nothing if OpenCASCADE cannot space the points on an edge.
+std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, double size);
 
 // With `subdivide`, Gmsh meshes at twice the size (quads, and triangles where the matching leaves
 // some) and every element is split into quads through its edge midpoints: all new nodes are

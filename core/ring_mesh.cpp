@@ -134,14 +134,10 @@ std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, double size) {
   if (hole_edges.empty()) return std::nullopt;
 
   // The outline's nodes, edge by edge, and the edge of each segment.
-  std::vector<gp_Pnt> outline;
-  std::vector<TopoDS_Edge> outline_edge;
-  for (BRepTools_WireExplorer w(outer, face); w.More(); w.Next()) {
-    const auto points = edge_points(w.Current(), edge_intervals(w.Current(), size), w.CurrentVertex());
-    if (points.size() < 2) return std::nullopt;
-    outline.insert(outline.end(), points.begin(), points.end() - 1);
-    outline_edge.insert(outline_edge.end(), points.size() - 1, w.Current());
-  }
+  const auto wire = wire_nodes(outer, face, size);
+  if (!wire) return std::nullopt;
+  const std::vector<gp_Pnt>& outline = wire->points;
+  const std::vector<TopoDS_Edge>& outline_edge = wire->edges;
   const int n = int(outline.size());
   if (n < 4) return std::nullopt;
   const auto view = view_hole(hole_edges, outline);

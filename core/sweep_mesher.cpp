@@ -37,6 +37,7 @@
 #include <unordered_map>
 
 #include "core/affine_fit.hpp"
+#include "core/disk_mesh.hpp"
 #include "core/model_impl.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
@@ -421,7 +422,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // A quad mesh of one planar face, smoothed: a structured grid when the face maps, a submapped one
 // when the face submaps with its worst quad over 0.9 (core/submap.hpp), else the best of the
 // submapped grid, the ring round a single hole (core/ring_mesh.hpp: the demo's block halves,
-// mean 0.931 -> 0.952), Gmsh's quads split from a mesh twice as coarse and, when that one has a
+// mean 0.931 -> 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared
+// rod 0.920 -> 0.954), Gmsh's quads split from a mesh twice as coarse and, when that one has a
 // quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better
 // mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976), but a coarse triangle with two
 // sides on a smooth curve splits into a quad with a flat corner there (mal_tige: 0.17), so the
@@ -466,6 +468,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   if (submap) candidates.push_back(std::move(*submap));
   if (rings)
     if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
+  if (auto disk = disk_face_mesh(face, size)) candidates.push_back(rated(std::move(*disk)));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
