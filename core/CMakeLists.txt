@@ -37,6 +37,7 @@ hexpen_library(hexpen_core
   submap.cpp
   ring_mesh.cpp
   disk_mesh.cpp
+  face_normal.cpp
   sweep_mesher.cpp
   affine_fit.cpp
   mesh_export.cpp

@@ -25,6 +25,7 @@
 #include <random>
 #include <unordered_map>
 
+#include "core/face_normal.hpp"
 #include "core/medial_grouping.hpp"
 #include "core/medial_voronoi.hpp"
 #include "core/model_impl.hpp"
@@ -98,10 +99,8 @@ double thinnest_wall(const TopoDS_Shape& solid, const Bnd_Box& box) {
   for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
     const TopoDS_Face face = TopoDS::Face(ex.Current());
     BRepAdaptor_Surface s(face, false);
-    if (s.GetType() == GeomAbs_Plane) {
-      gp_Dir n = s.Plane().Axis().Direction();
-      if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
-      planes.push_back({s.Plane().Location(), n});
+    if (const auto n = planar_outward_normal(face)) {
+      planes.push_back({s.Plane().Location(), *n});
     } else if (s.GetType() == GeomAbs_Cylinder) {
       t = std::min(t, 2 * s.Cylinder().Radius());
     } else if (s.GetType() == GeomAbs_Sphere) {
@@ -142,10 +141,8 @@ SurfaceRuns surface_runs(const Model& model, const MedialSummary& summary) {
       const TopoDS_Shape shape = impl.ids.find(EntityKind::Surface, std::stoi(e->substr(8)), impl.compound());
       if (shape.IsNull()) continue;
       BRepAdaptor_Surface surface(TopoDS::Face(shape), false);
-      if (surface.GetType() == GeomAbs_Plane) {
-        gp_Dir n = surface.Plane().Axis().Direction();
-        if (shape.Orientation() == TopAbs_REVERSED) n.Reverse();
-        run = {SurfaceRun::Kind::Plane, {n.X(), n.Y(), n.Z()}};
+      if (const auto n = planar_outward_normal(TopoDS::Face(shape))) {
+        run = {SurfaceRun::Kind::Plane, {n->X(), n->Y(), n->Z()}};
       } else if (surface.GetType() == GeomAbs_Cylinder) {
         const gp_Dir a = surface.Cylinder().Axis().Direction();
         run = {SurfaceRun::Kind::Cylinder, {a.X(), a.Y(), a.Z()}};

@@ -1,7 +1,6 @@
 #include "core/submap.hpp"
 
 #include <BRepAdaptor_Curve.hxx>
-#include <BRepAdaptor_Surface.hxx>
 #include <BRepTools_WireExplorer.hxx>
 #include <BRep_Tool.hxx>
 #include <TopExp.hxx>
@@ -14,6 +13,7 @@
 #include <numbers>
 #include <set>
 
+#include "core/face_normal.hpp"
 #include "core/quad_smoothing.hpp"
 
 namespace hexpen::core {
@@ -48,10 +48,9 @@ bool inside(const std::vector<Cell>& polygon, int i, int j) {
 std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, double size) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
-  BRepAdaptor_Surface surface(face, false);
-  if (wires.Extent() != 1 || surface.GetType() != GeomAbs_Plane) return std::nullopt;
-  gp_Dir normal = surface.Plane().Axis().Direction();
-  if (face.Orientation() == TopAbs_REVERSED) normal.Reverse();
+  const auto outward = planar_outward_normal(face);
+  if (wires.Extent() != 1 || !outward) return std::nullopt;
+  const gp_Dir normal = *outward;
   std::vector<TopoDS_Edge> edges;
   std::vector<TopoDS_Vertex> starts;
   for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {

@@ -38,6 +38,7 @@
 
 #include "core/affine_fit.hpp"
 #include "core/disk_mesh.hpp"
+#include "core/face_normal.hpp"
 #include "core/model_impl.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
@@ -51,15 +52,6 @@ constexpr double kParallel = 1e-6;  // |normal . direction| below this: the face
 
 std::string surface_name(const EntityIds& ids, const TopoDS_Shape& face) {
   return "surface " + std::to_string(ids.id(EntityKind::Surface, face));
-}
-
-// The outward normal of a planar face, or nothing for a face that is not planar.
-std::optional<gp_Dir> planar_outward_normal(const TopoDS_Face& face) {
-  BRepAdaptor_Surface s(face, false);
-  if (s.GetType() != GeomAbs_Plane) return std::nullopt;
-  gp_Dir n = s.Plane().Axis().Direction();
-  if (face.Orientation() == TopAbs_REVERSED) n.Reverse();
-  return n;
 }
 
 // Does the face contain the direction everywhere (a plane along it, a cylinder about it, an
@@ -201,6 +193,19 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
   return true;
 }
 
+// Is the face planar with four edges, each as long as its opposite: one that maps into a grid
+// of even rows whatever the size?
+bool maps_evenly(const TopoDS_Face& face) {
+  TopTools_IndexedMapOfShape wires;
+  TopExp::MapShapes(face, TopAbs_WIRE, wires);
+  if (wires.Extent() != 1 || !planar_outward_normal(face)) return false;
+  std::vector<double> length;  // round the wire in order
+  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next())
+    length.push_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(w.Current())));
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-3 * std::max(a, b); };
+  return length.size() == 4 && same(length[0], length[2]) && same(length[1], length[3]);
+}
+
 // Where a planar face perpendicular to `d` lies along it.
 double level(const TopoDS_Face& f, const gp_Dir& d) {
   const gp_Pnt p = BRep_Tool::Pnt(TopExp::FirstVertex(TopoDS::Edge(TopExp_Explorer(f, TopAbs_EDGE).Current())));
@@ -297,17 +302,20 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   }
   if (best_passing < 0)
     best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: it has no planar surface";
-  // No straight sweep: a bend, turned about the axis of one of its faces?
+  // No straight sweep, or one from faces that do not map: a bend, turned about the axis of one
+  // of its faces? (A bar bent a quarter turn also sweeps straight across its bend, from a
+  // quarter ring: 0.794 against 1.000 turned from its rectangular section.)
+  const bool straight_maps = best.verdict.sweepable && std::all_of(best.sources.begin(), best.sources.end(), maps_evenly);
   std::vector<gp_Ax1> axes;
   for (int j = 1; j <= faces.Extent(); ++j)
     if (const auto a = revolution_axis(TopoDS::Face(faces(j))))
       if (std::none_of(axes.begin(), axes.end(), [&](const gp_Ax1& b) { return same_axis(*a, b, 1e3 * tolerance); }))
         axes.push_back(*a);
-  for (int i = 1; i <= faces.Extent() && !best.verdict.sweepable; ++i) {
+  for (int i = 1; i <= faces.Extent() && !straight_maps; ++i) {
     std::optional<SweepPlan> turned;
     for (std::size_t k = 0; k < axes.size() && !turned; ++k)
       turned = rotational_plan(TopoDS::Face(faces(i)), axes[k], faces, 1e3 * tolerance);
-    if (!turned) continue;
+    if (!turned || (best.verdict.sweepable && !maps_evenly(turned->sources[0]))) continue;
     SweepVerdict& v = turned->verdict;
     v.volume_id = volume_id, v.sweepable = true, v.scheme = "sweep";
     v.source_surface = ids.id(EntityKind::Surface, turned->sources[0]);
@@ -694,9 +702,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
   std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not ruled
+  std::vector<bool> placed(n, false);                  // a tapered sweep's boundary nodes
+  std::vector<double> total_weight(n, 0);              // an inner node's summed weights from them
+  std::vector<MeshPoint> from, to;                     // the boundary nodes, at the source and target
+  std::vector<int> from_node;                          // and their source node indices
   if (plan.tapered) {
-    std::vector<bool> placed(n, false);
-    std::vector<MeshPoint> from, to;
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
       if (face.IsNull()) continue;
@@ -709,7 +719,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         top[node] = {q.X(), q.Y(), q.Z()};
         if (!ruled) curved_side[node] = BRep_Tool::Surface(face);
         placed[node] = true;
-        from.push_back(p), to.push_back(top[node]);
+        from.push_back(p), to.push_back(top[node]), from_node.push_back(int(node));
       }
     }
     const auto map = AffineMap::fit(from, to);
@@ -734,6 +744,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         weights += w;
         for (int c = 0; c < 3; ++c) correction[c] += w * missed[b][c];
       }
+      total_weight[i] = weights;
       top[i] = (*map)(x);
       for (int c = 0; c < 3; ++c) top[i][c] += correction[c] / weights;
     }
@@ -756,11 +767,14 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   std::vector<int> id(n * (layers + 1));
   std::vector<MeshPoint> turned = source.nodes;  // a rotational sweep's layer k
-  // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
-  for (int k = 0; k <= layers; ++k)
+  std::vector<int> on_curved_side;               // of `from`: those whose linking face is not ruled
+  for (std::size_t b = 0; b < from.size(); ++b)
+    if (!curved_side[from_node[b]].IsNull()) on_curved_side.push_back(int(b));
+  std::vector<MeshPoint> layer(n);
+  for (int k = 0; k <= layers; ++k) {
+    const double t = double(k) / layers;
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
-      const double t = double(k) / layers;
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
       if (plan.axis) {
         if (k > 0) {
@@ -769,17 +783,58 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         }
         q = k == layers ? top[i] : turned[i];
       }
-      if (!curved_side[i].IsNull() && k > 0 && k < layers) {
-        GeomAPI_ProjectPointOnSurf onto(gp_Pnt(q[0], q[1], q[2]), curved_side[i]);
-        if (onto.NbPoints() > 0) q = {onto.NearestPoint().X(), onto.NearestPoint().Y(), onto.NearestPoint().Z()};
+      layer[i] = q;
+    }
+    // A boundary node on a linking face that is not ruled leaves the straight line between its
+    // ends for the face; the layer's inner nodes follow what those did, spread as the target's
+    // correction is (a ring whose outer wall bulges 0.3: mean 0.863 -> 0.868).
+    if (k > 0 && k < layers && !on_curved_side.empty()) {
+      std::vector<std::pair<int, MeshPoint>> moved;  // (index in `from`, how far)
+      for (int b : on_curved_side) {
+        const int i = from_node[b];
+        // Onto the face within the layer (the nearest point on the face would leave it: nodes
+        // near a shallow end of a bulge rise towards the next layer): Newton steps in the
+        // layer's plane to the face's tangent plane at the foot of the point on it.
+        const gp_Dir along(d);
+        gp_Pnt f(layer[i][0], layer[i][1], layer[i][2]);
+        bool found = false;
+        for (int iteration = 0; iteration < 8; ++iteration) {
+          GeomAPI_ProjectPointOnSurf onto(f, curved_side[i]);
+          if (onto.NbPoints() == 0) break;
+          found = true;
+          const gp_Vec to_foot(f, onto.NearestPoint());
+          const double gap = to_foot.Magnitude();
+          if (gap < 1e-12) break;
+          gp_Vec in_layer = to_foot / gap;  // the face's normal there, then its part in the layer
+          in_layer -= gp_Vec(along) * in_layer.Dot(gp_Vec(along));
+          if (in_layer.Magnitude() < 1e-6) break;  // the face is square to the sweep there
+          f.Translate(in_layer.Normalized() * (gap / in_layer.Magnitude()));
+        }
+        if (!found) continue;
+        moved.push_back({b, {f.X() - layer[i][0], f.Y() - layer[i][1], f.Z() - layer[i][2]}});
+        layer[i] = {f.X(), f.Y(), f.Z()};
       }
-      if (k == 0 || k == layers || fixed[i]) {
-        id[k * n + i] = merger.add(q, nodes);
-      } else {
-        id[k * n + i] = int(nodes.size());
-        nodes.push_back(q);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (placed[i] || !(total_weight[i] > 0)) continue;
+        const auto& x = source.nodes[i];
+        for (const auto& [b, by] : moved) {
+          const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
+                            (x[2] - from[b][2]) * (x[2] - from[b][2]);
+          const double w = 1 / std::max(d2 * d2, 1e-300) / total_weight[i];
+          for (int c = 0; c < 3; ++c) layer[i][c] += w * by[c];
+        }
       }
     }
+    // Only nodes on the volume's boundary can meet another volume's: the others skip the merger.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (k == 0 || k == layers || fixed[i]) {
+        id[k * n + i] = merger.add(layer[i], nodes);
+      } else {
+        id[k * n + i] = int(nodes.size());
+        nodes.push_back(layer[i]);
+      }
+    }
+  }
   VolumeMesh vm;
   const double tol = 10 * merger.tolerance();
   const double base = level(plan.sources[0], plan.direction);

@@ -24,6 +24,11 @@
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <TopoDS.hxx>
 #include <gp_Circ.hxx>
+#include <GC_MakeArcOfCircle.hxx>
+#include <Geom_Circle.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <BRepGProp.hxx>
+#include <GProp_GProps.hxx>
 #include <BRepOffsetAPI_ThruSections.hxx>
 
 #include "core/cad_io.hpp"
@@ -611,23 +616,62 @@ TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
   EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
 
+// One solid swept at size 1, its figures printed under `name`.
+MeshResult swept_alone(const TopoDS_Shape& shape, const char* name) {
+  MeshOptions o;
+  o.size = 1;
+  MeshResult r = mesh_model(model_from_shape(shape), o);
+  EXPECT_EQ(r.volumes.size(), 1u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  std::printf("%s: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", name, r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  return r;
+}
+
 TEST(SweepMesher, SweepsATubeWhoseOuterWallDrawsInWhileItsBoreStands) {
   // A chamfered flange's ring: the outer cone from radius 20 to 16 over 4, the bore at 8 upright.
   // No affine map moves both walls; the inner nodes follow what it misses at each.
   const TopoDS_Shape ring = BRepAlgoAPI_Cut(BRepPrimAPI_MakeCone(20, 16, 4).Shape(),
                                             BRepPrimAPI_MakeCylinder(8, 4).Shape()).Shape();
-  MeshOptions o;
-  o.size = 1;
-  const auto r = mesh_model(model_from_shape(ring), o);
-  ASSERT_EQ(r.volumes.size(), 1u);
-  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
-  std::printf("drawn-in tube: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  const auto r = swept_alone(ring, "drawn-in tube");
   EXPECT_GT(r.quality.min, 0.5);
   for (const auto& p : r.mesh.nodes) {
     const double radius = std::hypot(p[0], p[1]);
     EXPECT_GE(radius, 8 - 1e-6);
     EXPECT_LE(radius, 20 - p[2] + 1e-6);
   }
+}
+
+TEST(SweepMesher, SweepsATubeWhoseOuterWallBulgesAlongItsArc) {
+  // A ring turned from a section whose outer side is an arc from radius 20 at z = 0 to 16 at
+  // z = 4, bulging 0.3 out of its chord: a tapered sweep whose linking face is not ruled. (The
+  // planes OpenCASCADE turns out of the section's lines are left-handed: their outward normals
+  // are opposite their axes.) The arc meets the top at 33 degrees: no corner there beats 0.54.
+  const Handle(Geom_TrimmedCurve) arc = GC_MakeArcOfCircle(gp_Pnt(20, 0, 0), gp_Pnt(18.3, 0, 2.3), gp_Pnt(16, 0, 4)).Value();
+  BRepBuilderAPI_MakeWire section;
+  section.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(8, 0, 0), gp_Pnt(20, 0, 0)).Edge());
+  section.Add(BRepBuilderAPI_MakeEdge(arc).Edge());
+  section.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(16, 0, 4), gp_Pnt(8, 0, 4)).Edge());
+  section.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(8, 0, 4), gp_Pnt(8, 0, 0)).Edge());
+  const TopoDS_Shape ring =
+      BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(section.Wire()).Face(), gp_Ax1(gp::Origin(), gp::DZ())).Shape();
+  const auto r = swept_alone(ring, "bulging tube");
+  // Each layer's wall nodes were moved onto the arc within their layer (to the nearest point
+  // on it instead, those near the top rose towards the next layer: with a bulge of 0.8, 0.32
+  // against 0.43 in the layer).
+  EXPECT_GT(r.quality.min, 0.5);
+  const gp_Circ circle = Handle(Geom_Circle)::DownCast(arc->BasisCurve())->Circ();
+  int on_wall = 0;
+  for (const auto& p : r.mesh.nodes) {
+    const double off = std::hypot(std::hypot(p[0], p[1]) - circle.Location().X(), p[2] - circle.Location().Z()) - circle.Radius();
+    EXPECT_LE(off, 1e-6);
+    on_wall += std::abs(off) < 1e-6 && p[2] > 0.5 && p[2] < 3.5;
+  }
+  EXPECT_GT(on_wall, 100);  // the middle layers' wall nodes, not only the ends'
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(ring, exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
 }
 
 // A section in the plane y = 0 turned a quarter round the z axis: a bend.
