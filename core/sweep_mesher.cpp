@@ -212,6 +212,16 @@ double level(const TopoDS_Face& f, const gp_Dir& d) {
   return p.XYZ().Dot(d.XYZ());
 }
 
+// A rotational plan's verdict: sweepable, from its source to its target.
+void describe_turn(SweepPlan& plan, const EntityIds& ids, int volume_id) {
+  SweepVerdict& v = plan.verdict;
+  v.volume_id = volume_id, v.sweepable = true, v.scheme = "sweep";
+  v.source_surface = ids.id(EntityKind::Surface, plan.sources[0]);
+  v.target_surface = ids.id(EntityKind::Surface, plan.targets[0]);
+  v.source_surfaces = {v.source_surface}, v.target_surfaces = {v.target_surface};
+  v.direction = {plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
+}
+
 SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id) {
   SweepPlan best;
   best.verdict.volume_id = volume_id;
@@ -316,15 +326,32 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     for (std::size_t k = 0; k < axes.size() && !turned; ++k)
       turned = rotational_plan(TopoDS::Face(faces(i)), axes[k], faces, 1e3 * tolerance);
     if (!turned || (best.verdict.sweepable && !maps_evenly(turned->sources[0]))) continue;
-    SweepVerdict& v = turned->verdict;
-    v.volume_id = volume_id, v.sweepable = true, v.scheme = "sweep";
-    v.source_surface = ids.id(EntityKind::Surface, turned->sources[0]);
-    v.target_surface = ids.id(EntityKind::Surface, turned->targets[0]);
-    v.source_surfaces = {v.source_surface}, v.target_surfaces = {v.target_surface};
-    v.direction = {turned->direction.X(), turned->direction.Y(), turned->direction.Z()};
     best = std::move(*turned);
+    describe_turn(best, ids, volume_id);
   }
   return best;
+}
+
+// The plan the other way round, from its target to its source; nothing for a many-to-one sweep.
+std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids) {
+  if (plan.sources.size() != 1 || plan.targets.size() != 1) return std::nullopt;
+  if (plan.axis) {
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(solid, TopAbs_FACE, faces);
+    Bnd_Box box;
+    BRepBndLib::Add(solid, box);
+    auto back = rotational_plan(plan.targets[0], plan.axis, faces, 1e3 * 1e-7 * std::sqrt(box.SquareExtent()));
+    if (back) describe_turn(*back, ids, plan.verdict.volume_id);
+    return back;
+  }
+  SweepPlan back = plan;
+  std::swap(back.sources, back.targets);
+  back.direction.Reverse();
+  SweepVerdict& v = back.verdict;
+  std::swap(v.source_surface, v.target_surface);
+  std::swap(v.source_surfaces, v.target_surfaces);
+  for (auto& c : v.direction) c = -c;
+  return back;
 }
 
 // A structured grid on a planar face of four edges whose opposite edges have equal intervals
@@ -938,7 +965,12 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   EndMeshes meshed;
   for (const auto& v : impl.volumes) {
     VolumeMeshReport report;
-    const auto plan = plan_sweep(v.solid, impl.ids, v.id);
+    auto plan = plan_sweep(v.solid, impl.ids, v.id);
+    // A tapered or turning sweep places its target from its source: when a volume meshed
+    // before holds the target's mesh (and not the source's), the sweep starts from it instead.
+    if (plan.verdict.sweepable && (plan.tapered || plan.axis) && !plan.targets.empty() &&
+        meshed.count(plan.targets[0].TShape().get()) && !meshed.count(plan.sources[0].TShape().get()))
+      if (auto back = reversed(plan, v.solid, impl.ids)) plan = std::move(*back);
     report.verdict = plan.verdict;
     if (plan.verdict.sweepable) {
       // One volume that fails (a face Gmsh cannot quad-mesh, an inverted hex) is reported and

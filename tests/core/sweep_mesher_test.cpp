@@ -90,6 +90,18 @@ fs::path temp_file(const std::string& name) {
   return fs::temp_directory_path() / ("hexpen_mesh_" + std::to_string(::getpid()) + "_" + name);
 }
 
+// Solids side by side (a compound) written to a STEP file `name`, imported, imprinted and
+// merged, as a journal would.
+Model imprinted_and_merged(const TopoDS_Shape& solids, const std::string& name) {
+  const auto step = temp_file(name);
+  export_step(model_from_shape(solids), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  for (const std::string& c : {std::string("imprint volume all"), std::string("merge volume all")}) s.execute(c);
+  return s.model();
+}
+
 TEST(SweepMesher, MapsABrickIntoPerfectCubes) {
   MeshOptions o;
   o.size = 5;
@@ -399,17 +411,11 @@ TEST(SweepMesher, APinInAHoleSharesItsCylinderConformally) {
   builder.MakeCompound(both);
   builder.Add(both, BRepAlgoAPI_Cut(box, pin).Shape());
   builder.Add(both, pin);
-  const auto step = temp_file("pin.step");
-  export_step(model_from_shape(both), step.string());
-  Session s;
-  s.execute("import \"" + step.string() + "\"");
-  fs::remove(step);
-  s.execute("imprint volume all");
-  s.execute("merge volume all");
-  ASSERT_EQ(s.model().volumes().size(), 2u);
+  const Model model = imprinted_and_merged(both, "pin.step");
+  ASSERT_EQ(model.volumes().size(), 2u);
   MeshOptions o;
   o.size = 2;
-  const auto r = mesh_model(s.model(), o);
+  const auto r = mesh_model(model, o);
   ASSERT_EQ(r.mesh.blocks.size(), 2u);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
@@ -539,9 +545,10 @@ double hex_volume(const HexMesh& mesh, const Hex& h) {
 }
 
 // A frustum of a square pyramid: 40 x 40 at z = 0 to 20 x 20 at z = 20, about (20, 20).
-TopoDS_Shape square_frustum() {
+// A square frustum about x = y = 20, from half-width `half0` at `z0` to `half1` at `z1`.
+TopoDS_Shape square_frustum(double half0 = 20, double z0 = 0, double half1 = 10, double z1 = 20) {
   BRepOffsetAPI_ThruSections loft(true, true);
-  for (auto [half, z] : {std::pair{20.0, 0.0}, {10.0, 20.0}}) {
+  for (auto [half, z] : {std::pair{half0, z0}, {half1, z1}}) {
     BRepBuilderAPI_MakePolygon square;
     for (auto [x, y] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) square.Add(gp_Pnt(20 + x * half, 20 + y * half, z));
     square.Close();
@@ -578,6 +585,30 @@ TEST(SweepMesher, SweepsAFrustumTaperedLayerByLayer) {
   for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
   EXPECT_NEAR(volume, 20.0 / 3 * (1600 + 800 + 400), 1e-6 * 18667);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, ATaperedSweepStartsFromTheEndANeighbourMeshedFirst) {
+  // An hourglass: two frusta meeting at their smaller ends, merged. The lower one, meshed first,
+  // places the waist's mesh; the upper one would sweep from its larger end and could not take
+  // that mesh at its target, so it sweeps from the waist up.
+  TopoDS_Compound both;
+  BRep_Builder builder;
+  builder.MakeCompound(both);
+  builder.Add(both, square_frustum(20, 0, 10, 10));
+  builder.Add(both, square_frustum(10, 10, 20, 20));
+  MeshOptions o;
+  o.size = 2;
+  const auto r = mesh_model(imprinted_and_merged(both, "hourglass.step"), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) {
+    EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_GT(v.hexes, 0);
+  }
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_GT(r.quality.min, 0.5);
+  // The second volume's source is the waist, the first one's target.
+  EXPECT_EQ(r.volumes[1].verdict.source_surface, r.volumes[0].verdict.target_surface);
+  std::printf("hourglass: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
 }
 
 TEST(SweepMesher, AnExtrudedTrapezoidIsSweptStraightNotTapered) {
