@@ -4,10 +4,10 @@
 
 #include <linux/input-event-codes.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <regex>
 
 namespace hexpen::input {
 namespace {
@@ -43,15 +43,26 @@ std::vector<long long> int_list(const std::string& text, const std::string& sour
 
 std::size_t indent(const std::string& line) { return line.find_first_not_of(' '); }
 
+// The code of an indented "N: [...]" line (under codes: or absinfo:) as its digits, or "".
+// (Hand-written: std::regex's matcher recursed once per character of the line and overflowed
+// the stack on a 30 kB one, found by fuzz_libinput_record.)
+std::string code_of(const std::string& line) {
+  std::size_t i = 0;
+  while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+  if (i == 0) return {};
+  const std::size_t first = i;
+  while (i < line.size() && std::isdigit(static_cast<unsigned char>(line[i]))) ++i;
+  if (i == first || line.compare(i, 3, ": [") != 0) return {};
+  return line.substr(first, i - first);
+}
+
 }  // namespace
 
 std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::string& source) {
-  static const std::regex kCodeLine(R"re(^\s+(\d+): \[.*)re");
   std::vector<EvdevRecording> out;
   enum class Section { None, Codes, Absinfo, Events } section = Section::None;
   std::size_t section_indent = 0;
   int line_no = 0;
-  std::smatch m;
   for (std::string line; std::getline(in, line);) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -85,12 +96,12 @@ std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::st
       section = Section::Absinfo, section_indent = ind;
     } else if (body == "events:") {
       section = Section::Events, section_indent = ind;
-    } else if (section == Section::Codes && std::regex_match(line, m, kCodeLine)) {
-      if (m[1].length() <= 4 && std::stoi(m[1]) == EV_KEY)
+    } else if (const std::string code = section == Section::Codes ? code_of(line) : ""; !code.empty()) {
+      if (code.size() <= 4 && std::stoi(code) == EV_KEY)
         for (long long code : int_list(body, source, line_no))
           if (code >= 0 && code <= KEY_MAX) rec.device.keys.insert(static_cast<std::uint16_t>(code));
-    } else if (section == Section::Absinfo && std::regex_match(line, m, kCodeLine)) {
-      const int code = m[1].length() <= 4 ? std::stoi(m[1]) : ABS_MAX + 1;
+    } else if (const std::string digits = section == Section::Absinfo ? code_of(line) : ""; !digits.empty()) {
+      const int code = digits.size() <= 4 ? std::stoi(digits) : ABS_MAX + 1;
       auto v = int_list(body, source, line_no);
       if (code > ABS_MAX || v.size() < 5) fail(source, line_no, "absinfo needs code: [min, max, fuzz, flat, res]");
       rec.device.abs[static_cast<std::uint16_t>(code)] = {int(v[0]), int(v[1]), int(v[2]), int(v[3]), int(v[4])};

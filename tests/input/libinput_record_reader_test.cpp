@@ -52,5 +52,18 @@ TEST(LibinputRecordReader, NamesTheLineOfABadEvent) {
   EXPECT_THROW(read_libinput_record(empty, "rec.yml"), RecordingError);
 }
 
+TEST(LibinputRecordReader, ReadsAMegabyteLongLineWithoutRunningOutOfStack) {
+  // std::regex matched these lines once and recursed per character (fuzz_libinput_record).
+  std::string keys;
+  for (int i = 0; i < 200000; ++i) keys += "320, ";
+  std::istringstream in("devices:\n- node: /dev/input/event1\n  evdev:\n    name: \"x\"\n    codes:\n      1: [" + keys +
+                        "331]\n    absinfo:\n      0: [0, 44704, 4, 0, " + std::string(1000000, ' ') + "200]\n");
+  const auto recs = read_libinput_record(in, "long.yml");
+  ASSERT_EQ(recs.size(), 1u);
+  EXPECT_TRUE(recs[0].device.has_key(BTN_TOOL_PEN));
+  EXPECT_TRUE(recs[0].device.has_key(BTN_STYLUS));
+  EXPECT_EQ(recs[0].device.abs.at(ABS_X).resolution, 200);
+}
+
 }  // namespace
 }  // namespace hexpen::input
