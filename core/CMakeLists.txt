@@ -23,6 +23,7 @@ hexpen_library(hexpen_core
   snap_circle.cpp
   snap_spline.cpp
   perforated_plate.cpp
+  spread_subset.cpp
   medial_voronoi.cpp
   medial_object.cpp
   medial_grouping.cpp

@@ -26,15 +26,24 @@
 #include <unordered_map>
 
 #include "core/face_normal.hpp"
+#include "core/grid_key.hpp"
 #include "core/medial_grouping.hpp"
 #include "core/medial_voronoi.hpp"
 #include "core/model_impl.hpp"
 #include "core/pick.hpp"
+#include "core/spread_subset.hpp"
 
 namespace hexpen::core {
 namespace {
 
 constexpr int kEdgeLabel = 1000000;  // labels of concave curves: kEdgeLabel + curve ID
+// Face samples: candidates kCandidates per (kSpread h)^2 of area, thinned to kSpread h apart.
+// Measured on the analytic solids' tests over twelve random seeds, and on i07o_m7: 0.9 and 6 keep
+// every exact count on every seed with 0.74 times the samples of independent random points at h
+// (which missed on one seed in twelve); 1.0 lost one of the cube's flaps on two seeds, and 3
+// candidates left holes that lost one of the box's.
+constexpr double kSpread = 0.9;
+constexpr double kCandidates = 6;
 
 std::array<double, 3> arr(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
 
@@ -231,12 +240,18 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   }
   summary.spacing = h;
 
-  // Face samples on the exact surfaces, spread over a fine triangulation by area.
+  // Face samples on the exact surfaces, spread evenly: dense random candidates over a fine
+  // triangulation, by area, thinned to points kSpread h apart on each face (`spread_subset`),
+  // then evaluated on the surface at their triangles' UVs. Independent random points at spacing
+  // h leave holes of nearly 2 h somewhere on a large part (the largest grows as h sqrt(ln n / pi));
+  // the even spread has none over kSpread h with three quarters of the samples, and the Delaunay
+  // work goes with the sample count.
   TopoDS_Shape copy = BRepBuilderAPI_Copy(volume->solid, false).Shape();
   BRepMesh_IncrementalMesh mesher(copy, h / 4, false, 0.3);
   std::vector<BoundarySample> samples;
-  std::mt19937 rng(7);
+  std::mt19937 rng(options.seed);
   std::uniform_real_distribution<double> unit(0, 1);
+  const double spread = kSpread * h, candidate_area = spread * spread / kCandidates;
   // The copy shares no shapes with the model but keeps their order: the n-th face of the copy is
   // the n-th face of the volume, whose ID labels the samples.
   std::vector<int> face_ids;
@@ -249,30 +264,39 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     TopLoc_Location loc;
     const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
     if (tri.IsNull() || !tri->HasUVNodes()) continue;
-    BRepAdaptor_Surface surface(face, false);
+    const gp_Trsf to_model = loc.Transformation();
+    std::vector<std::array<double, 3>> candidates;
+    std::vector<gp_Pnt2d> candidate_uv;
     for (int t = 1; t <= tri->NbTriangles(); ++t) {
       int i1, i2, i3;
       tri->Triangle(t).Get(i1, i2, i3);
-      const gp_Pnt a = tri->Node(i1).Transformed(loc), b = tri->Node(i2).Transformed(loc), c = tri->Node(i3).Transformed(loc);
+      const gp_Pnt a = tri->Node(i1).Transformed(to_model), b = tri->Node(i2).Transformed(to_model),
+                   c = tri->Node(i3).Transformed(to_model);
       const double area = gp_Vec(a, b).Crossed(gp_Vec(a, c)).Magnitude() / 2;
-      const int count = int(area / (h * h) + unit(rng));
+      const int count = int(area / candidate_area + unit(rng));
       const gp_Pnt2d ua = tri->UVNode(i1), ub = tri->UVNode(i2), uc = tri->UVNode(i3);
       for (int k = 0; k < count; ++k) {
         double r1 = std::sqrt(unit(rng)), r2 = unit(rng);
         const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
-        gp_Pnt p;
-        gp_Dir n;
-        if (!normal_at(surface, face, wa * ua.X() + wb * ub.X() + wc * uc.X(), wa * ua.Y() + wb * ub.Y() + wc * uc.Y(), p, n))
-          continue;
-        samples.push_back({arr(p.XYZ()), {n.X(), n.Y(), n.Z()}, label, false});
+        candidates.push_back(arr(wa * a.XYZ() + wb * b.XYZ() + wc * c.XYZ()));
+        candidate_uv.push_back(gp_Pnt2d(wa * ua.X() + wb * ub.X() + wc * uc.X(), wa * ua.Y() + wb * ub.Y() + wc * uc.Y()));
       }
+    }
+    BRepAdaptor_Surface surface(face, false);
+    for (std::size_t k : spread_subset(candidates, spread)) {
+      gp_Pnt p;
+      gp_Dir n;
+      if (normal_at(surface, face, candidate_uv[k].X(), candidate_uv[k].Y(), p, n))
+        samples.push_back({arr(p.XYZ()), {n.X(), n.Y(), n.Z()}, label, false});
     }
   }
   // Concave curves: their own samples at h/2, and the face samples near them relabelled to them.
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(volume->solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);
+  TopTools_IndexedDataMapOfShapeListOfShape end_faces;  // vertex -> the faces round it
+  TopExp::MapShapesAndAncestors(volume->solid, TopAbs_VERTEX, TopAbs_FACE, end_faces);
   std::map<int, std::vector<int>> faces_of_edge;
-  std::set<std::pair<int, int>> convex_neighbours;
+  std::set<std::pair<int, int>> meeting_at_boundary;
   std::vector<std::pair<int, std::vector<gp_Pnt>>> concave_edges;
   for (int i = 1; i <= edge_faces.Extent(); ++i) {
     const TopoDS_Edge edge = TopoDS::Edge(edge_faces.FindKey(i));
@@ -283,7 +307,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     if (faces.size() != 2) continue;
     const double folded = fold(edge, faces[0], faces[1]);
     if (folded < -1e-3) {  // convex, not merely smooth: the sheet between them is a flap
-      convex_neighbours.insert(std::minmax(impl.ids.id(EntityKind::Surface, faces[0]), impl.ids.id(EntityKind::Surface, faces[1])));
+      meeting_at_boundary.insert(std::minmax(impl.ids.id(EntityKind::Surface, faces[0]), impl.ids.id(EntityKind::Surface, faces[1])));
       continue;
     }
     if (folded <= 1e-6) continue;
@@ -298,17 +322,20 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
       samples.push_back({arr(pts.back().XYZ()), {0, 0, 0}, label, true});
     }
     concave_edges.push_back({label, pts});
+    // A concave curve's sheet with a face it ends on (an end cap, not one of its own two faces)
+    // shrinks to that end: a flap, however coarsely the balls near the end are sampled.
+    for (const TopoDS_Vertex& end : {TopExp::FirstVertex(edge), TopExp::LastVertex(edge)})
+      if (!end.IsNull() && end_faces.Contains(end))
+        for (const TopoDS_Shape& f : end_faces.FindFromKey(end)) {
+          const int id = impl.ids.id(EntityKind::Surface, f);
+          if (id != faces_of_edge[label][0] && id != faces_of_edge[label][1]) meeting_at_boundary.insert(std::minmax(id, label));
+        }
   }
   // A face sample within h/2 of a concave curve's sample beside its face takes the curve's label
   // (the first such curve in their order), the curves' samples found through a grid of h/2 cells.
-  const double cell = h / 2;
-  auto cell_key = [&](const std::array<double, 3>& p, int dx, int dy, int dz) {
-    auto c = [&](double x, int d) { return std::uint64_t(std::int64_t(std::floor(x / cell)) + d) & 0x1fffff; };
-    return c(p[0], dx) << 42 | c(p[1], dy) << 21 | c(p[2], dz);
-  };
   std::unordered_map<std::uint64_t, std::vector<std::pair<int, gp_Pnt>>> curve_samples;  // by cell: (curve, point)
   for (int k = 0; k < int(concave_edges.size()); ++k)
-    for (const auto& q : concave_edges[k].second) curve_samples[cell_key(arr(q.XYZ()), 0, 0, 0)].push_back({k, q});
+    for (const auto& q : concave_edges[k].second) curve_samples[grid_key(arr(q.XYZ()), h / 2)].push_back({k, q});
   for (auto& s : samples) {
     if (s.on_edge) continue;
     const gp_Pnt p(s.point[0], s.point[1], s.point[2]);
@@ -316,7 +343,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
-          const auto it = curve_samples.find(cell_key(s.point, dx, dy, dz));
+          const auto it = curve_samples.find(grid_key(s.point, h / 2, dx, dy, dz));
           if (it == curve_samples.end()) continue;
           for (const auto& [k, q] : it->second) {
             if (k >= first || p.Distance(q) >= h / 2) continue;
@@ -330,7 +357,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   const auto sampled = std::chrono::steady_clock::now();
   summary.seconds_sampling = std::chrono::duration<double>(sampled - start).count();
 
-  const MedialResult mo = medial_from_samples(samples, faces_of_edge, convex_neighbours, h, options.threads);
+  const MedialResult mo = medial_from_samples(samples, faces_of_edge, meeting_at_boundary, h, options.threads);
   auto entity = [](int label) {
     return label >= kEdgeLabel ? "curve " + std::to_string(label - kEdgeLabel) : "surface " + std::to_string(label);
   };

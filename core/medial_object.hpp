@@ -16,6 +16,7 @@ struct MedialOptions {
   double spacing = 0;        // sampling distance h; 0: an eighth of the volume's thinnest box side
   std::size_t max_samples = 200000;  // h grows until the boundary needs no more samples than this
   unsigned threads = 0;              // 0: every core (at most two); the result is the same for any
+  unsigned seed = 7;                 // of the random sampling: the topology must not depend on it
 };
 
 struct MedialSheetInfo {

@@ -15,6 +15,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/grid_key.hpp"
+
 namespace hexpen::core {
 namespace {
 
@@ -115,7 +117,7 @@ void in_owner_order(const std::vector<List>& lists, Emit&& emit) {
 
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
                                  const std::map<int, std::vector<int>>& faces_of_edge,
-                                 const std::set<std::pair<int, int>>& convex_neighbours, double h,
+                                 const std::set<std::pair<int, int>>& meeting_at_boundary, double h,
                                  unsigned threads) {
   const unsigned parts = threads > 0 ? threads : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
   const tbb::global_control tbb_threads(tbb::global_control::max_allowed_parallelism, parts);
@@ -335,6 +337,34 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     for (const auto& [a, b] : l.unite) sheets.unite(a, b);
   std::vector<Junction> junctions;
   in_owner_order(triangle_lists, [&](const TriangleList& list, std::size_t i) { junctions.push_back(list.junctions[i]); });
+  // Pieces of one sheet parted by a seam of cells whose balls were not inscribed enough (two
+  // samplings in twelve parted one of the L-block's (face, concave curve) sheets) are joined where
+  // their facets' centres come within 2h: two sheets of the same entities closer than that are
+  // below what the sampling can tell apart.
+  {
+    std::map<std::pair<int, int>, std::vector<int>> facets_of_pair;
+    for (int i = 0; i < int(facets.size()); ++i) facets_of_pair[{facets[i].a, facets[i].b}].push_back(i);
+    const double gap = 2 * h;
+    for (const auto& [pair, members] : facets_of_pair) {
+      std::set<int> roots;
+      for (int f : members) roots.insert(sheets.find(f));
+      if (roots.size() < 2) continue;
+      std::unordered_map<std::uint64_t, std::vector<std::pair<int, Point>>> grid;  // cube -> (facet, centre)
+      for (int f : members) {
+        const Point& p = facets[f].centre;
+        const std::array<double, 3> at{p.x(), p.y(), p.z()};
+        for (int dx = -1; dx <= 1; ++dx)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dz = -1; dz <= 1; ++dz) {
+              const auto it = grid.find(grid_key(at, gap, dx, dy, dz));
+              if (it == grid.end()) continue;
+              for (const auto& [g, q] : it->second)
+                if (sheets.find(g) != sheets.find(f) && CGAL::squared_distance(p, q) < gap * gap) sheets.unite(g, f);
+            }
+        grid[grid_key(at, gap)].push_back({f, p});
+      }
+    }
+  }
   std::vector<int> sheet_index(facets.size(), -1);  // by the facets' root
   std::vector<MedialSheet> all_sheets;
   for (int i = 0; i < int(facets.size()); ++i) {
@@ -363,7 +393,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
     auto& s = all_sheets[i];
     if (s.area < 4 * h * h) continue;
     for (auto& c : s.centre) c /= s.area;
-    s.flap = convex_neighbours.count(std::minmax(s.label_a, s.label_b)) > 0 || s.min_radius < 1.5 * h;
+    s.flap = meeting_at_boundary.count(std::minmax(s.label_a, s.label_b)) > 0 || s.min_radius < 1.5 * h;
     final_index[i] = int(result.sheets.size());
     result.sheets.push_back(std::move(s));
   }

@@ -54,13 +54,13 @@ struct MedialResult {
 };
 
 // `faces_of_edge`: for each (concave) edge label, the face labels it bounds (a sheet between a
-// face and its own edge is not medial). `convex_neighbours`: the face label pairs that meet at a
-// convex edge (the sheet between them reaches that edge: a flap). `spacing`: the sampling
+// face and its own edge is not medial). `meeting_at_boundary`: the label pairs whose sheet reaches
+// the boundary where they meet, a flap: faces at a convex edge, a concave curve and a face it ends on. `spacing`: the sampling
 // distance h. `threads`: how many to use, 0 for every core (at most two); the result is the
 // same for any number.
 MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
                                  const std::map<int, std::vector<int>>& faces_of_edge,
-                                 const std::set<std::pair<int, int>>& convex_neighbours, double spacing,
+                                 const std::set<std::pair<int, int>>& meeting_at_boundary, double spacing,
                                  unsigned threads = 0);
 
 }  // namespace hexpen::core

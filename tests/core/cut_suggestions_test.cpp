@@ -41,7 +41,9 @@ TEST(CutSuggestions, TheLBlockIsCutAtItsConcaveCurveSquareToTheOppositeFace) {
   ASSERT_EQ(m.junctions.size(), 1u);
   EXPECT_EQ(m.junctions[0].kind, 'M');
   const auto& junction = m.curves[m.junctions[0].curve];
-  EXPECT_NEAR(junction.length, 3 - 2 * (2 - std::sqrt(2.0)), 0.05);
+  // Its balls end about h short of the end faces, where they stop being inscribed: over twelve
+  // samplings the curve came out 0 to 0.12 short of its length (h = 0.125).
+  EXPECT_NEAR(junction.length, 3 - 2 * (2 - std::sqrt(2.0)), 2 * m.spacing);
   for (const auto& p : junction.polyline) EXPECT_NEAR(p[0], 2 - std::sqrt(2.0), 0.05);
 
   const auto cuts = suggest_cuts(model, m);

@@ -133,6 +133,34 @@ TEST(MedialObject, LBlock) {
   EXPECT_LE(m.vertices, 10);
 }
 
+// The samples are random: the exact counts must hold on any of them, not on one lucky seed.
+// (Before a sheet's pieces were joined again, the L-block came out with 24 sheets on two seeds in
+// twelve, and before the flap rule for a concave curve's end, one of its flaps as trimmed on one.)
+TEST(MedialObject, ExactCountsHoldOnEverySampling) {
+  BRepBuilderAPI_MakePolygon profile;
+  for (auto [x, y] : {std::pair{0.0, 0.0}, {4.0, 0.0}, {4.0, 1.0}, {1.0, 1.0}, {1.0, 4.0}, {0.0, 4.0}}) profile.Add(gp_Pnt(x, y, 0));
+  profile.Close();
+  const Model l = model_from_shape(BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp_Vec(0, 0, 3)).Shape());
+  const Model box = model_from_shape(BRepPrimAPI_MakeBox(4, 3, 1).Shape());
+  const Model cube = model_from_shape(BRepPrimAPI_MakeBox(2, 2, 2).Shape());
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    MedialOptions options;
+    options.seed = seed;
+    const auto b = medial_object(box, 1, options);
+    EXPECT_EQ(b.sheets.size(), 13u);
+    EXPECT_EQ(b.flaps(), 12);
+    const auto c = medial_object(cube, 1, options);
+    EXPECT_EQ(c.sheets.size(), 12u);
+    EXPECT_EQ(c.flaps(), 12);
+    const auto m = medial_object(l, 1, options);
+    EXPECT_EQ(m.sheets.size(), 23u);
+    EXPECT_EQ(m.flaps(), 19);
+    EXPECT_EQ(m.trimmed_sheets(), 4);
+    EXPECT_NEAR(m.curves_by_valence()[3], 21, 1);
+  }
+}
+
 // The triangulation's cells lie in memory in a different order for every number of threads
 // that builds it; the medial object must not follow them. The block's faces are sampled on
 // grids, whose cospherical samples are where a different order would show.
