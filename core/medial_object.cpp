@@ -38,12 +38,11 @@ namespace {
 
 constexpr int kEdgeLabel = 1000000;  // labels of concave curves: kEdgeLabel + curve ID
 // Face samples: candidates kCandidates per (kSpread h)^2 of area, thinned to kSpread h apart.
-// Measured on the analytic solids' tests over twelve random seeds, and on i07o_m7: 0.9 and 6 keep
-// every exact count on every seed with 0.74 times the samples of independent random points at h
-// (which missed on one seed in twelve); 1.0 lost one of the cube's flaps on two seeds, and 3
-// candidates left holes that lost one of the box's.
+// Measured on the analytic solids' exact counts over random seeds 1-60, and on i07o_m7: 0.9 and 4
+// hold every count on every seed with 0.70 times the samples of independent random points at h
+// (those missed on one seed in twelve); 1.0 lost one of the cube's flaps on a seed in twelve.
 constexpr double kSpread = 0.9;
-constexpr double kCandidates = 6;
+constexpr double kCandidates = 4;
 
 std::array<double, 3> arr(const gp_XYZ& p) { return {p.X(), p.Y(), p.Z()}; }
 
@@ -244,7 +243,7 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   // triangulation, by area, thinned to points kSpread h apart on each face (`spread_subset`),
   // then evaluated on the surface at their triangles' UVs. Independent random points at spacing
   // h leave holes of nearly 2 h somewhere on a large part (the largest grows as h sqrt(ln n / pi));
-  // the even spread has none over kSpread h with three quarters of the samples, and the Delaunay
+  // the even spread has none over kSpread h with 0.7 times the samples, and the Delaunay
   // work goes with the sample count.
   TopoDS_Shape copy = BRepBuilderAPI_Copy(volume->solid, false).Shape();
   BRepMesh_IncrementalMesh mesher(copy, h / 4, false, 0.3);

@@ -222,15 +222,21 @@ void describe_turn(SweepPlan& plan, const EntityIds& ids, int volume_id) {
   v.direction = {plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
 }
 
+// How far apart two faces' levels along a sweep may be and still count as one level: 1e-7 of the
+// solid's box diagonal. Axes of turned faces are matched 1e3 times more loosely.
+double level_tolerance(const TopoDS_Shape& solid) {
+  Bnd_Box box;
+  BRepBndLib::Add(solid, box);
+  return 1e-7 * std::sqrt(box.SquareExtent());
+}
+
 SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id) {
   SweepPlan best;
   best.verdict.volume_id = volume_id;
   best.verdict.scheme = "none";
   TopTools_IndexedMapOfShape faces;
   TopExp::MapShapes(solid, TopAbs_FACE, faces);
-  Bnd_Box box;
-  BRepBndLib::Add(solid, box);
-  const double tolerance = 1e-7 * std::sqrt(box.SquareExtent());  // of levels along the sweep
+  const double tolerance = level_tolerance(solid);
   int best_passing = -1;
   double best_source_area = 0;
   for (int i = 1; i <= faces.Extent(); ++i) {
@@ -338,9 +344,7 @@ std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& sol
   if (plan.axis) {
     TopTools_IndexedMapOfShape faces;
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
-    Bnd_Box box;
-    BRepBndLib::Add(solid, box);
-    auto back = rotational_plan(plan.targets[0], plan.axis, faces, 1e3 * 1e-7 * std::sqrt(box.SquareExtent()));
+    auto back = rotational_plan(plan.targets[0], plan.axis, faces, 1e3 * level_tolerance(solid));
     if (back) describe_turn(*back, ids, plan.verdict.volume_id);
     return back;
   }
