@@ -2,6 +2,11 @@
 // parts of ../shared/data/cad. Target (issue 6): hexpen's commands take at most 1.5x the raw
 // boolean time. Run: build/bench/bench_core  (the ratio is raw / hexpen per part, read off the
 // two rows of a part).
+// And the medial object with its grouping and cut suggestions, from reading the file on, as
+// `hexpen analyze` does. Target (issue 7): at most 2 s for a 100-face part (i07o_m7: 112 faces).
+// One run per part: the first part run in the process pays for touching fresh memory (page
+// faults, a fifth of a cold run's time), the later ones reuse what the earlier ones freed; run
+// `--benchmark_filter=Analyze.*/2/` for i07o_m7 cold, as `hexpen analyze` runs it.
 #include <benchmark/benchmark.h>
 
 #include <BRepAlgoAPI_BuilderAlgo.hxx>
@@ -17,7 +22,9 @@
 #include <string>
 
 #include "core/cad_io.hpp"
+#include "core/cut_suggestions.hpp"
 #include "core/imprint_merge.hpp"
+#include "core/medial_object.hpp"
 #include "core/model_impl.hpp"
 #include "core/webcut.hpp"
 
@@ -105,6 +112,25 @@ void BM_HexpenWebcutImprintMerge(benchmark::State& state) {
   state.SetLabel(kParts[state.range(0)]);
 }
 
+void BM_AnalyzeMedialObject(benchmark::State& state) {
+  const std::string path = part_path(static_cast<int>(state.range(0)));
+  if (!std::filesystem::exists(path)) return state.SkipWithError(("needs ../shared: " + path).c_str());
+  std::size_t samples = 0, sheets = 0;
+  for (auto _ : state) {
+    const Model model = import_cad(path);
+    samples = sheets = 0;
+    for (int id : model.volume_ids()) {
+      const MedialSummary m = medial_object(model, id);
+      benchmark::DoNotOptimize(suggest_cuts(model, m));
+      samples += m.samples, sheets += m.sheets.size();
+    }
+  }
+  state.counters["samples"] = double(samples);
+  state.counters["sheets"] = double(sheets);
+  state.SetLabel(kParts[state.range(0)]);
+}
+
+BENCHMARK(BM_AnalyzeMedialObject)->DenseRange(0, 5)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_RawOcctSplitAndFuse)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HexpenWebcutImprintMerge)->DenseRange(0, 5)->Unit(benchmark::kMillisecond);
 
