@@ -45,7 +45,7 @@ std::size_t indent(const std::string& line) { return line.find_first_not_of(' ')
 
 // The code of an indented "N: [...]" line (under codes: or absinfo:) as its digits, or "".
 // (Hand-written: std::regex's matcher recursed once per character of the line and overflowed
-// the stack on a 30 kB one, found by fuzz_libinput_record.)
+// the stack on a 40 kB one, found by fuzz_libinput_record.)
 std::string code_of(const std::string& line) {
   std::size_t i = 0;
   while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
@@ -96,10 +96,10 @@ std::vector<EvdevRecording> read_libinput_record(std::istream& in, const std::st
       section = Section::Absinfo, section_indent = ind;
     } else if (body == "events:") {
       section = Section::Events, section_indent = ind;
-    } else if (const std::string code = section == Section::Codes ? code_of(line) : ""; !code.empty()) {
-      if (code.size() <= 4 && std::stoi(code) == EV_KEY)
-        for (long long code : int_list(body, source, line_no))
-          if (code >= 0 && code <= KEY_MAX) rec.device.keys.insert(static_cast<std::uint16_t>(code));
+    } else if (const std::string digits = section == Section::Codes ? code_of(line) : ""; !digits.empty()) {
+      if (digits.size() <= 4 && std::stoi(digits) == EV_KEY)
+        for (long long key : int_list(body, source, line_no))
+          if (key >= 0 && key <= KEY_MAX) rec.device.keys.insert(static_cast<std::uint16_t>(key));
     } else if (const std::string digits = section == Section::Absinfo ? code_of(line) : ""; !digits.empty()) {
       const int code = digits.size() <= 4 ? std::stoi(digits) : ABS_MAX + 1;
       auto v = int_list(body, source, line_no);
