@@ -6,7 +6,10 @@
 #include <BRepClass_FaceClassifier.hxx>
 #include <Precision.hxx>
 #include <ShapeAnalysis_Curve.hxx>
+#include <GeomAPI_IntCS.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Line.hxx>
+#include <IntCurvesFace_Intersector.hxx>
 #include <Geom_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <gp_Lin.hxx>
@@ -54,24 +57,53 @@ std::string surface_name(const EntityIds& ids, const TopoDS_Shape& face) {
   return "surface " + std::to_string(ids.id(EntityKind::Surface, face));
 }
 
+// The least and greatest of outward normal . d on a 5 x 5 grid across the face's parameter range.
+std::pair<double, double> normal_range(const TopoDS_Face& face, const gp_Dir& d) {
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  BRepAdaptor_Surface s(face, true);
+  BRepLProp_SLProps props(s, 1, 1e-9);
+  const double outward = face.Orientation() == TopAbs_REVERSED ? -1 : 1;
+  double lo = 1e300, hi = -1e300;
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) {
+      props.SetParameters(u0 + (u1 - u0) * (0.05 + 0.9 * i / 4), v0 + (v1 - v0) * (0.05 + 0.9 * j / 4));
+      if (!props.IsNormalDefined()) continue;
+      const double along = outward * props.Normal().Dot(d);
+      lo = std::min(lo, along), hi = std::max(hi, along);
+    }
+  return {lo, hi};
+}
+
 // Does the face contain the direction everywhere (a plane along it, a cylinder about it, an
-// extrusion along it)? Checked on a grid of normals across the face's parameter range.
+// extrusion along it)?
 bool face_contains_direction(const TopoDS_Face& face, const gp_Dir& d) {
   // Planes and cylinders, most of a part's faces, from their axis alone.
   BRepAdaptor_Surface kind(face, false);
   if (kind.GetType() == GeomAbs_Plane) return std::abs(kind.Plane().Axis().Direction().Dot(d)) <= kParallel;
   if (kind.GetType() == GeomAbs_Cylinder) return gp_Vec(kind.Cylinder().Axis().Direction()).Crossed(gp_Vec(d)).Magnitude() <= kParallel;
-  double u0, u1, v0, v1;
-  BRepTools::UVBounds(face, u0, u1, v0, v1);
-  BRepAdaptor_Surface s(face, true);
-  BRepLProp_SLProps props(s, 1, 1e-9);
-  for (int i = 0; i <= 4; ++i)
-    for (int j = 0; j <= 4; ++j) {
-      props.SetParameters(u0 + (u1 - u0) * (0.05 + 0.9 * i / 4), v0 + (v1 - v0) * (0.05 + 0.9 * j / 4));
-      if (!props.IsNormalDefined()) continue;
-      if (std::abs(props.Normal().Dot(d)) > kParallel) return false;
-    }
-  return true;
+  const auto [lo, hi] = normal_range(face, d);
+  return lo > hi || std::max(std::abs(lo), std::abs(hi)) <= kParallel;  // (no normal defined: none against it)
+}
+
+// Does the face look along `d` everywhere, so that a line along `d` from the far end meets it
+// once: a domed or sculpted end to sweep onto? (At 0.05 the end meets the sweep at 87 degrees.)
+bool faces_along(const TopoDS_Face& face, const gp_Dir& d) {
+  const auto [lo, hi] = normal_range(face, d);
+  return lo <= hi && lo >= 0.05;
+}
+
+// How far the face reaches along `d` (its box's furthest corner: exact when `d` is an axis).
+double reach(const TopoDS_Face& face, const gp_Dir& d) {
+  Bnd_Box box;
+  BRepBndLib::AddOptimal(face, box, false, false);
+  double x[2], y[2], z[2];
+  box.Get(x[0], y[0], z[0], x[1], y[1], z[1]);
+  double most = -1e300;
+  for (double a : x)
+    for (double b : y)
+      for (double c : z) most = std::max(most, a * d.X() + b * d.Y() + c * d.Z());
+  return most;
 }
 
 double face_area(const TopoDS_Face& f) {
@@ -86,6 +118,9 @@ double face_area(const TopoDS_Face& f) {
 // (a frustum, a drafted boss) has one source and one target face, parallel, and linking faces
 // that each bridge them (one edge on either end, the others from end to end), not all
 // containing the direction.
+// A sweep onto a curved end (a domed or sculpted target): planar source faces in one plane, one
+// target face that is not planar but looks along the direction everywhere, every other face
+// containing the direction; each node goes straight along it onto the target.
 // A rotational sweep (a bend): one planar source face and one target face, both in planes
 // through an axis, the target the source turned about it, every other face a surface of
 // revolution about it (a torus, a coaxial cylinder, a plane across the axis).
@@ -94,6 +129,7 @@ struct SweepPlan {
   std::vector<TopoDS_Face> sources, targets;
   gp_Dir direction;
   bool tapered = false;
+  bool curved_target = false;
   std::optional<gp_Ax1> axis;  // a rotational sweep's, turning the source by `angle` onto the target
   double angle = 0;
 };
@@ -264,9 +300,12 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
       if (ok && j != i) ++passing;
       if (!ok && broken.empty()) broken = surface_name(ids, f);
     }
+    // One slanted face and no planar target: a curved target, if it looks along the sweep.
+    const bool curved = targets.empty() && broken.empty() && slanted.size() == 1 && faces_along(slanted[0], d);
+    if (curved) targets = slanted, passing += 1;
     // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
     bool tapered = false;
-    if (!slanted.empty()) {
+    if (!slanted.empty() && !curved) {
       tapered = broken.empty() && sources.size() == 1 && targets.size() == 1;
       for (int j = 1; j <= faces.Extent() && tapered; ++j) {
         const TopoDS_Face f = TopoDS::Face(faces(j));
@@ -279,16 +318,18 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     for (const auto& f : sources) source_area += face_area(f);
     for (const auto& f : targets) target_area += face_area(f);
     if (targets.empty() && broken.empty()) broken = "no planar target opposite";
-    if (broken.empty() && !tapered && std::abs(source_area - target_area) > 1e-6 * source_area)
+    if (broken.empty() && !tapered && !curved && std::abs(source_area - target_area) > 1e-6 * source_area)
       broken = surface_name(ids, targets[0]) + " (target) differs from the source in area";
     // A tapered sweep goes from its larger end, whose curves' intervals then serve the smaller.
     // A straight sweep beats a tapered one (an extruded trapezoid sweeps either way).
     const bool larger_end = tapered && broken.empty() && best.tapered && best.verdict.sweepable &&
                             passing == best_passing && source_area > best_source_area * (1 + 1e-9);
-    const bool straight = !tapered && broken.empty() && best.tapered && passing == best_passing;
+    const bool straight = !tapered && !curved && broken.empty() && (best.tapered || best.curved_target) &&
+                          passing == best_passing;
     if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end && !straight) continue;
     best_passing = passing, best_source_area = source_area;
     best.sources = sources, best.targets = targets, best.direction = d, best.tapered = tapered;
+    best.curved_target = curved;
     const TopoDS_Face& source = TopoDS::Face(faces(i));
     best.verdict.source_surface = ids.id(EntityKind::Surface, source);
     best.verdict.target_surface = targets.empty() ? 0 : ids.id(EntityKind::Surface, targets[0]);
@@ -297,10 +338,10 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     for (const auto& f : targets) best.verdict.target_surfaces.push_back(ids.id(EntityKind::Surface, f));
     best.verdict.direction = {d.X(), d.Y(), d.Z()};
     if (broken.empty()) {
-      best.verdict.height = level(targets[0], d) - base;
+      best.verdict.height = (curved ? reach(targets[0], d) : level(targets[0], d)) - base;  // a dome's deepest
       best.verdict.sweepable = true;
       best.verdict.reason.clear();
-      bool mapped = faces.Extent() == 6;
+      bool mapped = faces.Extent() == 6 && !curved;  // (an end at a slant sweeps, and may sweep straight)
       for (int j = 1; j <= faces.Extent() && mapped; ++j) {
         TopTools_IndexedMapOfShape edges;
         TopExp::MapShapes(faces(j), TopAbs_EDGE, edges);
@@ -338,9 +379,10 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   return best;
 }
 
-// The plan the other way round, from its target to its source; nothing for a many-to-one sweep.
+// The plan the other way round, from its target to its source; nothing for a many-to-one sweep
+// or one onto a curved target (its source would not be planar).
 std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids) {
-  if (plan.sources.size() != 1 || plan.targets.size() != 1) return std::nullopt;
+  if (plan.sources.size() != 1 || plan.targets.size() != 1 || plan.curved_target) return std::nullopt;
   if (plan.axis) {
     TopTools_IndexedMapOfShape faces;
     TopExp::MapShapes(solid, TopAbs_FACE, faces);
@@ -559,6 +601,17 @@ QuadMesh reused_mesh(const QuadMesh& meshed, const TopoDS_Face& face, const gp_V
   return m;
 }
 
+// A curved target's mesh from a volume meshed before (the far side of an oblique cut, say)
+// carried back along `d` onto the source's plane at `base`: dropped along `d` again, its nodes
+// land on the mesh they came from.
+QuadMesh carried_back(QuadMesh mesh, const gp_Dir& d, double base) {
+  for (auto& p : mesh.nodes) {
+    const double over = p[0] * d.X() + p[1] * d.Y() + p[2] * d.Z() - base;
+    for (int c = 0; c < 3; ++c) p[c] -= over * d.Coord(c + 1);
+  }
+  return mesh;
+}
+
 // The quads of `mesh` whose entry in `surface_of` is `surface`, moved by `shift`, renumbered.
 QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int surface, const gp_Vec& shift) {
   QuadMesh part;
@@ -596,7 +649,9 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
     if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
       out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));
-    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end() && (plan.tapered || plan.axis))
+    else if (const auto at = meshed.find(target.TShape().get()); at != meshed.end() && plan.curved_target)
+      out.mesh = reused_mesh(carried_back(at->second, plan.direction, level(source, plan.direction)), source, gp_Vec(0, 0, 0));
+    else if (at != meshed.end() && (plan.tapered || plan.axis))
       throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a tapered or turning sweep to " +
                        surface_name(ids, target) + " cannot take that surface's mesh from a volume meshed before");
     else if (at != meshed.end())
@@ -609,29 +664,36 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     remember();
     return out;
   }
-  gp_Trsf down;
-  down.SetTranslation(-up);
-  TopTools_ListOfShape objects, tools;
-  for (const auto& f : plan.sources) objects.Append(f);
-  for (const auto& f : plan.targets) tools.Append(BRepBuilderAPI_Transform(f, down, true).Shape());
-  BRepAlgoAPI_Splitter splitter;
-  splitter.SetArguments(objects);
-  splitter.SetTools(tools);
-  splitter.Build();
-  if (!splitter.IsDone()) throw ModelError(name + ": cannot split the source faces along the targets' outlines");
+  // The pieces: the source faces as they are towards one curved target, else split along the
+  // target faces' outlines moved down onto them.
+  std::vector<TopoDS_Face> pieces;
   std::map<const TopoDS_TShape*, TopoDS_Edge> original;  // split part -> the solid's edge
-  for (const auto& f : plan.sources)
-    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
-      for (const auto& part : splitter.Modified(ex.Current())) original[part.TShape().get()] = TopoDS::Edge(ex.Current());
+  if (plan.curved_target) {
+    pieces = plan.sources;
+  } else {
+    gp_Trsf down;
+    down.SetTranslation(-up);
+    TopTools_ListOfShape objects, tools;
+    for (const auto& f : plan.sources) objects.Append(f);
+    for (const auto& f : plan.targets) tools.Append(BRepBuilderAPI_Transform(f, down, true).Shape());
+    BRepAlgoAPI_Splitter splitter;
+    splitter.SetArguments(objects);
+    splitter.SetTools(tools);
+    splitter.Build();
+    if (!splitter.IsDone()) throw ModelError(name + ": cannot split the source faces along the targets' outlines");
+    for (const auto& f : plan.sources)
+      for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
+        for (const auto& part : splitter.Modified(ex.Current())) original[part.TShape().get()] = TopoDS::Edge(ex.Current());
+    for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next()) pieces.push_back(TopoDS::Face(ex.Current()));
+  }
   NodeMerger merger(tolerance);
   auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {
     for (const auto& f : faces)
       if (BRepClass_FaceClassifier(f, p, tolerance).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
     return 0;
   };
-  int piece = 0;
-  for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next(), ++piece) {
-    const TopoDS_Face face = TopoDS::Face(ex.Current());
+  for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
+    const TopoDS_Face& face = pieces[piece];
     const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal, rings);
     // Only a piece's boundary nodes can be another piece's.
     std::vector<int> id(m.nodes.size(), -1);
@@ -645,7 +707,8 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     gp_XYZ centre(0, 0, 0);
     for (int k : q0) centre += gp_XYZ(m.nodes[k][0], m.nodes[k][1], m.nodes[k][2]) / 4;
     const int source = surface_at(plan.sources, gp_Pnt(centre));
-    const int target = surface_at(plan.targets, gp_Pnt(centre + plan.direction.XYZ() * plan.verdict.height));
+    const int target = plan.curved_target ? ids.id(EntityKind::Surface, plan.targets[0])
+                                          : surface_at(plan.targets, gp_Pnt(centre + plan.direction.XYZ() * plan.verdict.height));
     for (const auto& q : m.quads) {
       out.mesh.quads.push_back({id[q[0]], id[q[1]], id[q[2]], id[q[3]]});
       out.source_surface.push_back(source), out.target_surface.push_back(target);
@@ -692,6 +755,40 @@ gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_F
   return at(same_way ? share : 1 - share);
 }
 
+// Each source node carried along `d` onto the curved target (the first point where its line
+// meets the face, or the face's surface just past its outline, where a boundary node's line runs
+// along a linking face into the target's edge). Returns the longest way any went; throws when a
+// line misses the target or meets it at the source.
+double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<MeshPoint>& from, std::vector<MeshPoint>& onto,
+                 double tolerance, int volume_id) {
+  IntCurvesFace_Intersector on_face(target, tolerance);
+  const Handle(Geom_Surface) surface = BRep_Tool::Surface(target);
+  double longest = 0;
+  onto.resize(from.size());
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    const gp_Pnt p(from[i][0], from[i][1], from[i][2]);
+    double way = -1;
+    on_face.Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
+    for (int k = 1; on_face.IsDone() && k <= on_face.NbPnt(); ++k)
+      if (way < 0 || on_face.WParameter(k) < way) way = on_face.WParameter(k);
+    if (way < 0) {
+      GeomAPI_IntCS on_surface(new Geom_Line(p, d), surface);
+      for (int k = 1; on_surface.IsDone() && k <= on_surface.NbPoints(); ++k) {
+        const double w = gp_Vec(p, on_surface.Point(k)).Dot(gp_Vec(d));
+        if (w > -tolerance && (way < 0 || w < way)) way = w;
+      }
+    }
+    if (way <= 10 * tolerance)
+      throw ModelError("volume " + std::to_string(volume_id) + ": the line along the sweep from (" + std::to_string(p.X()) +
+                       ", " + std::to_string(p.Y()) + ", " + std::to_string(p.Z()) + ") " +
+                       (way < 0 ? "misses the curved target" : "meets the curved target at the source"));
+    const gp_Pnt q = p.Translated(gp_Vec(d) * way);
+    onto[i] = {q.X(), q.Y(), q.Z()};
+    longest = std::max(longest, way);
+  }
+  return longest;
+}
+
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
                         bool rings) {
@@ -723,15 +820,19 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         if (!is_end(f)) return TopoDS::Face(f);
     return TopoDS_Face();
   };
-  const int layers = edge_intervals(std::abs(h), size);
   const std::size_t n = source.nodes.size();
-  // Where each source node ends on the target: moved by the height; in a tapered sweep, the
+  // Where each source node ends on the target: moved by the height; onto a curved target, along
+  // the sweep to where it meets it, the layers as many as the longest way needs; in a tapered sweep, the
   // boundary's nodes across their linking faces and the others by the least-squares affine map
   // of the boundary's move (Knupp), each layer a share of the way; in a rotational one, turned
   // about the axis, each layer a share of the angle.
   std::vector<MeshPoint> top(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
+  const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top,
+                                                        merger.tolerance(), plan.verdict.volume_id)
+                                            : std::abs(h);
+  const int layers = edge_intervals(longest, size);
   std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not ruled
   std::vector<bool> placed(n, false);                  // a tapered sweep's boundary nodes
   std::vector<double> total_weight(n, 0);              // an inner node's summed weights from them
@@ -790,7 +891,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       top[i] = {q.X(), q.Y(), q.Z()};
     }
   }
-  if (plan.tapered || plan.axis) {
+  if (plan.tapered || plan.axis || plan.curved_target) {
     QuadMesh target_mesh = source;  // for a volume sharing the target, in place of the moved source
     target_mesh.nodes = top;
     meshed[plan.targets[0].TShape().get()] =
@@ -914,11 +1015,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const auto it = quad_of_edge.find({std::min(seg.a, seg.b), std::max(seg.a, seg.b)});
     const TopoDS_Face face = linking_face(seg.edge);
     if (it == quad_of_edge.end() || face.IsNull()) continue;
-    const bool whole = plan.axis || spans_sweep(face);
-    const auto &pa = source.nodes[seg.a], &pb = source.nodes[seg.b];
-    const gp_Pnt mid((pa[0] + pb[0]) / 2, (pa[1] + pb[1]) / 2, (pa[2] + pb[2]) / 2);
+    const bool whole = plan.axis || (!plan.curved_target && spans_sweep(face));
+    // The centre of the side a layer's hex has on the segment.
+    auto side_centre = [&](int k) {
+      gp_XYZ c(0, 0, 0);
+      for (int node : {id[k * n + seg.a], id[k * n + seg.b], id[(k + 1) * n + seg.a], id[(k + 1) * n + seg.b]})
+        c += gp_XYZ(nodes[node][0], nodes[node][1], nodes[node][2]) / 4;
+      return gp_Pnt(c);
+    };
     for (int k = 0; k < layers; ++k) {
-      const int surface = whole ? ids.id(EntityKind::Surface, face) : surface_on(mid.Translated(d * (h * (k + 0.5) / layers)));
+      const int surface = whole ? ids.id(EntityKind::Surface, face) : surface_on(side_centre(k));
       const int hex = k * per_layer + it->second;
       const int side = lateral_side(vm.hexes[hex], id[k * n + seg.a], id[k * n + seg.b]);
       if (side >= 0 && surface != 0) vm.sides[surface].push_back({hex, side});

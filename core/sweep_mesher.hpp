@@ -6,7 +6,9 @@
 //    end (imprinted by neighbours) sweep many-to-one: the source is split along the targets'
 //    outlines and meshed piece by piece. One source and one parallel target joined by linking
 //    faces that each run from end to end sweep tapered (a frustum: the inner nodes by the
-//    least-squares affine map of the boundary's move, core/affine_fit.hpp); a source in a plane
+//    least-squares affine map of the boundary's move, core/affine_fit.hpp); one target face that
+//    is not planar and square to the sweep but looks along it everywhere (a dome, an oblique cut)
+//    takes each node straight along the direction to where its line meets it; a source in a plane
 //    through the axis of every other face turns about it (a bend). Other volumes are not
 //    meshed: the verdict names the surface that breaks the sweep.
 //  - Source faces: a four-sided face with matching opposite intervals gets a structured

@@ -14,10 +14,13 @@
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
+#include <BRepAlgoAPI_Fuse.hxx>
 #include <BRepPrimAPI_MakeBox.hxx>
 #include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
 #include <BRepPrimAPI_MakePrism.hxx>
 #include <BRepPrimAPI_MakeRevol.hxx>
 #include <BRepBuilderAPI_MakeWire.hxx>
@@ -703,6 +706,96 @@ TEST(SweepMesher, SweepsATubeWhoseOuterWallBulgesAlongItsArc) {
   GProp_GProps exact;
   BRepGProp::VolumeProperties(ring, exact);
   EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+}
+
+TEST(SweepMesher, SweepsARodOntoItsDomedEnd) {
+  // A rod of radius 10 from z = 10 down to a spherical end (radius 20, centre z = 15): the end
+  // meets the side at z = 15 - sqrt(300) = -2.32, 30 degrees off square, and bottoms out at -5.
+  const TopoDS_Shape rod = BRepAlgoAPI_Common(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -10), gp::DZ()), 10, 20).Shape(),
+                                              BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 15), 20).Shape()).Shape();
+  const auto r = swept_alone(rod, "domed rod");
+  ASSERT_EQ(r.volumes.size(), 1u);
+  EXPECT_EQ(r.volumes[0].verdict.scheme, "sweep");
+  EXPECT_NEAR(r.volumes[0].verdict.direction[2], -1, 1e-9);  // from the flat end down onto the dome
+  EXPECT_GT(r.quality.min, 0.5);
+  // Every node of the flat end has its counterpart straight below it on the dome.
+  std::vector<MeshPoint> flat, dome;
+  for (const auto& p : r.mesh.nodes) {
+    if (std::abs(p[2] - 10) < 1e-9) flat.push_back(p);
+    if (std::abs(std::hypot(p[0], p[1], p[2] - 15) - 20) < 1e-6) dome.push_back(p);
+  }
+  ASSERT_FALSE(flat.empty());
+  EXPECT_EQ(flat.size(), dome.size());
+  for (const auto& p : flat) {
+    const MeshPoint below{p[0], p[1], 15 - std::sqrt(400 - p[0] * p[0] - p[1] * p[1])};
+    const double nearest = std::accumulate(dome.begin(), dome.end(), 1e300, [&](double m, const MeshPoint& q) {
+      return std::min(m, std::hypot(q[0] - below[0], q[1] - below[1], q[2] - below[2]));
+    });
+    EXPECT_LT(nearest, 1e-6) << "flat-end node " << p[0] << " " << p[1];
+  }
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(rod, exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, BothHalvesOfARodCutAtASlantSweepOntoTheirCommonFaceConformally) {
+  // A rod of radius 5 and length 40 cut at 26.6 degrees through its middle: each half sweeps
+  // from its square end onto the slanted one, the second taking the first's mesh of it. (The
+  // slant alone holds the corners on that face to cos 26.6 = 0.894 of the source's quads.)
+  const Model cut = imported_and_cut(model_from_shape(BRepPrimAPI_MakeCylinder(5, 40).Shape()),
+                                     "webcut volume all with plane normal 0 1 2 point 0 0 20");
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(cut, o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) {
+    EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_NEAR(std::abs(v.verdict.direction[2]), 1, 1e-9);
+  }
+  std::printf("rod cut at a slant: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_GT(r.quality.min, 0.5);
+  // The slanted face is inside: its hex faces are used twice, so only the rod's outside is used once.
+  int once = 0;
+  for (const auto& [face, uses] : hex_face_uses(r.mesh)) {
+    EXPECT_LE(uses, 2);
+    if (uses == 1) {
+      const auto& a = r.mesh.nodes[face[0]];
+      const auto& b = r.mesh.nodes[face[1]];
+      const auto& c = r.mesh.nodes[face[2]];
+      const bool on_side = std::abs(std::hypot(a[0], a[1]) - 5) < 1e-6 && std::abs(std::hypot(b[0], b[1]) - 5) < 1e-6 &&
+                           std::abs(std::hypot(c[0], c[1]) - 5) < 1e-6;
+      const bool on_end = (std::abs(a[2]) < 1e-9 && std::abs(b[2]) < 1e-9) || (std::abs(a[2] - 40) < 1e-9 && std::abs(b[2] - 40) < 1e-9);
+      EXPECT_TRUE(on_side || on_end) << a[0] << " " << a[1] << " " << a[2];
+      ++once;
+    }
+  }
+  EXPECT_GT(once, 0);
+}
+
+TEST(SweepMesher, SweepsARodOntoTheBowlHollowedInItsEnd) {
+  // The rod's end hollowed by a ball (radius 20, centre z = -25): the bowl rises from -7.68 at
+  // the side to -5 on the axis, and a line down from the flat end still meets it once.
+  const TopoDS_Shape rod = BRepAlgoAPI_Cut(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -10), gp::DZ()), 10, 20).Shape(),
+                                           BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, -25), 20).Shape()).Shape();
+  const auto r = swept_alone(rod, "hollowed rod");
+  EXPECT_GT(r.quality.min, 0.5);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
+  // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
+  // so a line down from the rod's flat end would meet it twice.
+  const TopoDS_Shape knob = BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(10, 20).Shape(),
+                                             BRepPrimAPI_MakeSphere(gp_Pnt(0, 0, 0), 12).Shape()).Shape();
+  const Model model = model_from_shape(knob);
+  const auto verdict = sweep_verdict(model, model.volume_ids().at(0));
+  EXPECT_FALSE(verdict.sweepable);
+  EXPECT_NE(verdict.reason.find("surface"), std::string::npos) << verdict.reason;
 }
 
 // A section in the plane y = 0 turned a quarter round the z axis: a bend.
