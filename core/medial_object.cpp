@@ -20,8 +20,10 @@
 #include <TopoDS.hxx>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <unordered_map>
 
@@ -31,6 +33,7 @@
 #include "core/medial_voronoi.hpp"
 #include "core/model_impl.hpp"
 #include "core/pick.hpp"
+#include "core/on_threads.hpp"
 #include "core/spread_subset.hpp"
 
 namespace hexpen::core {
@@ -246,49 +249,72 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
   // the even spread has none over kSpread h with 0.7 times the samples, and the Delaunay
   // work goes with the sample count.
   TopoDS_Shape copy = BRepBuilderAPI_Copy(volume->solid, false).Shape();
-  BRepMesh_IncrementalMesh mesher(copy, h / 4, false, 0.3);
-  std::vector<BoundarySample> samples;
-  std::mt19937 rng(options.seed);
-  std::uniform_real_distribution<double> unit(0, 1);
+  BRepMesh_IncrementalMesh mesher(copy, h / 4, false, 0.3, /*isInParallel=*/true);
   const double spread = kSpread * h, candidate_area = spread * spread / kCandidates;
   // The copy shares no shapes with the model but keeps their order: the n-th face of the copy is
   // the n-th face of the volume, whose ID labels the samples.
   std::vector<int> face_ids;
   for (TopExp_Explorer ex(volume->solid, TopAbs_FACE); ex.More(); ex.Next())
     face_ids.push_back(impl.ids.id(EntityKind::Surface, ex.Current()));
-  std::size_t face_index = 0;
-  for (TopExp_Explorer ex(copy, TopAbs_FACE); ex.More(); ex.Next(), ++face_index) {
-    const TopoDS_Face face = TopoDS::Face(ex.Current());
-    const int label = face_index < face_ids.size() ? face_ids[face_index] : 0;
+  std::vector<TopoDS_Face> copied_faces;
+  for (TopExp_Explorer ex(copy, TopAbs_FACE); ex.More(); ex.Next()) copied_faces.push_back(TopoDS::Face(ex.Current()));
+  // Faces shared out among the threads, each with its own random numbers (seeded by the run's
+  // seed and the face's index), their samples joined in the faces' order: the same samples
+  // however many threads drew them.
+  // The threads take the faces largest first (by triangles), each the next one left.
+  std::vector<std::size_t> queue(copied_faces.size());
+  std::iota(queue.begin(), queue.end(), std::size_t(0));
+  auto triangles = [&](std::size_t f) {
     TopLoc_Location loc;
-    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
-    if (tri.IsNull() || !tri->HasUVNodes()) continue;
-    const gp_Trsf to_model = loc.Transformation();
-    std::vector<std::array<double, 3>> candidates;
-    std::vector<gp_Pnt2d> candidate_uv;
-    for (int t = 1; t <= tri->NbTriangles(); ++t) {
-      int i1, i2, i3;
-      tri->Triangle(t).Get(i1, i2, i3);
-      const gp_Pnt a = tri->Node(i1).Transformed(to_model), b = tri->Node(i2).Transformed(to_model),
-                   c = tri->Node(i3).Transformed(to_model);
-      const double area = gp_Vec(a, b).Crossed(gp_Vec(a, c)).Magnitude() / 2;
-      const int count = int(area / candidate_area + unit(rng));
-      const gp_Pnt2d ua = tri->UVNode(i1), ub = tri->UVNode(i2), uc = tri->UVNode(i3);
-      for (int k = 0; k < count; ++k) {
-        double r1 = std::sqrt(unit(rng)), r2 = unit(rng);
-        const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
-        candidates.push_back(arr(wa * a.XYZ() + wb * b.XYZ() + wc * c.XYZ()));
-        candidate_uv.push_back(gp_Pnt2d(wa * ua.X() + wb * ub.X() + wc * uc.X(), wa * ua.Y() + wb * ub.Y() + wc * uc.Y()));
+    const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(copied_faces[f], loc);
+    return tri.IsNull() ? 0 : tri->NbTriangles();
+  };
+  std::vector<int> size_of(queue.size());
+  for (std::size_t f = 0; f < queue.size(); ++f) size_of[f] = triangles(f);
+  std::stable_sort(queue.begin(), queue.end(), [&](std::size_t a, std::size_t b) { return size_of[a] > size_of[b]; });
+  std::atomic<std::size_t> next{0};
+  std::vector<std::vector<BoundarySample>> samples_of_face(copied_faces.size());
+  auto sample_faces = [&] {
+    for (std::size_t taken; (taken = next++) < queue.size();) {
+      const std::size_t face_index = queue[taken];
+      const TopoDS_Face& face = copied_faces[face_index];
+      const int label = face_index < face_ids.size() ? face_ids[face_index] : 0;
+      TopLoc_Location loc;
+      const Handle(Poly_Triangulation) tri = BRep_Tool::Triangulation(face, loc);
+      if (tri.IsNull() || !tri->HasUVNodes()) continue;
+      std::seed_seq seeds{options.seed, unsigned(face_index)};
+      std::mt19937 rng(seeds);
+      std::uniform_real_distribution<double> unit(0, 1);
+      const gp_Trsf to_model = loc.Transformation();
+      std::vector<std::array<double, 3>> candidates;
+      std::vector<gp_Pnt2d> candidate_uv;
+      for (int t = 1; t <= tri->NbTriangles(); ++t) {
+        int i1, i2, i3;
+        tri->Triangle(t).Get(i1, i2, i3);
+        const gp_Pnt a = tri->Node(i1).Transformed(to_model), b = tri->Node(i2).Transformed(to_model),
+                     c = tri->Node(i3).Transformed(to_model);
+        const double area = gp_Vec(a, b).Crossed(gp_Vec(a, c)).Magnitude() / 2;
+        const int count = int(area / candidate_area + unit(rng));
+        const gp_Pnt2d ua = tri->UVNode(i1), ub = tri->UVNode(i2), uc = tri->UVNode(i3);
+        for (int k = 0; k < count; ++k) {
+          double r1 = std::sqrt(unit(rng)), r2 = unit(rng);
+          const double wa = 1 - r1, wb = r1 * (1 - r2), wc = r1 * r2;
+          candidates.push_back(arr(wa * a.XYZ() + wb * b.XYZ() + wc * c.XYZ()));
+          candidate_uv.push_back(gp_Pnt2d(wa * ua.X() + wb * ub.X() + wc * uc.X(), wa * ua.Y() + wb * ub.Y() + wc * uc.Y()));
+        }
+      }
+      BRepAdaptor_Surface surface(face, false);
+      for (std::size_t k : spread_subset(candidates, spread)) {
+        gp_Pnt p;
+        gp_Dir n;
+        if (normal_at(surface, face, candidate_uv[k].X(), candidate_uv[k].Y(), p, n))
+          samples_of_face[face_index].push_back({arr(p.XYZ()), {n.X(), n.Y(), n.Z()}, label, false});
       }
     }
-    BRepAdaptor_Surface surface(face, false);
-    for (std::size_t k : spread_subset(candidates, spread)) {
-      gp_Pnt p;
-      gp_Dir n;
-      if (normal_at(surface, face, candidate_uv[k].X(), candidate_uv[k].Y(), p, n))
-        samples.push_back({arr(p.XYZ()), {n.X(), n.Y(), n.Z()}, label, false});
-    }
-  }
+  };
+  on_threads(thread_parts(options.threads), [&](unsigned) { sample_faces(); });
+  std::vector<BoundarySample> samples;
+  for (const auto& list : samples_of_face) samples.insert(samples.end(), list.begin(), list.end());
   // Concave curves: their own samples at h/2, and the face samples near them relabelled to them.
   TopTools_IndexedDataMapOfShapeListOfShape edge_faces;
   TopExp::MapShapesAndAncestors(volume->solid, TopAbs_EDGE, TopAbs_FACE, edge_faces);

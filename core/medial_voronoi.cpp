@@ -11,11 +11,11 @@
 #include <cmath>
 #include <numeric>
 #include <set>
-#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/grid_key.hpp"
+#include "core/on_threads.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -87,15 +87,6 @@ void join_broken_curves(std::vector<MedialCurve>& curves, double gap) {
   }
 }
 
-// Runs work(0) .. work(parts - 1), each part but the first on a thread of its own.
-template <class Work>
-void on_threads(unsigned parts, Work&& work) {
-  std::vector<std::thread> threads;
-  for (unsigned p = 1; p < parts; ++p) threads.emplace_back(work, p);
-  work(0u);
-  for (auto& t : threads) t.join();
-}
-
 // Visits the entries of per-thread lists in their owners' order (each list's `owners` ascending),
 // as emit(list, index): the same entries in the same order however many threads made them.
 template <class List, class Emit>
@@ -119,7 +110,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
                                  const std::map<int, std::vector<int>>& faces_of_edge,
                                  const std::set<std::pair<int, int>>& meeting_at_boundary, double h,
                                  unsigned threads) {
-  const unsigned parts = threads > 0 ? threads : std::clamp(std::thread::hardware_concurrency(), 1u, 2u);
+  const unsigned parts = thread_parts(threads);
   const tbb::global_control tbb_threads(tbb::global_control::max_allowed_parallelism, parts);
   MedialResult result;
   result.samples = samples.size();

@@ -162,8 +162,9 @@ TEST(MedialObject, ExactCountsHoldOnEverySampling) {
 }
 
 // The triangulation's cells lie in memory in a different order for every number of threads
-// that builds it; the medial object must not follow them. The block's faces are sampled on
-// grids, whose cospherical samples are where a different order would show.
+// that builds it, and the faces are sampled by whichever thread is free; the medial object must
+// not follow either. The block's faces are sampled on grids, whose cospherical samples are where
+// a different order would show.
 TEST(MedialObject, IsTheSameOnOneThreadOrTwo) {
   const Model model = make_two_hole_block();
   MedialOptions one, two;
