@@ -9,8 +9,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -57,34 +59,49 @@ double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) 
 
 // A junction between the same entities can break where a four-entity cell or a dropped ball
 // interrupts its chain of Voronoi edges: pieces whose ends meet within `gap` are one curve.
+// Only curves of the same entities can join, so each such set is joined on its own (a few
+// pieces, where a scan of every pair of curves after every join took a tenth of a second on
+// i07o_m7), in the curves' order; the curves left keep their order.
 void join_broken_curves(std::vector<MedialCurve>& curves, double gap) {
-  for (bool joined = true; joined;) {
-    joined = false;
-    for (std::size_t i = 0; i < curves.size() && !joined; ++i)
-      for (std::size_t j = i + 1; j < curves.size() && !joined; ++j) {
-        auto &a = curves[i], &b = curves[j];
-        if (a.labels != b.labels || a.polyline.empty() || b.polyline.empty()) continue;
-        auto reverse = [](MedialCurve& c) {
-          std::reverse(c.polyline.begin(), c.polyline.end());
-          for (auto& t : c.touching) std::reverse(t.begin(), t.end());
-        };
-        // Orient a to end, and b to start, at the nearest pair of ends.
-        if (distance(a.polyline.front(), b.polyline.front()) <= gap) reverse(a);
-        else if (distance(a.polyline.front(), b.polyline.back()) <= gap) reverse(a), reverse(b);
-        else if (distance(a.polyline.back(), b.polyline.back()) <= gap) reverse(b);
-        else if (distance(a.polyline.back(), b.polyline.front()) > gap) continue;
-        a.polyline.insert(a.polyline.end(), b.polyline.begin(), b.polyline.end());
-        for (std::size_t k = 0; k < a.touching.size(); ++k)
-          a.touching[k].insert(a.touching[k].end(), b.touching[k].begin(), b.touching[k].end());
-        std::set<int> sheets(a.sheets.begin(), a.sheets.end());
-        sheets.insert(b.sheets.begin(), b.sheets.end());
-        a.sheets.assign(sheets.begin(), sheets.end());
-        a.valence = int(a.sheets.size());
-        a.segments += b.segments, a.length += b.length;
-        curves.erase(curves.begin() + j);
-        joined = true;
-      }
-  }
+  std::map<std::vector<int>, std::vector<std::size_t>> same_entities;
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    if (!curves[i].polyline.empty()) same_entities[curves[i].labels].push_back(i);
+  std::vector<bool> joined_away(curves.size(), false);
+  auto reverse = [](MedialCurve& c) {
+    std::reverse(c.polyline.begin(), c.polyline.end());
+    for (auto& t : c.touching) std::reverse(t.begin(), t.end());
+  };
+  for (auto& [labels, members] : same_entities)
+    for (bool joined = true; joined;) {
+      joined = false;
+      for (std::size_t x = 0; x < members.size() && !joined; ++x)
+        for (std::size_t y = x + 1; y < members.size() && !joined; ++y) {
+          auto &a = curves[members[x]], &b = curves[members[y]];
+          // Orient a to end, and b to start, at the nearest pair of ends.
+          if (distance(a.polyline.front(), b.polyline.front()) <= gap) reverse(a);
+          else if (distance(a.polyline.front(), b.polyline.back()) <= gap) reverse(a), reverse(b);
+          else if (distance(a.polyline.back(), b.polyline.back()) <= gap) reverse(b);
+          else if (distance(a.polyline.back(), b.polyline.front()) > gap) continue;
+          a.polyline.insert(a.polyline.end(), b.polyline.begin(), b.polyline.end());
+          for (std::size_t k = 0; k < a.touching.size(); ++k)
+            a.touching[k].insert(a.touching[k].end(), b.touching[k].begin(), b.touching[k].end());
+          std::set<int> sheets(a.sheets.begin(), a.sheets.end());
+          sheets.insert(b.sheets.begin(), b.sheets.end());
+          a.sheets.assign(sheets.begin(), sheets.end());
+          a.valence = int(a.sheets.size());
+          a.segments += b.segments, a.length += b.length;
+          joined_away[members[y]] = true;
+          members.erase(members.begin() + std::ptrdiff_t(y));
+          joined = true;
+        }
+    }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < curves.size(); ++i)
+    if (!joined_away[i]) {
+      if (kept != i) curves[kept] = std::move(curves[i]);
+      ++kept;
+    }
+  curves.resize(kept);
 }
 
 // Visits the entries of per-thread lists in their owners' order (each list's `owners` ascending),
@@ -333,10 +350,19 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   // their facets' centres come within 2h: two sheets of the same entities closer than that are
   // below what the sampling can tell apart.
   {
-    std::map<std::pair<int, int>, std::vector<int>> facets_of_pair;
-    for (int i = 0; i < int(facets.size()); ++i) facets_of_pair[{facets[i].a, facets[i].b}].push_back(i);
+    // The facets by label pair (then index): each pair's run of them in turn.
+    std::vector<int> by_pair(facets.size());
+    std::iota(by_pair.begin(), by_pair.end(), 0);
+    std::sort(by_pair.begin(), by_pair.end(), [&](int x, int y) {
+      return std::tie(facets[x].a, facets[x].b, x) < std::tie(facets[y].a, facets[y].b, y);
+    });
     const double gap = 2 * h;
-    for (const auto& [pair, members] : facets_of_pair) {
+    for (std::size_t run = 0, end = 0; run < by_pair.size(); run = end) {
+      end = run + 1;
+      while (end < by_pair.size() && facets[by_pair[end]].a == facets[by_pair[run]].a &&
+             facets[by_pair[end]].b == facets[by_pair[run]].b)
+        ++end;
+      const std::vector<int> members(by_pair.begin() + std::ptrdiff_t(run), by_pair.begin() + std::ptrdiff_t(end));
       std::set<int> roots;
       for (int f : members) roots.insert(sheets.find(f));
       if (roots.size() < 2) continue;
