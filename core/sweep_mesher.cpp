@@ -300,8 +300,10 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
       if (ok && j != i) ++passing;
       if (!ok && broken.empty()) broken = surface_name(ids, f);
     }
-    // One slanted face and no planar target: a curved target, if it looks along the sweep.
-    const bool curved = targets.empty() && broken.empty() && slanted.size() == 1 && faces_along(slanted[0], d);
+    // One slanted face and no planar target: a curved target, if it looks along the sweep and
+    // meets no source (where it did, the hexes there would have no height).
+    const bool curved = targets.empty() && broken.empty() && slanted.size() == 1 && faces_along(slanted[0], d) &&
+                        std::all_of(sources.begin(), sources.end(), [&](const TopoDS_Face& f) { return edges_on(slanted[0], f).empty(); });
     if (curved) targets = slanted, passing += 1;
     // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
     bool tapered = false;

@@ -798,6 +798,16 @@ TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   EXPECT_NE(verdict.reason.find("surface"), std::string::npos) << verdict.reason;
 }
 
+TEST(SweepMesher, ALensWhoseCapMeetsItsFlatFaceIsNotSweptOntoTheCap) {
+  // A plano-convex lens (a ball's cap above z = 10): the cap looks up everywhere, but it meets
+  // the flat face at its rim, where hexes would have no height.
+  const TopoDS_Shape lens = BRepPrimAPI_MakeSphere(gp_Ax2(gp::Origin(), gp::DZ()), 20, std::asin(0.5), M_PI / 2).Shape();
+  const Model model = model_from_shape(lens);
+  const auto verdict = sweep_verdict(model, model.volume_ids().at(0));
+  EXPECT_FALSE(verdict.sweepable);
+  EXPECT_NE(verdict.reason.find("surface"), std::string::npos) << verdict.reason;
+}
+
 // A section in the plane y = 0 turned a quarter round the z axis: a bend.
 Model bend(const TopoDS_Face& section) {
   return model_from_shape(BRepPrimAPI_MakeRevol(section, gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), M_PI / 2).Shape());
