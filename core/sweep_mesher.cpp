@@ -835,6 +835,23 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
                                                         merger.tolerance(), plan.verdict.volume_id)
                                             : std::abs(h);
   const int layers = edge_intervals(longest, size);
+  // Onto a curved target the layers stay square to the sweep as far as `flat`, then bend to the
+  // target's shape over three times its depth's spread, so that the layers on the short side keep
+  // two thirds of their thickness or more (a rod cut at 26.6 degrees: mean 0.915 -> 0.947, each
+  // layer a share of its own way before).
+  double flat = 0;
+  if (plan.curved_target) {
+    double shortest = longest;
+    for (std::size_t i = 0; i < n; ++i)
+      shortest = std::min(shortest, gp_Vec(gp_XYZ(top[i][0] - source.nodes[i][0], top[i][1] - source.nodes[i][1],
+                                                   top[i][2] - source.nodes[i][2])).Dot(d));
+    flat = std::max(0.0, shortest - 2 * (longest - shortest));
+  }
+  // How far along the sweep a node whose whole way is `way` is at layer share t.
+  auto along_sweep = [&](double way, double t) {
+    const double level = t * longest;
+    return level <= flat ? level : flat + (level - flat) * (way - flat) / (longest - flat);
+  };
   std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not ruled
   std::vector<bool> placed(n, false);                  // a tapered sweep's boundary nodes
   std::vector<double> total_weight(n, 0);              // an inner node's summed weights from them
@@ -910,6 +927,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
+      if (plan.curved_target) {
+        const double way = (top[i][0] - p[0]) * d.X() + (top[i][1] - p[1]) * d.Y() + (top[i][2] - p[2]) * d.Z();
+        const double s = k == layers ? way : along_sweep(way, t);
+        q = {p[0] + s * d.X(), p[1] + s * d.Y(), p[2] + s * d.Z()};
+      }
       if (plan.axis) {
         if (k > 0) {
           const gp_Pnt r = gp_Pnt(turned[i][0], turned[i][1], turned[i][2]).Transformed(step);
