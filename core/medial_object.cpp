@@ -32,8 +32,8 @@
 #include "core/medial_grouping.hpp"
 #include "core/medial_voronoi.hpp"
 #include "core/model_impl.hpp"
-#include "core/pick.hpp"
 #include "core/on_threads.hpp"
+#include "core/pick.hpp"
 #include "core/spread_subset.hpp"
 
 namespace hexpen::core {
@@ -258,10 +258,9 @@ MedialSummary medial_object(const Model& model, int volume_id, const MedialOptio
     face_ids.push_back(impl.ids.id(EntityKind::Surface, ex.Current()));
   std::vector<TopoDS_Face> copied_faces;
   for (TopExp_Explorer ex(copy, TopAbs_FACE); ex.More(); ex.Next()) copied_faces.push_back(TopoDS::Face(ex.Current()));
-  // Faces shared out among the threads, each with its own random numbers (seeded by the run's
-  // seed and the face's index), their samples joined in the faces' order: the same samples
-  // however many threads drew them.
-  // The threads take the faces largest first (by triangles), each the next one left.
+  // Faces shared out among the threads, each thread taking the largest face left (by triangles),
+  // each face with its own random numbers (seeded by the run's seed and the face's index), their
+  // samples joined in the faces' order: the same samples however many threads drew them.
   std::vector<std::size_t> queue(copied_faces.size());
   std::iota(queue.begin(), queue.end(), std::size_t(0));
   auto triangles = [&](std::size_t f) {
