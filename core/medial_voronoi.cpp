@@ -12,6 +12,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -362,7 +363,7 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
       while (end < by_pair.size() && facets[by_pair[end]].a == facets[by_pair[run]].a &&
              facets[by_pair[end]].b == facets[by_pair[run]].b)
         ++end;
-      const std::vector<int> members(by_pair.begin() + std::ptrdiff_t(run), by_pair.begin() + std::ptrdiff_t(end));
+      const std::span<const int> members(by_pair.data() + run, end - run);
       std::set<int> roots;
       for (int f : members) roots.insert(sheets.find(f));
       if (roots.size() < 2) continue;

@@ -760,13 +760,14 @@ gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_F
 // Each source node carried along `d` onto the curved target (the first point where its line
 // meets the face, or the face's surface just past its outline, where a boundary node's line runs
 // along a linking face into the target's edge). Returns the longest way any went; throws when a
-// line misses the target or meets it at the source.
+// line misses the target or meets it at the source. `ways`: how far each node went.
 double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<MeshPoint>& from, std::vector<MeshPoint>& onto,
-                 double tolerance, int volume_id) {
+                 std::vector<double>& ways, double tolerance, int volume_id) {
   IntCurvesFace_Intersector on_face(target, tolerance);
   const Handle(Geom_Surface) surface = BRep_Tool::Surface(target);
   double longest = 0;
   onto.resize(from.size());
+  ways.resize(from.size());
   for (std::size_t i = 0; i < from.size(); ++i) {
     const gp_Pnt p(from[i][0], from[i][1], from[i][2]);
     double way = -1;
@@ -786,6 +787,7 @@ double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<M
                        (way < 0 ? "misses the curved target" : "meets the curved target at the source"));
     const gp_Pnt q = p.Translated(gp_Vec(d) * way);
     onto[i] = {q.X(), q.Y(), q.Z()};
+    ways[i] = way;
     longest = std::max(longest, way);
   }
   return longest;
@@ -831,7 +833,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   std::vector<MeshPoint> top(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
-  const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top,
+  std::vector<double> ways;  // onto a curved target: how far each node goes
+  const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top, ways,
                                                         merger.tolerance(), plan.verdict.volume_id)
                                             : std::abs(h);
   const int layers = edge_intervals(longest, size);
@@ -841,10 +844,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // layer a share of its own way before).
   double flat = 0;
   if (plan.curved_target) {
-    double shortest = longest;
-    for (std::size_t i = 0; i < n; ++i)
-      shortest = std::min(shortest, gp_Vec(gp_XYZ(top[i][0] - source.nodes[i][0], top[i][1] - source.nodes[i][1],
-                                                   top[i][2] - source.nodes[i][2])).Dot(d));
+    const double shortest = ways.empty() ? longest : *std::min_element(ways.begin(), ways.end());
     flat = std::max(0.0, shortest - 2 * (longest - shortest));
   }
   // How far along the sweep a node whose whole way is `way` is at layer share t.
@@ -928,8 +928,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       const auto& p = source.nodes[i];
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
       if (plan.curved_target) {
-        const double way = (top[i][0] - p[0]) * d.X() + (top[i][1] - p[1]) * d.Y() + (top[i][2] - p[2]) * d.Z();
-        const double s = k == layers ? way : along_sweep(way, t);
+        const double s = k == layers ? ways[i] : along_sweep(ways[i], t);
         q = {p[0] + s * d.X(), p[1] + s * d.Y(), p[2] + s * d.Z()};
       }
       if (plan.axis) {
