@@ -50,10 +50,19 @@ TopoDS_Shape read_exchange_file(XSControl_Reader&& reader, const std::string& pa
   return reader.OneShape();
 }
 
+bool is_step(const std::string& ext) { return ext == ".step" || ext == ".stp"; }
+bool is_iges(const std::string& ext) { return ext == ".iges" || ext == ".igs"; }
+
+// STEP or IGES: read through a translator (XSControl_Reader), not as OCCT's own BREP.
+bool is_exchange_format(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return is_step(ext) || is_iges(ext);
+}
+
 TopoDS_Shape read_raw(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext == ".step" || ext == ".stp") return read_exchange_file(STEPControl_Reader(), path, "STEP");
-  if (ext == ".iges" || ext == ".igs") return read_exchange_file(IGESControl_Reader(), path, "IGES");
+  if (is_step(ext)) return read_exchange_file(STEPControl_Reader(), path, "STEP");
+  if (is_iges(ext)) return read_exchange_file(IGESControl_Reader(), path, "IGES");
   if (ext == ".brep" || ext == ".brp") {
     TopoDS_Shape shape;
     BRep_Builder builder;
@@ -93,11 +102,17 @@ Model import_cad(const std::string& path) {
   silence_occt_messages();
   if (!std::filesystem::is_regular_file(path)) throw ModelError(path + ": no such file");
   try {
-    TopoDS_Shape raw = read_raw(path);
-    if (raw.IsNull()) throw ModelError(path + ": file holds no shape");
-    ShapeFix_Shape fix(raw);
-    fix.Perform();
-    ShapeUpgrade_UnifySameDomain unify(fix.Shape(), /*UnifyEdges=*/true, /*UnifyFaces=*/true,
+    TopoDS_Shape shape = read_raw(path);
+    if (shape.IsNull()) throw ModelError(path + ": file holds no shape");
+    // STEP and IGES shapes come healed: their transfer ends in OCCT's shape processing, whose
+    // sequence (XSTEPResource's FromSTEP/FromIGES.exec.op) is ShapeFix_Shape. A second pass
+    // changed none of the shared STEP parts and cost 0.13 s of i07o_m7's 1.9 s analysis.
+    if (!is_exchange_format(path)) {
+      ShapeFix_Shape fix(shape);
+      fix.Perform();
+      shape = fix.Shape();
+    }
+    ShapeUpgrade_UnifySameDomain unify(shape, /*UnifyEdges=*/true, /*UnifyFaces=*/true,
                                        /*ConcatBSplines=*/false);
     unify.Build();
     TopoDS_Compound solids = solids_of(unify.Shape());
