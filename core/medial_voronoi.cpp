@@ -136,6 +136,12 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
   points.reserve(samples.size());
   for (int i = 0; i < int(samples.size()); ++i)
     points.push_back({Point(samples[i].point[0], samples[i].point[1], samples[i].point[2]), i});
+  // Of samples at one point (concave edges meeting at a vertex both sample it: 21 in i08o_m8)
+  // the triangulation keeps whichever it meets first, and the parallel one meets them in no set
+  // order, so its vertex's label changed from run to run. The lowest index is kept instead.
+  std::sort(points.begin(), points.end());  // by point (x, y, z), then index
+  points.erase(std::unique(points.begin(), points.end(), [](const auto& x, const auto& y) { return x.first == y.first; }),
+               points.end());
   CGAL::Bbox_3 bbox;
   for (const auto& p : points) bbox += p.first.bbox();
   Delaunay::Lock_data_structure locks(bbox, 50);  // CGAL's suggested grid of 50^3 locks
@@ -503,19 +509,21 @@ MedialResult medial_from_samples(const std::vector<BoundarySample>& samples,
       const auto it = index_of.find(four[i]->neighbor(k));
       if (it != index_of.end()) vertex_sets.unite(i, it->second);
     }
-  std::map<int, MedialVertexCluster> clusters;
-  std::map<int, int> members;
+  // Numbered in the order of their first cells (a set's root depends on the order the cells'
+  // neighbours were joined in, which follows how the triangulation was built).
+  std::vector<int> cluster_of_root(four.size(), -1), members;
   for (int i = 0; i < int(four.size()); ++i) {
-    auto& v = clusters[vertex_sets.find(i)];
+    int& index = cluster_of_root[vertex_sets.find(i)];
+    if (index < 0) index = int(result.vertices.size()), result.vertices.emplace_back(), members.push_back(0);
+    auto& v = result.vertices[index];
     std::set<int> l(v.labels.begin(), v.labels.end());
     for (int k = 0; k < 4; ++k) l.insert(label(four[i]->vertex(k)));
     v.labels.assign(l.begin(), l.end());
     const auto& b = balls[four[i]->info()].centre;
     v.radius = std::max(v.radius, balls[four[i]->info()].radius);
-    const int n = ++members[vertex_sets.find(i)];
+    const int n = ++members[index];
     for (int c = 0; c < 3; ++c) v.point[c] += (b[c] - v.point[c]) / n;
   }
-  for (auto& [root, v] : clusters) result.vertices.push_back(v);
   return result;
 }
 

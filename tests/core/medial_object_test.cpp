@@ -186,6 +186,11 @@ TEST(MedialObject, IsTheSameOnOneThreadOrTwo) {
     EXPECT_EQ(a.curves[i].touching, b.curves[i].touching) << "curve " << i;
   }
   EXPECT_EQ(a.vertices, b.vertices);
+  ASSERT_EQ(a.degenerate.size(), b.degenerate.size());
+  for (std::size_t i = 0; i < a.degenerate.size(); ++i) {
+    EXPECT_EQ(a.degenerate[i].entities, b.degenerate[i].entities) << "degenerate part " << i;
+    EXPECT_EQ(a.degenerate[i].point, b.degenerate[i].point) << "degenerate part " << i;
+  }
   ASSERT_EQ(a.groups.size(), b.groups.size());
   for (std::size_t i = 0; i < a.groups.size(); ++i) EXPECT_EQ(a.groups[i].sheets, b.groups[i].sheets) << "group " << i;
 }
