@@ -66,6 +66,14 @@ include(CGAL_TBB_support)
 # Gmsh (quad meshing of source faces) and Exodus II (mesh export) ship no CMake config in Debian.
 find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
+# core opens Gmsh when it first needs it (core/gmsh_runtime.hpp), by its soname; tests that read
+# meshes back with Gmsh link it.
+execute_process(COMMAND objdump -p "${GMSH_LIBRARY}" OUTPUT_VARIABLE GMSH_DYNAMIC_SECTION ERROR_QUIET)
+if(GMSH_DYNAMIC_SECTION MATCHES "SONAME +([^\n ]+)")
+  set(GMSH_SONAME "${CMAKE_MATCH_1}")
+else()
+  file(REAL_PATH "${GMSH_LIBRARY}" GMSH_SONAME)
+endif()
 find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
 find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
 find_package(OpenCASCADE REQUIRED CONFIG)

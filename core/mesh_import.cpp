@@ -1,6 +1,5 @@
 #include "core/mesh_import.hpp"
 
-#include <gmsh.h>
 
 #include <filesystem>
 #include <unordered_map>
@@ -17,21 +16,21 @@ HexMesh read_hex_mesh(const std::string& path) {
   const auto lock = lock_gmsh();
   HexMesh mesh;
   try {
-    gmsh::clear();
-    gmsh::open(path);
+    gmsh_api::clear();
+    gmsh_api::open(path);
     std::vector<std::size_t> tags;
     std::vector<double> coords, params;
-    gmsh::model::mesh::getNodes(tags, coords, params, -1, -1, true, false);
+    gmsh_api::model::mesh::getNodes(tags, coords, params, -1, -1, true, false);
     std::unordered_map<std::size_t, int> index;
     for (std::size_t i = 0; i < tags.size(); ++i) {
       index[tags[i]] = int(i);
       mesh.nodes.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
     }
-    gmsh::vectorpair volumes;
-    gmsh::model::getEntities(volumes, 3);
+    gmsh_api::vectorpair volumes;
+    gmsh_api::model::getEntities(volumes, 3);
     for (const auto& [dim, tag] : volumes) {
       std::vector<std::size_t> hexes, nodes;
-      gmsh::model::mesh::getElementsByType(5, hexes, nodes, tag);  // 5: eight-node hexahedron
+      gmsh_api::model::mesh::getElementsByType(5, hexes, nodes, tag);  // 5: eight-node hexahedron
       if (hexes.empty()) continue;
       MeshBlock block{tag, "read", {}};
       for (std::size_t h = 0; h < hexes.size(); ++h) {
@@ -46,13 +45,13 @@ HexMesh read_hex_mesh(const std::string& path) {
       }
       mesh.blocks.push_back(std::move(block));
     }
-    gmsh::clear();
+    gmsh_api::clear();
   } catch (const ModelError&) {
-    gmsh::clear();
+    gmsh_api::clear();
     throw;
   } catch (...) {  // Gmsh reports a bad file by throwing
     std::string why;
-    gmsh::logger::getLastError(why);
+    gmsh_api::logger::getLastError(why);
     restart_gmsh(lock);
     throw ModelError(path + ": Gmsh cannot read it" + (why.empty() ? "" : ": " + why));
   }

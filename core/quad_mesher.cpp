@@ -11,7 +11,6 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Vertex.hxx>
-#include <gmsh.h>
 
 #include <algorithm>
 #include <cmath>
@@ -141,8 +140,8 @@ std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& 
 
 QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {
   const auto lock = lock_gmsh();
-  gmsh::clear();
-  gmsh::model::add("face");
+  gmsh_api::clear();
+  gmsh_api::model::add("face");
   QuadMesh result;
   // Halving needs every curve left with a polygon: two segments, three on a closed curve.
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && subdivide; ex.Next()) {
@@ -155,12 +154,12 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
   const int coarse = subdivide ? 2 : 1;
   result.subdivided = subdivide;
   try {
-    gmsh::vectorpair imported;
+    gmsh_api::vectorpair imported;
     TopoDS_Shape shape = face;
-    gmsh::model::occ::importShapesNativePointer(&shape, imported, false);
-    gmsh::model::occ::synchronize();
-    gmsh::vectorpair curves;
-    gmsh::model::getEntities(curves, 1);
+    gmsh_api::model::occ::importShapesNativePointer(&shape, imported, false);
+    gmsh_api::model::occ::synchronize();
+    gmsh_api::vectorpair curves;
+    gmsh_api::model::getEntities(curves, 1);
     // Gmsh's curves back to the face's edges, by midpoint.
     std::vector<TopoDS_Edge> edges;
     for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
@@ -168,37 +167,37 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     std::map<int, TopoDS_Edge> edge_of_curve;
     for (const auto& [dim, tag] : curves) {
       std::vector<double> lo, hi, xyz;
-      gmsh::model::getParametrizationBounds(1, tag, lo, hi);
-      gmsh::model::getValue(1, tag, {(lo[0] + hi[0]) / 2}, xyz);
+      gmsh_api::model::getParametrizationBounds(1, tag, lo, hi);
+      gmsh_api::model::getValue(1, tag, {(lo[0] + hi[0]) / 2}, xyz);
       const gp_Pnt mid(xyz[0], xyz[1], xyz[2]);
       double best = std::numeric_limits<double>::max();
       for (const auto& e : edges)
         if (double d = edge_midpoint(e).Distance(mid); d < best) best = d, edge_of_curve[tag] = e;
-      gmsh::model::mesh::setTransfiniteCurve(tag, edge_intervals(edge_of_curve[tag], size) / coarse + 1);
+      gmsh_api::model::mesh::setTransfiniteCurve(tag, edge_intervals(edge_of_curve[tag], size) / coarse + 1);
     }
-    gmsh::option::setNumber("Mesh.MeshSizeMax", coarse * size);
-    gmsh::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);
-    gmsh::option::setNumber("Mesh.RecombineAll", 1);
-    gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
+    gmsh_api::option::setNumber("Mesh.MeshSizeMax", coarse * size);
+    gmsh_api::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);
+    gmsh_api::option::setNumber("Mesh.RecombineAll", 1);
+    gmsh_api::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
     // Laplacian passes over the quads: 5 lift the demo's worst hex from 0.59 to 0.69 and its
     // mean from 0.914 to 0.919; more change nothing.
-    gmsh::option::setNumber("Mesh.Smoothing", 5);
+    gmsh_api::option::setNumber("Mesh.Smoothing", 5);
     // Frontal-Delaunay first; where Blossom leaves triangles in its mesh (a flange of i01o_m1
     // with nine holes, coarsely: 4), Delaunay, then MeshAdapt. (Gmsh 4.8's frontal mesh for
     // quads, 8, crashes in its cross field on that flange.)
     for (int algorithm : {6, 5, 1}) {
-      gmsh::option::setNumber("Mesh.Algorithm", algorithm);
-      gmsh::model::mesh::generate(2);
+      gmsh_api::option::setNumber("Mesh.Algorithm", algorithm);
+      gmsh_api::model::mesh::generate(2);
       std::vector<int> types;
       std::vector<std::vector<std::size_t>> elements, element_nodes;
-      gmsh::model::mesh::getElements(types, elements, element_nodes, 2);
+      gmsh_api::model::mesh::getElements(types, elements, element_nodes, 2);
       if (coarse == 2 || std::all_of(types.begin(), types.end(), [](int t) { return t == 3; })) break;
-      if (algorithm != 1) gmsh::model::mesh::clear();
+      if (algorithm != 1) gmsh_api::model::mesh::clear();
     }
 
     std::vector<std::size_t> tags;
     std::vector<double> coords, params;
-    gmsh::model::mesh::getNodes(tags, coords, params, -1, -1, true, false);
+    gmsh_api::model::mesh::getNodes(tags, coords, params, -1, -1, true, false);
     std::map<std::size_t, int> index;
     for (std::size_t i = 0; i < tags.size(); ++i) {
       index[tags[i]] = int(result.nodes.size());
@@ -206,7 +205,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     }
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> elements, nodes;
-    gmsh::model::mesh::getElements(types, elements, nodes, 2);
+    gmsh_api::model::mesh::getElements(types, elements, nodes, 2);
     std::vector<std::vector<int>> cells;
     for (std::size_t t = 0; t < types.size(); ++t) {
       const int corners = types[t] == 3 ? 4 : types[t] == 2 && coarse == 2 ? 3 : 0;
@@ -219,7 +218,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     for (const auto& [dim, tag] : curves) {
       std::vector<int> ctypes;
       std::vector<std::vector<std::size_t>> celements, cnodes;
-      gmsh::model::mesh::getElements(ctypes, celements, cnodes, 1, tag);
+      gmsh_api::model::mesh::getElements(ctypes, celements, cnodes, 1, tag);
       for (std::size_t t = 0; t < ctypes.size(); ++t)
         for (std::size_t i = 0; i + 1 < cnodes[t].size(); i += 2)
           result.boundary.push_back({index.at(cnodes[t][i]), index.at(cnodes[t][i + 1]), edge_of_curve[tag]});
@@ -230,13 +229,13 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
       for (const auto& c : cells) result.quads.push_back({c[0], c[1], c[2], c[3]});
     }
   } catch (const ModelError&) {
-    gmsh::clear();
+    gmsh_api::clear();
     throw;
   } catch (const std::exception& e) {
-    gmsh::clear();
+    gmsh_api::clear();
     throw ModelError(face_name + ": Gmsh could not mesh it: " + e.what());
   }
-  gmsh::clear();
+  gmsh_api::clear();
   if (result.quads.empty()) throw ModelError(face_name + ": Gmsh made no quads");
   return result;
 }
