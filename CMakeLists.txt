@@ -112,8 +112,9 @@ add_subdirectory(fuzz)
 
 enable_testing()
 find_package(GTest REQUIRED CONFIG)
-add_subdirectory(tests)
+# bench/ first: tests/app checks bench/msh_check, the independent mesh reader, when it is built.
 if(HEXPEN_BUILD_BENCH)
   find_package(benchmark REQUIRED CONFIG)
   add_subdirectory(bench)
 endif()
+add_subdirectory(tests)

@@ -28,3 +28,18 @@ add_executable(bench_snap bench_snap.cpp)
 target_compile_options(bench_snap PRIVATE ${HEXPEN_WARNINGS})
 target_include_directories(bench_snap PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bench_snap PRIVATE hexpen_core hexpen_gestures benchmark::benchmark_main)
+
+# An independent reader of the meshes hexpen writes (Gmsh alone, no hexpen code): bench/mesh_quality
+# checks every case's .msh with it.
+add_executable(msh_check msh_check.cpp)
+target_compile_options(msh_check PRIVATE ${HEXPEN_WARNINGS})
+target_include_directories(msh_check SYSTEM PRIVATE ${GMSH_INCLUDE_DIR})
+target_link_libraries(msh_check PRIVATE ${GMSH_LIBRARY})
+
+# The quality figures double as a test: every case meshes, and msh_check reads back what hexpen
+# reported (skipped without ../shared).
+add_test(NAME MeshQuality.EveryCaseMeshesAndReadsBackTheSame
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/mesh_quality ${CMAKE_BINARY_DIR})
+set_tests_properties(MeshQuality.EveryCaseMeshesAndReadsBackTheSame PROPERTIES
+  LABELS "cli" SKIP_REGULAR_EXPRESSION "skipped, no shared data"
+  ENVIRONMENT "HEXPEN_SHARED_DATA=${HEXPEN_SHARED_DATA}")

@@ -1,5 +1,5 @@
 #pragma once
-// Runs the real `hexpen` binary and captures what it prints and its exit code.
+// Runs the real `hexpen` binary (or another program) and captures what it prints and its exit code.
 #include <sys/wait.h>
 
 #include <array>
@@ -13,8 +13,9 @@ struct RunResult {
   std::string out;  // stdout and stderr together when merge_stderr
 };
 
-inline RunResult run_hexpen(const std::string& args, bool merge_stderr = false) {
-  std::string cmd = std::string("'") + HEXPEN_BINARY + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a program (a shell command line).
+inline RunResult run_program(const std::string& program, const std::string& args, bool merge_stderr = false) {
+  std::string cmd = "'" + program + "' " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
   RunResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -23,6 +24,10 @@ inline RunResult run_hexpen(const std::string& args, bool merge_stderr = false) 
   int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline RunResult run_hexpen(const std::string& args, bool merge_stderr = false) {
+  return run_program(HEXPEN_BINARY, args, merge_stderr);
 }
 
 }  // namespace hexpen::test

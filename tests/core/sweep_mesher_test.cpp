@@ -3,7 +3,6 @@
 #include <BRep_Builder.hxx>
 #include <TopoDS_Compound.hxx>
 #include <gtest/gtest.h>
-#include <gmsh.h>
 #include <exodusII.h>
 #include <unistd.h>
 
@@ -153,74 +152,6 @@ TEST(SweepMesher, SweepsEachHalfAlongItsHoleIntoOneConformalMesh) {
     if (all && n == 1) ++on_cut;
   }
   EXPECT_EQ(on_cut, 0);
-}
-
-TEST(SweepMesher, GmshReadsTheMshFileAndAgreesOnTheScaledJacobian) {
-  MeshOptions o;
-  o.size = 6;
-  const auto r = mesh_model(decomposed_two_hole_block(), o);
-  const auto path = temp_file("two_hole.msh");
-  write_mesh(r.mesh, r.scaled_jacobian, path.string());
-  gmsh::initialize(0, nullptr, false);
-  gmsh::option::setNumber("General.Terminal", 0);
-  gmsh::open(path.string());
-  std::vector<std::size_t> tags;
-  std::vector<double> coords, params;
-  gmsh::model::mesh::getNodes(tags, coords, params);
-  EXPECT_EQ(tags.size(), r.mesh.nodes.size());
-  std::vector<std::size_t> hexes, nodes;
-  gmsh::model::mesh::getElementsByType(5, hexes, nodes);
-  ASSERT_EQ(hexes.size(), r.mesh.hexes.size());
-  // From Gmsh's reading alone: no two nodes coincide (the halves' interface is merged), and no
-  // quad face is used by more than two hexes (none is non-manifold), while the interface's are
-  // used by two.
-  std::map<std::size_t, std::array<double, 3>> at;
-  for (std::size_t i = 0; i < tags.size(); ++i) at[tags[i]] = {coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]};
-  std::vector<std::array<double, 3>> points;
-  for (const auto& [tag, p] : at) points.push_back(p);
-  std::sort(points.begin(), points.end());
-  for (std::size_t i = 1; i < points.size(); ++i)
-    ASSERT_GT(std::hypot(points[i][0] - points[i - 1][0], points[i][1] - points[i - 1][1], points[i][2] - points[i - 1][2]), 1e-6);
-  std::map<std::array<std::size_t, 4>, int> face_uses;
-  constexpr int kFaces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  for (std::size_t h = 0; h < hexes.size(); ++h)
-    for (const auto& f : kFaces) {
-      std::array<std::size_t, 4> key;
-      for (int k = 0; k < 4; ++k) key[k] = nodes[8 * h + f[k]];
-      std::sort(key.begin(), key.end());
-      ++face_uses[key];
-    }
-  int interface_faces = 0;
-  for (const auto& [key, n] : face_uses) {
-    ASSERT_LE(n, 2);
-    bool on_cut = true;
-    for (std::size_t tag : key) on_cut &= std::abs(at[tag][0] - 50) < 1e-9;
-    if (on_cut) {
-      EXPECT_EQ(n, 2);
-      ++interface_faces;
-    }
-  }
-  EXPECT_GT(interface_faces, 0);
-  // Gmsh's Jacobians at the eight corners of each hex, normalised by their columns: the corner
-  // part of the scaled Jacobian, computed from Gmsh's own shape functions.
-  const std::vector<double> corners{-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1,
-                                    -1, -1, 1,  1, -1, 1,  1, 1, 1,  -1, 1, 1};
-  std::vector<double> jac, det, xyz;
-  gmsh::model::mesh::getJacobians(5, corners, jac, det, xyz);
-  ASSERT_EQ(det.size(), 8 * hexes.size());
-  double gmsh_min = 1;
-  for (std::size_t k = 0; k < det.size(); ++k) {
-    const double* j = &jac[9 * k];
-    const double l = std::hypot(j[0], j[1], j[2]) * std::hypot(j[3], j[4], j[5]) * std::hypot(j[6], j[7], j[8]);
-    gmsh_min = std::min(gmsh_min, det[k] / l);
-  }
-  double ours_min = 1;
-  for (double q : r.scaled_jacobian) ours_min = std::min(ours_min, q);
-  EXPECT_GT(gmsh_min, 0) << "Gmsh finds inverted hexes";
-  EXPECT_LE(ours_min, gmsh_min + 1e-9);  // ours adds the centre term to the corners
-  EXPECT_NEAR(ours_min, gmsh_min, 0.05);
-  gmsh::clear();
-  fs::remove(path);
 }
 
 TEST(SweepMesher, ReadsItsOwnMshBackWithTheSameHexesAndQuality) {
