@@ -2,7 +2,7 @@
 // and evaluates the elements' Jacobians with its own shape functions; nothing of hexpen's is
 // linked. Prints one JSON object:
 //   {"hexes", "nodes", "other_elements", "coincident_nodes", "faces_used_more_than_twice",
-//    "boundary_faces", "sj_min", "sj_mean", "inverted"}
+//    "boundary_faces", "boundary_edges_not_on_two", "sj_min", "sj_mean", "inverted"}
 // where a hex's scaled Jacobian is the least, over its eight corners and its centre, of the
 // Jacobian's determinant over the product of its columns' lengths (Verdict's definition, which
 // hexpen's `--json` reports), and "inverted" counts hexes at or below zero.
@@ -81,6 +81,21 @@ int main(int argc, char** argv) {
     }
   std::size_t over = 0, boundary = 0;
   for (const auto& [key, n] : uses) over += n > 2, boundary += n == 1;
+  // The boundary faces close up: each of their edges is on exactly two of them. A face on a
+  // surface meshed differently from its two sides is a boundary face inside the solid, and
+  // its rim's edges are on three or four.
+  std::map<std::pair<std::size_t, std::size_t>, int> rim;
+  for (std::size_t h = 0; h < hexes.size(); ++h)
+    for (const auto& f : kFaces) {
+      std::array<std::size_t, 4> key;
+      for (int k = 0; k < 4; ++k) key[k] = nodes[8 * h + f[k]];
+      std::array<std::size_t, 4> sorted = key;
+      std::sort(sorted.begin(), sorted.end());
+      if (uses[sorted] != 1) continue;
+      for (int k = 0; k < 4; ++k) ++rim[std::minmax(key[k], key[(k + 1) % 4])];
+    }
+  std::size_t open_edges = 0;
+  for (const auto& [edge, n] : rim) open_edges += n != 2;
 
   // Jacobians at the eight corners and the centre of Gmsh's reference hexahedron.
   const std::vector<double> at{-1, -1, -1, 1, -1, -1, 1, 1, -1, -1, 1, -1, -1, -1, 1, 1, -1, 1, 1, 1, 1, -1, 1, 1, 0, 0, 0};
@@ -99,9 +114,9 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "{\"hexes\": %zu, \"nodes\": %zu, \"other_elements\": %zu, \"coincident_nodes\": %zu, "
-      "\"faces_used_more_than_twice\": %zu, \"boundary_faces\": %zu, \"sj_min\": %.6f, \"sj_mean\": %.6f, "
-      "\"inverted\": %zu}\n",
-      hexes.size(), tags.size(), other, coincident, over, boundary, hexes.empty() ? 0.0 : worst,
+      "\"faces_used_more_than_twice\": %zu, \"boundary_faces\": %zu, \"boundary_edges_not_on_two\": %zu, "
+      "\"sj_min\": %.6f, \"sj_mean\": %.6f, \"inverted\": %zu}\n",
+      hexes.size(), tags.size(), other, coincident, over, boundary, open_edges, hexes.empty() ? 0.0 : worst,
       hexes.empty() ? 0.0 : sum / double(hexes.size()), inverted);
   gmsh::finalize();
   return 0;
