@@ -57,7 +57,7 @@ void mesh(const MeshCommandOptions& opt) {
                                 {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min}, {"sj_mean", q.mean},
                                 {"sj_below_0_2", q.below_0_2}, {"sj_below_0_5", q.below_0_5},
                                 {"sj_histogram", q.histogram}, {"nonconformal_surfaces", r.nonconformal_surfaces},
-                                {"out", opt.out}, {"seconds", seconds}}
+                                {"open_edges", r.open_edges}, {"out", opt.out}, {"seconds", seconds}}
                      .dump(2)
               << "\n";
   } else {
@@ -66,7 +66,8 @@ void mesh(const MeshCommandOptions& opt) {
                 << v.sj_min << " mean " << v.sj_mean << (v.verdict.sweepable ? "" : "\t" + v.verdict.reason) << "\n";
     std::cout << r.mesh.hexes.size() << " hexes, " << r.mesh.nodes.size() << " nodes, size " << r.size
               << ", scaled Jacobian min " << q.min << " mean " << q.mean << ", below 0.2: " << q.below_0_2
-              << ", below 0.5: " << q.below_0_5 << ", nonconformal surfaces " << r.nonconformal_surfaces << ", "
+              << ", below 0.5: " << q.below_0_5 << ", nonconformal surfaces " << r.nonconformal_surfaces
+              << ", open edges " << r.open_edges << ", "
               << seconds << " s -> " << opt.out << "\n";
   }
   if (!unmeshed.empty()) std::cerr << "hexpen mesh: " << unmeshed.size() << " volume(s) not meshed (see above)\n";

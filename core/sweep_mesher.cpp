@@ -229,6 +229,59 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
   return true;
 }
 
+// The intervals along each side of a sweep: each chain of the solid's edges from a vertex of the
+// source to one of the target, through vertices on neither end (where a periodic face's seam
+// splits an arc in two), its edges' intervals summed, as the faces beside it mesh them. Seams
+// are no sides: a ring's seam crosses it.
+std::vector<int> side_intervals(const TopoDS_Shape& solid, const TopoDS_Face& source, const TopoDS_Face& target,
+                                double size) {
+  TopTools_IndexedMapOfShape on_source, on_target, end_edges;
+  TopExp::MapShapes(source, TopAbs_VERTEX, on_source);
+  TopExp::MapShapes(target, TopAbs_VERTEX, on_target);
+  TopExp::MapShapes(source, TopAbs_EDGE, end_edges);
+  TopExp::MapShapes(target, TopAbs_EDGE, end_edges);
+  TopTools_IndexedDataMapOfShapeListOfShape edges_at, faces_of;
+  TopExp::MapShapesAndAncestors(solid, TopAbs_VERTEX, TopAbs_EDGE, edges_at);
+  TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, faces_of);
+  // A seam (a periodic face's edge onto itself) runs across the sweep's sides, not along one.
+  auto seam = [&](const TopoDS_Edge& e) {
+    for (const auto& f : faces_of.FindFromKey(e))
+      if (BRep_Tool::IsClosed(e, TopoDS::Face(f))) return true;
+    return false;
+  };
+  auto side = [&](const TopoDS_Shape& e) {
+    return !end_edges.Contains(e) && !BRep_Tool::Degenerated(TopoDS::Edge(e)) && !seam(TopoDS::Edge(e));
+  };
+  std::vector<int> out;
+  for (int v = 1; v <= on_source.Extent(); ++v) {
+    const int index = edges_at.FindIndex(on_source(v));
+    if (index == 0) continue;
+    for (const auto& first : edges_at(index)) {
+      if (!side(first)) continue;
+      TopoDS_Edge e = TopoDS::Edge(first);
+      TopoDS_Vertex at = TopoDS::Vertex(on_source(v));
+      int total = 0;
+      for (int steps = 0; steps < 64; ++steps) {  // (a chain of 64 edges is no side)
+        total += edge_intervals(e, size);
+        const TopoDS_Vertex a = TopExp::FirstVertex(e), b = TopExp::LastVertex(e);
+        at = a.IsSame(at) ? b : a;
+        if (on_target.Contains(at)) {
+          out.push_back(total);
+          break;
+        }
+        if (on_source.Contains(at)) break;
+        std::vector<TopoDS_Edge> next;  // the side edges on from `at`: one, or it is no chain
+        for (const auto& g : edges_at.FindFromKey(at))
+          if (side(g) && !g.IsSame(e) && std::none_of(next.begin(), next.end(), [&](const TopoDS_Edge& n) { return n.IsSame(g); }))
+            next.push_back(TopoDS::Edge(g));
+        if (next.size() != 1) break;
+        e = next[0];
+      }
+    }
+  }
+  return out;
+}
+
 // Is the face planar with four edges, each as long as its opposite: one that maps into a grid
 // of even rows whatever the size?
 bool maps_evenly(const TopoDS_Face& face) {
@@ -361,9 +414,11 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   }
   if (best_passing < 0)
     best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: it has no planar surface";
-  // No straight sweep, or one from faces that do not map: a bend, turned about the axis of one
-  // of its faces? (A bar bent a quarter turn also sweeps straight across its bend, from a
-  // quarter ring: 0.794 against 1.000 turned from its rectangular section.)
+  // No straight sweep, or one from faces that do not map, or one onto a curved end: a bend,
+  // turned about the axis of one of its faces? (A bar bent a quarter turn also sweeps straight
+  // across its bend, from a quarter ring: 0.794 against 1.000 turned from its rectangular
+  // section; half the ring round the shared screw's head sweeps straight down onto its rounded
+  // underside, 0.730 / 0.910, the other half not at all, where turned both do.)
   const bool straight_maps = best.verdict.sweepable && std::all_of(best.sources.begin(), best.sources.end(), maps_evenly);
   std::vector<gp_Ax1> axes;
   for (int j = 1; j <= faces.Extent(); ++j)
@@ -374,7 +429,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     std::optional<SweepPlan> turned;
     for (std::size_t k = 0; k < axes.size() && !turned; ++k)
       turned = rotational_plan(TopoDS::Face(faces(i)), axes[k], faces, 1e3 * tolerance);
-    if (!turned || (best.verdict.sweepable && !maps_evenly(turned->sources[0]))) continue;
+    if (!turned || (best.verdict.sweepable && !best.curved_target && !maps_evenly(turned->sources[0]))) continue;
     best = std::move(*turned);
     describe_turn(best, ids, volume_id);
   }
@@ -694,9 +749,28 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
       if (BRepClass_FaceClassifier(f, p, tolerance).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
     return 0;
   };
+  // A ring spaces its hole's nodes as its outline's: where the hole is another piece's outline
+  // (the shared bolt's shank on its head, the head swept from the disc and the ring round it),
+  // that piece's nodes on it differ, and the volume would crack there. So a piece gets no ring
+  // when one of its hole's curves bounds another piece too.
+  std::map<const TopoDS_TShape*, int> pieces_on;  // edge -> how many pieces it bounds
+  for (const auto& f : pieces) {
+    TopTools_IndexedMapOfShape edges;
+    TopExp::MapShapes(f, TopAbs_EDGE, edges);
+    for (int i = 1; i <= edges.Extent(); ++i) ++pieces_on[edges(i).TShape().get()];
+  }
+  auto hole_bounds_another_piece = [&](const TopoDS_Face& face) {
+    const TopoDS_Wire outer = BRepTools::OuterWire(face);
+    for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next())
+      if (!w.Current().IsSame(outer))
+        for (TopExp_Explorer e(w.Current(), TopAbs_EDGE); e.More(); e.Next())
+          if (pieces_on[e.Current().TShape().get()] > 1) return true;
+    return false;
+  };
   for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
     const TopoDS_Face& face = pieces[piece];
-    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal, rings);
+    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal,
+                                        rings && !hole_bounds_another_piece(face));
     // Only a piece's boundary nodes can be another piece's.
     std::vector<int> id(m.nodes.size(), -1);
     for (const auto& seg : m.boundary)
@@ -837,7 +911,15 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top, ways,
                                                         merger.tolerance(), plan.verdict.volume_id)
                                             : std::abs(h);
-  const int layers = edge_intervals(longest, size);
+  int layers = edge_intervals(longest, size);
+  // A turning sweep takes as many layers as its shortest side arc has intervals (the one nearest
+  // the axis), not as its centre's path needs: a core swept along the axis inside the ring shares
+  // that arc, and its face then gets the same nodes from both (the shared screw's head: a ring
+  // round a core).
+  if (plan.axis) {
+    const auto sides = side_intervals(solid, plan.sources[0], plan.targets[0], size);
+    if (!sides.empty()) layers = *std::min_element(sides.begin(), sides.end());
+  }
   // Onto a curved target the layers stay square to the sweep as far as `flat`, then bend to the
   // target's shape over three times its depth's spread, so that the layers on the short side keep
   // two thirds of their thickness or more (a rod cut at 26.6 degrees: mean 0.915 -> 0.947, each
@@ -1001,6 +1083,15 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
     return lo <= base + tol && hi >= base + h - tol;
   };
+  // A turning sweep's linking face reaches its target, unless another volume's edge was imprinted
+  // across it (the seam of a core's cylinder inside a ring): then it ends part of the way round.
+  TopTools_IndexedMapOfShape on_target;
+  if (plan.axis) TopExp::MapShapes(plan.targets[0], TopAbs_VERTEX, on_target);
+  auto turns_to_target = [&](const TopoDS_Face& f) {
+    for (TopExp_Explorer ex(f, TopAbs_VERTEX); ex.More(); ex.Next())
+      if (on_target.Contains(ex.Current())) return true;
+    return false;
+  };
   auto surface_on = [&](const gp_Pnt& p) {
     for (const auto& f : linking) {
       GeomAPI_ProjectPointOnSurf onto(p, BRep_Tool::Surface(f));
@@ -1038,7 +1129,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const auto it = quad_of_edge.find({std::min(seg.a, seg.b), std::max(seg.a, seg.b)});
     const TopoDS_Face face = linking_face(seg.edge);
     if (it == quad_of_edge.end() || face.IsNull()) continue;
-    const bool whole = plan.axis || (!plan.curved_target && spans_sweep(face));
+    const bool whole = plan.axis ? turns_to_target(face) : !plan.curved_target && spans_sweep(face);
     // The centre of the side a layer's hex has on the segment.
     auto side_centre = [&](int k) {
       gp_XYZ c(0, 0, 0);
@@ -1072,6 +1163,21 @@ void drop_unused_nodes(HexMesh& mesh) {
 std::array<int, 4> sorted_key(std::array<int, 4> q) {
   std::sort(q.begin(), q.end());
   return q;
+}
+
+// Edges of boundary hex faces (faces of one hex) that are not on exactly two of them.
+int open_boundary_edges(const HexMesh& mesh) {
+  std::map<std::array<int, 4>, int> uses;
+  for (const auto& h : mesh.hexes)
+    for (int s = 0; s < 6; ++s) ++uses[sorted_key(hex_side_nodes(h, s))];
+  std::map<std::pair<int, int>, int> rim;
+  for (const auto& h : mesh.hexes)
+    for (int s = 0; s < 6; ++s) {
+      const auto q = hex_side_nodes(h, s);
+      if (uses[sorted_key(q)] != 1) continue;
+      for (int k = 0; k < 4; ++k) ++rim[std::minmax(q[k], q[(k + 1) % 4])];
+    }
+  return int(std::count_if(rim.begin(), rim.end(), [](const auto& e) { return e.second != 2; }));
 }
 
 }  // namespace
@@ -1164,13 +1270,14 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     r.nonconformal_surfaces += !conformal;
   }
   for (auto& [surface, list] : sides) r.mesh.side_sets.push_back({surface, std::move(list)});
+  r.open_edges = open_boundary_edges(r.mesh);
   // A ring round a hole has as many nodes round it as its outline; when the hole's surface is
   // shared (a pin in it), the other side's count differs: then again without rings.
-  if (r.nonconformal_surfaces > 0 && options.rings) {
+  if ((r.nonconformal_surfaces > 0 || r.open_edges > 0) && options.rings) {
     MeshOptions without = options;
     without.rings = false;
     MeshResult again = mesh_model(model, without);
-    if (again.nonconformal_surfaces < r.nonconformal_surfaces) {
+    if (again.nonconformal_surfaces + again.open_edges < r.nonconformal_surfaces + r.open_edges) {
       again.seconds = seconds_since(start);
       return again;
     }

@@ -33,17 +33,21 @@ TEST(MshCheck, FindsWhatHexpenReportsInTheDemosMesh) {
   EXPECT_NEAR(theirs["sj_mean"].get<double>(), ours["sj_mean"].get<double>(), 1e-5);
   EXPECT_EQ(theirs["coincident_nodes"], 0);  // the halves' interface is merged
   EXPECT_EQ(theirs["faces_used_more_than_twice"], 0);
+  EXPECT_EQ(theirs["boundary_edges_not_on_two"], 0);  // the boundary closes up
   EXPECT_EQ(theirs["inverted"], 0);
   std::filesystem::remove_all(dir);
 }
 
 // Two unit cubes stacked, a third on the first turned inside out (its faces are the first's, so
 // their common face is used three times), and a thirteenth node on the first.
-TEST(MshCheck, CountsCoincidentNodesOverusedFacesAndInvertedHexes) {
+TEST(MshCheck, CountsCoincidentNodesOverusedFacesOpenEdgesAndInvertedHexes) {
   const auto c = check(std::string(HEXPEN_SOURCE_DIR) + "/tests/app/fixtures/three_hexes_one_overlapping.msh");
   EXPECT_EQ(c["hexes"], 3);
   EXPECT_EQ(c["coincident_nodes"], 1);
   EXPECT_EQ(c["faces_used_more_than_twice"], 1);
+  // Only the upper cube's five outer faces are boundary faces (the lower cube's are used twice),
+  // so the four edges round its bottom are each on one.
+  EXPECT_EQ(c["boundary_edges_not_on_two"], 4);
   EXPECT_EQ(c["inverted"], 1);
   EXPECT_DOUBLE_EQ(c["sj_min"].get<double>(), -1);
 }

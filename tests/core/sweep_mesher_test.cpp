@@ -456,8 +456,14 @@ TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   EXPECT_EQ(r.mesh.blocks.size(), 2u);
   for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
   EXPECT_EQ(r.nonconformal_surfaces, 0);
-  // measured 2624 hexes, min 0.828, mean 0.944
-  EXPECT_GT(r.quality.min, 0.7);
+  // The head's top is the shank's end and the ring round it, meshed as two pieces: the ring's
+  // scheme spaced the shank's circle as the rim (40 nodes against the end's 26) and the head
+  // cracked along it (4 hex faces on each of 8 edges) with min 0.863; with Gmsh's quads on the
+  // ring it closes, and one quad at the rim has a flat corner there. Measured 4416 hexes, min
+  // 0.156, mean 0.977.
+  EXPECT_EQ(r.open_edges, 0);
+  EXPECT_GT(r.quality.min, 0.1);
+  EXPECT_GT(r.quality.mean, 0.95);
 }
 
 // A hex's volume: its six faces' triangles against its centre (the faces may be non-planar).
@@ -766,6 +772,40 @@ TEST(SweepMesher, TurnsABentBarRoundItsAxis) {
   const double exact = 60 * 20 * M_PI / 2;  // the section's area along its centre's path
   EXPECT_NEAR(volume, exact, 0.005 * exact);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+// A disc cut round a core and then in half through its axis: each half of the ring turns about
+// the axis, the core's halves sweep along it. The ring's layers are as many as the intervals
+// round the core (the seam of the core's cylinder splits one of its arcs in two), so their
+// common faces match, and the quads on each face are filed under that face.
+TEST(SweepMesher, ARingTurnedRoundACoreMatchesTheCoresMeshOnTheirCommonFaces) {
+  Session s;
+  const auto step = temp_file("disc.step");
+  export_step(model_from_shape(BRepPrimAPI_MakeCylinder(20, 10).Shape()), step.string());
+  for (const std::string& c : {"import \"" + step.string() + "\"",
+                               std::string("webcut volume all with sheet swept from circle centre 0 0 -5 axis 0 0 1 radius 10 along 0 0 20"),
+                               std::string("webcut volume all with plane xplane offset 0"), std::string("imprint volume all"),
+                               std::string("merge volume all")})
+    s.execute(c);
+  fs::remove(step);
+  MeshOptions o;
+  o.size = 2;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 4u);
+  int turned = 0;
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    turned += std::abs(v.verdict.direction[2]) < 1e-9;  // across the cut plane: a turn
+  }
+  EXPECT_EQ(turned, 2);
+  std::printf("ring round a core: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  EXPECT_NEAR(volume, M_PI * 400 * 10, 0.01 * M_PI * 400 * 10);
 }
 
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
