@@ -98,6 +98,14 @@ std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size) {
   if (wires.Extent() != 1) return std::nullopt;
   const auto wire = wire_nodes(TopoDS::Wire(wires(1)), face, size);
   if (!wire) return std::nullopt;
+  return disk_face_mesh(face, size, *wire);
+}
+
+std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, const WireNodes& outline_nodes) {
+  TopTools_IndexedMapOfShape wires;
+  TopExp::MapShapes(face, TopAbs_WIRE, wires);
+  if (wires.Extent() != 1) return std::nullopt;
+  const WireNodes* wire = &outline_nodes;
   const std::vector<gp_Pnt>& outline = wire->points;
   const int n = int(outline.size());
   if (n < 8 || n % 2 != 0) return std::nullopt;

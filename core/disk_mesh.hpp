@@ -16,4 +16,8 @@ namespace hexpen::core {
 // eight nodes, or the rows would cross (an outline the centre cannot see all round).
 std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size);
 
+// The same with the outline's nodes given, in order round it (the hole nodes of a ring meshed
+// round the face, so that the two meshes share them).
+std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, const WireNodes& outline);
+
 }  // namespace hexpen::core

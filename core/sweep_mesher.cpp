@@ -566,15 +566,18 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976), but a coarse triangle with two
 // sides on a smooth curve splits into a quad with a flat corner there (mal_tige: 0.17), so the
 // mesh whose worst quad is better, up to 0.5, then whose mean is, is kept.
+// A planar face's quads turned to `normal` and smoothed, its boundary nodes fixed.
+QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
+  orient_planar_quads(m.nodes, m.quads, normal);
+  std::vector<bool> fixed(m.nodes.size(), false);
+  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  smooth_planar_quads(m.nodes, m.quads, fixed, normal);
+  return m;
+}
+
 QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal,
                           bool rings) {
-  auto smoothed = [&](QuadMesh m) {
-    orient_planar_quads(m.nodes, m.quads, normal);
-    std::vector<bool> fixed(m.nodes.size(), false);
-    for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
-    smooth_planar_quads(m.nodes, m.quads, fixed, normal);
-    return m;
-  };
+  auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
   if (auto grid = structured_face_mesh(face, size)) return smoothed(std::move(*grid));
   // A submapped grid that is square almost everywhere needs no free mesh to compare with.
   using Candidate = std::pair<QuadMesh, QuadQuality>;
@@ -767,10 +770,53 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
           if (pieces_on[e.Current().TShape().get()] > 1) return true;
     return false;
   };
+  // Unless the piece inside the ring takes the ring's hole nodes: a piece bounded by one wire,
+  // all of it the ring's hole, gets the circle scheme on them (the bolt's head: the shank's end
+  // inside the ring round it), and the two are meshed together.
+  std::map<std::size_t, QuadMesh> premeshed;  // by piece
+  for (std::size_t i = 0; i < pieces.size() && rings; ++i) {
+    if (premeshed.count(i) || !hole_bounds_another_piece(pieces[i])) continue;
+    auto ring = ring_face_mesh(pieces[i], size);
+    if (!ring) continue;
+    const TopoDS_Wire outer = BRepTools::OuterWire(pieces[i]);
+    TopTools_IndexedMapOfShape hole_edges;
+    for (TopExp_Explorer w(pieces[i], TopAbs_WIRE); w.More(); w.Next())
+      if (!w.Current().IsSame(outer)) TopExp::MapShapes(w.Current(), TopAbs_EDGE, hole_edges);
+    std::map<int, std::pair<int, TopoDS_Edge>> next;  // the ring's hole, node to node
+    for (const auto& seg : ring->boundary)
+      if (hole_edges.Contains(seg.edge)) next[seg.a] = {seg.b, seg.edge};
+    for (std::size_t j = 0; j < pieces.size() && !next.empty(); ++j) {
+      if (j == i || premeshed.count(j)) continue;
+      TopTools_IndexedMapOfShape wires, edges;
+      TopExp::MapShapes(pieces[j], TopAbs_WIRE, wires);
+      TopExp::MapShapes(pieces[j], TopAbs_EDGE, edges);
+      bool inside = wires.Extent() == 1 && edges.Extent() == hole_edges.Extent();
+      for (int e = 1; e <= edges.Extent() && inside; ++e) inside = hole_edges.Contains(edges(e));
+      if (!inside) continue;
+      WireNodes hole;
+      int at = next.begin()->first;
+      for (std::size_t k = 0; k < next.size(); ++k) {
+        const auto it = next.find(at);
+        if (it == next.end()) break;
+        hole.points.emplace_back(ring->nodes[at][0], ring->nodes[at][1], ring->nodes[at][2]);
+        hole.edges.push_back(it->second.second);
+        at = it->second.first;
+      }
+      if (hole.points.size() != next.size() || at != next.begin()->first) break;  // not one loop
+      auto disk = disk_face_mesh(pieces[j], size, hole);
+      if (!disk) break;
+      premeshed[i] = smoothed_planar(std::move(*ring), normal);
+      premeshed[j] = std::move(*disk);
+      break;
+    }
+  }
   for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
     const TopoDS_Face& face = pieces[piece];
-    const QuadMesh m = planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal,
-                                        rings && !hole_bounds_another_piece(face));
+    const auto ready = premeshed.find(piece);
+    const QuadMesh m = ready != premeshed.end()
+                           ? ready->second
+                           : planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal,
+                                              rings && !hole_bounds_another_piece(face));
     // Only a piece's boundary nodes can be another piece's.
     std::vector<int> id(m.nodes.size(), -1);
     for (const auto& seg : m.boundary)

@@ -456,13 +456,13 @@ TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   EXPECT_EQ(r.mesh.blocks.size(), 2u);
   for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
   EXPECT_EQ(r.nonconformal_surfaces, 0);
-  // The head's top is the shank's end and the ring round it, meshed as two pieces: the ring's
-  // scheme spaced the shank's circle as the rim (40 nodes against the end's 26) and the head
-  // cracked along it (4 hex faces on each of 8 edges) with min 0.863; with Gmsh's quads on the
-  // ring it closes, and one quad at the rim has a flat corner there. Measured 4416 hexes, min
-  // 0.156, mean 0.977.
+  // The head's top is the shank's end and the ring round it, meshed as two pieces. The ring's
+  // scheme spaces the shank's circle as the rim (40 nodes), and the end, meshed on its own with
+  // the circle's 26, left the head cracked along it (4 hex faces on each of 8 edges); the end
+  // now takes the ring's 40. Measured 7200 hexes, min 0.861, mean 0.988 (with Gmsh's quads on
+  // the ring instead: closed, but min 0.156 at a flat corner on the rim).
   EXPECT_EQ(r.open_edges, 0);
-  EXPECT_GT(r.quality.min, 0.1);
+  EXPECT_GT(r.quality.min, 0.8);
   EXPECT_GT(r.quality.mean, 0.95);
 }
 
