@@ -29,10 +29,10 @@ Function* symbol(const char* name) {
 }
 
 // The C function `name` of Gmsh, looked up on its first call.
-#define GMSH_C(name)                                                      \
-  ([]() -> decltype(&::name) {                                            \
-    static decltype(&::name) const function = symbol<decltype(::name)>(#name); \
-    return function;                                                      \
+#define GMSH_C(name)                                                                 \
+  ([]() -> decltype(&::name) {                                                       \
+    static decltype(&::name) const function = symbol<decltype(::name)>(#name);       \
+    return function;                                                                 \
   }())
 
 std::string last_error() {
