@@ -762,12 +762,17 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     TopExp::MapShapes(f, TopAbs_EDGE, edges);
     for (int i = 1; i <= edges.Extent(); ++i) ++pieces_on[edges(i).TShape().get()];
   }
-  auto hole_bounds_another_piece = [&](const TopoDS_Face& face) {
+  auto hole_edges = [](const TopoDS_Face& face) {
     const TopoDS_Wire outer = BRepTools::OuterWire(face);
+    TopTools_IndexedMapOfShape edges;
     for (TopExp_Explorer w(face, TopAbs_WIRE); w.More(); w.Next())
-      if (!w.Current().IsSame(outer))
-        for (TopExp_Explorer e(w.Current(), TopAbs_EDGE); e.More(); e.Next())
-          if (pieces_on[e.Current().TShape().get()] > 1) return true;
+      if (!w.Current().IsSame(outer)) TopExp::MapShapes(w.Current(), TopAbs_EDGE, edges);
+    return edges;
+  };
+  auto hole_bounds_another_piece = [&](const TopoDS_Face& face) {
+    const auto edges = hole_edges(face);
+    for (int e = 1; e <= edges.Extent(); ++e)
+      if (pieces_on[edges(e).TShape().get()] > 1) return true;
     return false;
   };
   // Unless the piece inside the ring takes the ring's hole nodes: a piece bounded by one wire,
@@ -778,20 +783,17 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     if (premeshed.count(i) || !hole_bounds_another_piece(pieces[i])) continue;
     auto ring = ring_face_mesh(pieces[i], size);
     if (!ring) continue;
-    const TopoDS_Wire outer = BRepTools::OuterWire(pieces[i]);
-    TopTools_IndexedMapOfShape hole_edges;
-    for (TopExp_Explorer w(pieces[i], TopAbs_WIRE); w.More(); w.Next())
-      if (!w.Current().IsSame(outer)) TopExp::MapShapes(w.Current(), TopAbs_EDGE, hole_edges);
+    const auto ring_hole = hole_edges(pieces[i]);
     std::map<int, std::pair<int, TopoDS_Edge>> next;  // the ring's hole, node to node
     for (const auto& seg : ring->boundary)
-      if (hole_edges.Contains(seg.edge)) next[seg.a] = {seg.b, seg.edge};
+      if (ring_hole.Contains(seg.edge)) next[seg.a] = {seg.b, seg.edge};
     for (std::size_t j = 0; j < pieces.size() && !next.empty(); ++j) {
       if (j == i || premeshed.count(j)) continue;
       TopTools_IndexedMapOfShape wires, edges;
       TopExp::MapShapes(pieces[j], TopAbs_WIRE, wires);
       TopExp::MapShapes(pieces[j], TopAbs_EDGE, edges);
-      bool inside = wires.Extent() == 1 && edges.Extent() == hole_edges.Extent();
-      for (int e = 1; e <= edges.Extent() && inside; ++e) inside = hole_edges.Contains(edges(e));
+      bool inside = wires.Extent() == 1 && edges.Extent() == ring_hole.Extent();
+      for (int e = 1; e <= edges.Extent() && inside; ++e) inside = ring_hole.Contains(edges(e));
       if (!inside) continue;
       WireNodes hole;
       int at = next.begin()->first;
