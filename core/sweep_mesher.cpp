@@ -652,9 +652,13 @@ QuadMesh reused_mesh(const QuadMesh& meshed, const TopoDS_Face& face, const gp_V
     double best = 1e300;
     TopoDS_Edge nearest;
     for (const auto& [edge, curve] : edges) {
+      // On the edge itself, not on its line or circle beyond its ends (collinear edges: a
+      // slab's bottom imprinted by the feet under it).
       gp_Pnt on;
       double u = 0;
-      if (const double d = project.Project(curve, mid, Precision::Confusion(), on, u); d < best) best = d, nearest = edge;
+      project.Project(curve, mid, Precision::Confusion(), on, u);
+      u = std::clamp(u, curve.FirstParameter(), curve.LastParameter());
+      if (const double d = mid.Distance(curve.Value(u)); d < best) best = d, nearest = edge;
     }
     m.boundary.push_back({ends.first, ends.second, nearest});
   }
@@ -1262,9 +1266,33 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   std::map<int, std::vector<HexSide>> sides;
   std::map<int, int> surface_volumes;  // surface id -> volumes meshed that bound it
   EndMeshes meshed;
-  for (const auto& v : impl.volumes) {
+  // Volumes are meshed outward from the first: next, the one with most end faces already meshed
+  // (then the first in the model), so that a face between two volumes is meshed once and carried
+  // through (a slab between two others, meshed after both, would have two meshes to match).
+  std::vector<SweepPlan> plans;
+  for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
+  // Of those with none, the one with most end faces goes first: a many-to-one sweep lays its
+  // ends' meshes from its own pieces, which its one-to-one neighbours then take (the other way,
+  // a neighbour's mesh on one piece need not meet the next piece's nodes).
+  auto priority = [&](const SweepPlan& p) {
+    int ready = 0;
+    for (const auto* ends : {&p.sources, &p.targets})
+      for (const auto& f : *ends) ready += int(meshed.count(f.TShape().get()));
+    return std::make_pair(ready, p.sources.size() + p.targets.size());
+  };
+  std::vector<bool> done(plans.size(), false);
+  r.volumes.resize(plans.size());
+  for (std::size_t step = 0; step < plans.size(); ++step) {
+    std::size_t next = plans.size();
+    std::pair<int, std::size_t> best{-1, 0};
+    for (std::size_t i = 0; i < plans.size(); ++i)
+      if (!done[i] && plans[i].verdict.sweepable && priority(plans[i]) > best) next = i, best = priority(plans[i]);
+    if (next == plans.size())  // the unsweepable ones, in order
+      next = std::size_t(std::find(done.begin(), done.end(), false) - done.begin());
+    done[next] = true;
+    const auto& v = impl.volumes[next];
     VolumeMeshReport report;
-    auto plan = plan_sweep(v.solid, impl.ids, v.id);
+    auto plan = std::move(plans[next]);
     // A tapered or turning sweep places its target from its source: when a volume meshed
     // before holds the target's mesh (and not the source's), the sweep starts from it instead.
     if (plan.verdict.sweepable && (plan.tapered || plan.axis) && !plan.targets.empty() &&
@@ -1312,7 +1340,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         report.verdict.scheme = "none";
       }
     }
-    r.volumes.push_back(std::move(report));
+    r.volumes[next] = std::move(report);
   }
   r.quality = summarise_quality(r.scaled_jacobian);
   drop_unused_nodes(r.mesh);

@@ -808,6 +808,40 @@ TEST(SweepMesher, ARingTurnedRoundACoreMatchesTheCoresMeshOnTheirCommonFaces) {
   EXPECT_NEAR(volume, M_PI * 400 * 10, 0.01 * M_PI * 400 * 10);
 }
 
+TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
+  // A plate with a bore along y, a rib on its middle and a foot under one end, cut at the rib's
+  // sides and the foot's top (HexMe's i06o_m6 in small): the middle slab's ends are each two
+  // faces, the plate's section (its neighbour's end) and the rib's; the slabs' bottoms are
+  // three faces in a row (the feet's tops imprinted). Meshed in the model's order, the middle
+  // slab came last and repaved faces both neighbours had meshed.
+  TopoDS_Shape part = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 40, 30, 8).Shape(),
+                                      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(28, -1, 4), gp::DY()), 2, 32).Shape())
+                          .Shape();
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(0, 12, 8), 10, 6, 6).Shape()).Shape();
+  part = BRepAlgoAPI_Fuse(part, BRepPrimAPI_MakeBox(gp_Pnt(34, 0, -6), 6, 30, 6).Shape()).Shape();
+  const auto step = temp_file("ribbed.step");
+  export_step(model_from_shape(part), step.string());
+  Session s;
+  for (const std::string& c : {"import \"" + step.string() + "\"", std::string("webcut volume all with plane zplane offset 0"),
+                               std::string("webcut volume all with plane yplane offset 12"),
+                               std::string("webcut volume all with plane yplane offset 18"), std::string("imprint volume all"),
+                               std::string("merge volume all")})
+    s.execute(c);
+  fs::remove(step);
+  MeshOptions o;
+  o.size = 1.5;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 6u);
+  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double exact = 40 * 30 * 8 - M_PI * 4 * 30 + 10 * 6 * 6 + 6 * 30 * 6;
+  EXPECT_NEAR(volume, exact, 0.01 * exact);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
