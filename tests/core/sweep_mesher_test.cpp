@@ -446,6 +446,32 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
   }
 }
 
+TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
+  // HexMe's i06o_m6: a section extruded along y, a rib on its middle, two feet bored along x.
+  // Cut off the feet and at the rib's sides, the feet sweep along their bores and the rest in
+  // three slabs along y. The rib's side meets the plate at 19.9 degrees, so no hex mesh fitting
+  // the part does better than sin(19.9) = 0.340 there.
+  const auto path = test::shared_data("cad/hexme/i06o_m6.step");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  for (const std::string& c : {"import \"" + path + "\"", std::string("webcut volume all with plane zplane offset 6"),
+                               std::string("webcut volume all with plane yplane offset 6"),
+                               std::string("webcut volume all with plane yplane offset -6"), std::string("imprint volume all"),
+                               std::string("merge volume all")})
+    s.execute(c);
+  MeshOptions o;
+  o.size = 3;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 9u);
+  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+  // measured at size 3: 11580 hexes, min 0.295, mean 0.952; at 2 (bench/mesh_quality) 0.340, 0.949
+  EXPECT_GT(r.quality.min, 0.25);
+  EXPECT_GT(r.quality.mean, 0.94);
+}
+
 TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   // Cut at the head, the head's top is two faces (the shank's end imprinted): many-to-one, and
   // Gmsh's full-size quads of one piece keep triangles, so the split mesh is used alone.
