@@ -57,7 +57,9 @@ void mesh(const MeshCommandOptions& opt) {
                                 {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min}, {"sj_mean", q.mean},
                                 {"sj_below_0_2", q.below_0_2}, {"sj_below_0_5", q.below_0_5},
                                 {"sj_histogram", q.histogram}, {"nonconformal_surfaces", r.nonconformal_surfaces},
-                                {"open_edges", r.open_edges}, {"out", opt.out}, {"seconds", seconds}}
+                                {"open_edges", r.open_edges},
+                                {"unmet_interval_constraints", r.unmet_interval_constraints}, {"out", opt.out},
+                                {"seconds", seconds}}
                      .dump(2)
               << "\n";
   } else {
@@ -67,7 +69,7 @@ void mesh(const MeshCommandOptions& opt) {
     std::cout << r.mesh.hexes.size() << " hexes, " << r.mesh.nodes.size() << " nodes, size " << r.size
               << ", scaled Jacobian min " << q.min << " mean " << q.mean << ", below 0.2: " << q.below_0_2
               << ", below 0.5: " << q.below_0_5 << ", nonconformal surfaces " << r.nonconformal_surfaces
-              << ", open edges " << r.open_edges << ", "
+              << ", open edges " << r.open_edges << ", unmet interval constraints " << r.unmet_interval_constraints << ", "
               << seconds << " s -> " << opt.out << "\n";
   }
   if (!unmeshed.empty()) std::cerr << "hexpen mesh: " << unmeshed.size() << " volume(s) not meshed (see above)\n";

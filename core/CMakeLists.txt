@@ -32,6 +32,7 @@ hexpen_library(hexpen_core
   medial_export.cpp
   hex_quality.cpp
   quad_mesher.cpp
+  interval_assignment.cpp
   gmsh_runtime.cpp
   mesh_import.cpp
   quad_smoothing.cpp

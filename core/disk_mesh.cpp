@@ -92,11 +92,12 @@ QuadMesh disk_layout(const WireNodes& wire, int start, int a, int b, double size
 
 }  // namespace
 
-std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size) {
+std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
+  const double size = intervals.size();
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   if (wires.Extent() != 1) return std::nullopt;
-  const auto wire = wire_nodes(TopoDS::Wire(wires(1)), face, size);
+  const auto wire = wire_nodes(TopoDS::Wire(wires(1)), face, intervals);
   if (!wire) return std::nullopt;
   return disk_face_mesh(face, size, *wire);
 }

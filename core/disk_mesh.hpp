@@ -14,7 +14,7 @@ namespace hexpen::core {
 
 // Smoothed (core/quad_smoothing.hpp). Nothing when the face has a hole, its outline fewer than
 // eight nodes, or the rows would cross (an outline the centre cannot see all round).
-std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size);
+std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, const Intervals& intervals);
 
 // The same with the outline's nodes given, in order round it (the hole nodes of a ring meshed
 // round the face, so that the two meshes share them).

@@ -127,10 +127,10 @@ std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoD
   return pts;
 }
 
-std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, double size) {
+std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, const Intervals& intervals) {
   WireNodes nodes;
   for (BRepTools_WireExplorer w(wire, face); w.More(); w.Next()) {
-    const auto points = edge_points(w.Current(), edge_intervals(w.Current(), size), w.CurrentVertex());
+    const auto points = edge_points(w.Current(), intervals.of(w.Current()), w.CurrentVertex());
     if (points.size() < 2) return std::nullopt;
     nodes.points.insert(nodes.points.end(), points.begin(), points.end() - 1);
     nodes.edges.insert(nodes.edges.end(), points.size() - 1, w.Current());
@@ -138,7 +138,8 @@ std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& 
   return nodes;
 }
 
-QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide) {
+QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name, bool subdivide) {
+  const double size = intervals.size();
   const auto lock = lock_gmsh();
   gmsh_api::clear();
   gmsh_api::model::add("face");
@@ -149,7 +150,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
     if (BRep_Tool::Degenerated(e)) continue;
     BRepAdaptor_Curve c(e);
     const bool closed = TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
-    subdivide = edge_intervals(e, size) / 2 >= (closed ? 3 : 2);
+    subdivide = intervals.of(e) / 2 >= (closed ? 3 : 2);
   }
   const int coarse = subdivide ? 2 : 1;
   result.subdivided = subdivide;
@@ -173,7 +174,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string&
       double best = std::numeric_limits<double>::max();
       for (const auto& e : edges)
         if (double d = edge_midpoint(e).Distance(mid); d < best) best = d, edge_of_curve[tag] = e;
-      gmsh_api::model::mesh::setTransfiniteCurve(tag, edge_intervals(edge_of_curve[tag], size) / coarse + 1);
+      gmsh_api::model::mesh::setTransfiniteCurve(tag, intervals.of(edge_of_curve[tag]) / coarse + 1);
     }
     gmsh_api::option::setNumber("Mesh.MeshSizeMax", coarse * size);
     gmsh_api::option::setNumber("Mesh.MeshSizeMin", coarse * size / 4);

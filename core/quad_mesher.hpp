@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/hex_mesh.hpp"
+#include "core/interval_assignment.hpp"
 
 namespace hexpen::core {
 
@@ -42,14 +43,14 @@ int edge_intervals(const TopoDS_Edge& edge, double size);
 // vertices) to the other end; empty if OpenCASCADE cannot space them.
 std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from);
 
-// A wire's boundary nodes in the face's order round it, each edge split by edge_intervals: each
+// A wire's boundary nodes in the face's order round it, each edge split by its intervals: each
 // node once (the first of each edge's), and the edge of the segment from each node to the next.
 struct WireNodes {
   std::vector<gp_Pnt> points;
   std::vector<TopoDS_Edge> edges;
 };
 // Nothing if OpenCASCADE cannot space the points on an edge.
-std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, double size);
+std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, const Intervals& intervals);
 
 // With `subdivide`, Gmsh meshes at twice the size (quads, and triangles where the matching leaves
 // some) and every element is split into quads through its edge midpoints: all new nodes are
@@ -57,6 +58,7 @@ std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& 
 // against 18 %), which lifts the mean quality (a regular node's quads can all be square). Skipped, and `subdivided` left false, when a curve would be
 // left with a single segment (two on a closed curve).
 // Throws ModelError (naming `face_name`) when Gmsh fails or leaves triangles.
-QuadMesh quad_mesh_face(const TopoDS_Face& face, double size, const std::string& face_name, bool subdivide = false);
+QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name,
+                        bool subdivide = false);
 
 }  // namespace hexpen::core

@@ -116,7 +116,8 @@ std::optional<std::pair<int, gp_Pnt>> on_hole(const std::vector<TopoDS_Edge>& ed
 
 }  // namespace
 
-std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, double size) {
+std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
+  const double size = intervals.size();
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   if (wires.Extent() != 2) return std::nullopt;
@@ -134,7 +135,7 @@ std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, double size) {
   if (hole_edges.empty()) return std::nullopt;
 
   // The outline's nodes, edge by edge, and the edge of each segment.
-  const auto wire = wire_nodes(outer, face, size);
+  const auto wire = wire_nodes(outer, face, intervals);
   if (!wire) return std::nullopt;
   const std::vector<gp_Pnt>& outline = wire->points;
   const std::vector<TopoDS_Edge>& outline_edge = wire->edges;

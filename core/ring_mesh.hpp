@@ -14,6 +14,6 @@ namespace hexpen::core {
 
 // Nothing when the face has no hole, more than one, a hole of several curves, or a ring whose
 // rows would cross the hole.
-std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, double size);
+std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals);
 
 }  // namespace hexpen::core

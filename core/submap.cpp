@@ -45,7 +45,7 @@ bool inside(const std::vector<Cell>& polygon, int i, int j) {
 
 }  // namespace
 
-std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, double size) {
+std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   const auto outward = planar_outward_normal(face);
@@ -87,7 +87,7 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, double size) {
     return int(mesh.nodes.size()) - 1;
   };
   for (int k = 0; k < m; ++k) {
-    const int n = edge_intervals(edges[k], size);
+    const int n = intervals.of(edges[k]);
     const auto points = edge_points(edges[k], n, starts[k]);
     if (points.empty()) return std::nullopt;
     if (k == 0) node_at[{0, 0}] = add_node(points[0]), polygon.push_back({0, 0});

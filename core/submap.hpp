@@ -16,6 +16,6 @@ namespace hexpen::core {
 
 // Nothing when the face has holes, a corner that is not a quarter turn within 30 degrees, a
 // reversal, or directions whose intervals do not balance.
-std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, double size);
+std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Intervals& intervals);
 
 }  // namespace hexpen::core

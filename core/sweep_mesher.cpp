@@ -229,17 +229,15 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
   return true;
 }
 
-// The intervals along each side of a sweep: each chain of the solid's edges from a vertex of the
-// source to one of the target, through vertices on neither end (where a periodic face's seam
-// splits an arc in two), its edges' intervals summed, as the faces beside it mesh them. Seams
-// are no sides: a ring's seam crosses it.
-std::vector<int> side_intervals(const TopoDS_Shape& solid, const TopoDS_Face& source, const TopoDS_Face& target,
-                                double size) {
+// The sides of a sweep: each chain of the solid's edges from a vertex of the source to one of
+// the target, through vertices on neither end (where a periodic face's seam splits an arc in
+// two). Seams are no sides: a ring's seam crosses it.
+using EdgeChain = std::vector<TopoDS_Edge>;
+std::vector<EdgeChain> side_chains(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& sources,
+                                   const std::vector<TopoDS_Face>& targets) {
   TopTools_IndexedMapOfShape on_source, on_target, end_edges;
-  TopExp::MapShapes(source, TopAbs_VERTEX, on_source);
-  TopExp::MapShapes(target, TopAbs_VERTEX, on_target);
-  TopExp::MapShapes(source, TopAbs_EDGE, end_edges);
-  TopExp::MapShapes(target, TopAbs_EDGE, end_edges);
+  for (const auto& f : sources) TopExp::MapShapes(f, TopAbs_VERTEX, on_source), TopExp::MapShapes(f, TopAbs_EDGE, end_edges);
+  for (const auto& f : targets) TopExp::MapShapes(f, TopAbs_VERTEX, on_target), TopExp::MapShapes(f, TopAbs_EDGE, end_edges);
   TopTools_IndexedDataMapOfShapeListOfShape edges_at, faces_of;
   TopExp::MapShapesAndAncestors(solid, TopAbs_VERTEX, TopAbs_EDGE, edges_at);
   TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, faces_of);
@@ -252,7 +250,7 @@ std::vector<int> side_intervals(const TopoDS_Shape& solid, const TopoDS_Face& so
   auto side = [&](const TopoDS_Shape& e) {
     return !end_edges.Contains(e) && !BRep_Tool::Degenerated(TopoDS::Edge(e)) && !seam(TopoDS::Edge(e));
   };
-  std::vector<int> out;
+  std::vector<EdgeChain> out;
   for (int v = 1; v <= on_source.Extent(); ++v) {
     const int index = edges_at.FindIndex(on_source(v));
     if (index == 0) continue;
@@ -260,13 +258,13 @@ std::vector<int> side_intervals(const TopoDS_Shape& solid, const TopoDS_Face& so
       if (!side(first)) continue;
       TopoDS_Edge e = TopoDS::Edge(first);
       TopoDS_Vertex at = TopoDS::Vertex(on_source(v));
-      int total = 0;
+      EdgeChain chain;
       for (int steps = 0; steps < 64; ++steps) {  // (a chain of 64 edges is no side)
-        total += edge_intervals(e, size);
+        chain.push_back(e);
         const TopoDS_Vertex a = TopExp::FirstVertex(e), b = TopExp::LastVertex(e);
         at = a.IsSame(at) ? b : a;
         if (on_target.Contains(at)) {
-          out.push_back(total);
+          out.push_back(std::move(chain));
           break;
         }
         if (on_source.Contains(at)) break;
@@ -459,7 +457,7 @@ std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& sol
 
 // A structured grid on a planar face of four edges whose opposite edges have equal intervals
 // (transfinite interpolation of the boundary), or nothing.
-std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double size) {
+std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   if (wires.Extent() != 1 || !planar_outward_normal(face)) return std::nullopt;
@@ -473,7 +471,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, double siz
   std::array<int, 4> n;
   std::array<std::vector<gp_Pnt>, 4> side;
   for (int i = 0; i < 4; ++i) {
-    n[i] = edge_intervals(edges[i], size);
+    n[i] = intervals.of(edges[i]);
     side[i] = edge_points(edges[i], n[i], starts[i]);
     if (side[i].empty()) return std::nullopt;
   }
@@ -575,10 +573,10 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   return m;
 }
 
-QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::string& name, const MeshPoint& normal,
-                          bool rings) {
+QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const std::string& name,
+                          const MeshPoint& normal, bool rings) {
   auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
-  if (auto grid = structured_face_mesh(face, size)) return smoothed(std::move(*grid));
+  if (auto grid = structured_face_mesh(face, intervals)) return smoothed(std::move(*grid));
   // A submapped grid that is square almost everywhere needs no free mesh to compare with.
   using Candidate = std::pair<QuadMesh, QuadQuality>;
   auto rated = [&](QuadMesh m) {
@@ -587,7 +585,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
     return Candidate{std::move(m), q};
   };
   std::optional<Candidate> submap;
-  if (auto grid = submap_face_mesh(face, size)) {
+  if (auto grid = submap_face_mesh(face, intervals)) {
     submap = rated(std::move(*grid));
     if (submap->second.min >= 0.9) return std::move(submap->first);
   }
@@ -595,12 +593,12 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   // The split mesh first: Gmsh at full size costs about four times as much (half the bench's
   // time), and is only made when the split one has a quad under 0.5. A face whose curves are
   // too short to halve gets no split mesh: the first call then made the full-size one.
-  QuadMesh split = quad_mesh_face(face, size, name, true);
+  QuadMesh split = quad_mesh_face(face, intervals, name, true);
   const bool subdivided = split.subdivided;
   candidates.push_back(rated(std::move(split)));
   if (subdivided && candidates[0].second.min < 0.5) {
     try {
-      candidates.push_back(rated(quad_mesh_face(face, size, name)));
+      candidates.push_back(rated(quad_mesh_face(face, intervals, name)));
     } catch (const ModelError&) {
       // Blossom left triangles (a piece of the shared bolt's head, cut from its shank): the
       // split mesh stands.
@@ -608,8 +606,8 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, double size, const std::strin
   }
   if (submap) candidates.push_back(std::move(*submap));
   if (rings)
-    if (auto ring = ring_face_mesh(face, size)) candidates.push_back(rated(std::move(*ring)));
-  if (auto disk = disk_face_mesh(face, size)) candidates.push_back(rated(std::move(*disk)));
+    if (auto ring = ring_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*ring)));
+  if (auto disk = disk_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*disk)));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
@@ -696,7 +694,7 @@ QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int 
   return part;
 }
 
-SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size, double tolerance, EndMeshes& meshed,
+SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Intervals& intervals, double tolerance, EndMeshes& meshed,
                        bool rings) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
   const std::string name = surface_name(ids, plan.sources[0]);
@@ -721,7 +719,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     else if (at != meshed.end())
       out.mesh = reused_mesh(at->second, source, -up);
     else
-      out.mesh = planar_face_mesh(source, size, name, normal, rings);
+      out.mesh = planar_face_mesh(source, intervals, name, normal, rings);
     orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
     out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, source));
     out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, target));
@@ -732,6 +730,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
   // target faces' outlines moved down onto them.
   std::vector<TopoDS_Face> pieces;
   std::map<const TopoDS_TShape*, TopoDS_Edge> original;  // split part -> the solid's edge
+  Intervals piece_intervals = intervals;
   if (plan.curved_target) {
     pieces = plan.sources;
   } else {
@@ -739,7 +738,8 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     down.SetTranslation(-up);
     TopTools_ListOfShape objects, tools;
     for (const auto& f : plan.sources) objects.Append(f);
-    for (const auto& f : plan.targets) tools.Append(BRepBuilderAPI_Transform(f, down, true).Shape());
+    std::vector<BRepBuilderAPI_Transform> moved;  // each target moved down, kept to find its edges
+    for (const auto& f : plan.targets) tools.Append(moved.emplace_back(f, down, true).Shape());
     BRepAlgoAPI_Splitter splitter;
     splitter.SetArguments(objects);
     splitter.SetTools(tools);
@@ -749,6 +749,19 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
         for (const auto& part : splitter.Modified(ex.Current())) original[part.TShape().get()] = TopoDS::Edge(ex.Current());
     for (TopExp_Explorer ex(splitter.Shape(), TopAbs_FACE); ex.More(); ex.Next()) pieces.push_back(TopoDS::Face(ex.Current()));
+    // The pieces' curves keep the model's counts: a source edge's parts share its intervals, and
+    // a target's outline moved down keeps the target edge's (then the source's, where both lie).
+    auto keep_counts = [&](const TopoDS_Shape& edge, int total) {
+      std::vector<TopoDS_Edge> parts;
+      for (const auto& part : splitter.Modified(edge)) parts.push_back(TopoDS::Edge(part));
+      if (parts.empty()) parts.push_back(TopoDS::Edge(edge));
+      spread_intervals(piece_intervals, parts, total);
+    };
+    for (std::size_t t = 0; t < plan.targets.size(); ++t)
+      for (TopExp_Explorer ex(plan.targets[t], TopAbs_EDGE); ex.More(); ex.Next())
+        keep_counts(moved[t].ModifiedShape(ex.Current()), intervals.of(TopoDS::Edge(ex.Current())));
+    for (const auto& f : plan.sources)
+      for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) keep_counts(ex.Current(), intervals.of(TopoDS::Edge(ex.Current())));
   }
   NodeMerger merger(tolerance);
   auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {
@@ -785,7 +798,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
   std::map<std::size_t, QuadMesh> premeshed;  // by piece
   for (std::size_t i = 0; i < pieces.size() && rings; ++i) {
     if (premeshed.count(i) || !hole_bounds_another_piece(pieces[i])) continue;
-    auto ring = ring_face_mesh(pieces[i], size);
+    auto ring = ring_face_mesh(pieces[i], piece_intervals);
     if (!ring) continue;
     const auto ring_hole = hole_edges(pieces[i]);
     std::map<int, std::pair<int, TopoDS_Edge>> next;  // the ring's hole, node to node
@@ -809,7 +822,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
         at = it->second.first;
       }
       if (hole.points.size() != next.size() || at != next.begin()->first) break;  // not one loop
-      auto disk = disk_face_mesh(pieces[j], size, hole);
+      auto disk = disk_face_mesh(pieces[j], intervals.size(), hole);
       if (!disk) break;
       premeshed[i] = smoothed_planar(std::move(*ring), normal);
       premeshed[j] = std::move(*disk);
@@ -821,7 +834,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, double size,
     const auto ready = premeshed.find(piece);
     const QuadMesh m = ready != premeshed.end()
                            ? ready->second
-                           : planar_face_mesh(face, size, name + " (piece " + std::to_string(piece + 1) + ")", normal,
+                           : planar_face_mesh(face, piece_intervals, name + " (piece " + std::to_string(piece + 1) + ")", normal,
                                               rings && !hole_bounds_another_piece(face));
     // Only a piece's boundary nodes can be another piece's.
     std::vector<int> id(m.nodes.size(), -1);
@@ -919,11 +932,11 @@ double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<M
   return longest;
 }
 
-VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, double size,
+VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
                         bool rings) {
   const auto start = std::chrono::steady_clock::now();
-  const SourceMesh end = source_mesh(plan, ids, size, merger.tolerance(), meshed, rings);
+  const SourceMesh end = source_mesh(plan, ids, intervals, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
   for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
@@ -963,14 +976,18 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top, ways,
                                                         merger.tolerance(), plan.verdict.volume_id)
                                             : std::abs(h);
-  int layers = edge_intervals(longest, size);
-  // A turning sweep takes as many layers as its shortest side arc has intervals (the one nearest
-  // the axis), not as its centre's path needs: a core swept along the axis inside the ring shares
-  // that arc, and its face then gets the same nodes from both (the shared screw's head: a ring
-  // round a core).
-  if (plan.axis) {
-    const auto sides = side_intervals(solid, plan.sources[0], plan.targets[0], size);
-    if (!sides.empty()) layers = *std::min_element(sides.begin(), sides.end());
+  // As many layers as each side has intervals (the model's interval assignment made them
+  // equal: a turning sweep's arcs, a side split by a neighbour's vertex); onto a curved target,
+  // as many as the longest way needs. Sides the assignment could not match: a turn takes its
+  // shortest (the arc a core inside it shares), a straight sweep its height's rule.
+  int layers = edge_intervals(longest, intervals.size());
+  if (!plan.curved_target) {
+    std::vector<int> sides;
+    for (const auto& chain : side_chains(solid, plan.sources, plan.targets)) sides.push_back(intervals.of(chain));
+    if (!sides.empty() && std::all_of(sides.begin(), sides.end(), [&](int n) { return n == sides[0]; }))
+      layers = sides[0];
+    else if (!sides.empty() && plan.axis)
+      layers = *std::min_element(sides.begin(), sides.end());
   }
   // Onto a curved target the layers stay square to the sweep as far as `flat`, then bend to the
   // target's shape over three times its depth's spread, so that the layers on the short side keep
@@ -1252,6 +1269,33 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
   return plan_sweep(v->solid, model.impl().ids, volume_id).verdict;
 }
 
+// The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
+// sides as many intervals as one another, and each linking face of a sweep from one face to one
+// as many along its target edges as along its source edges (a tapered sweep's smaller end, a
+// turn's inner arc). Curved targets take their layers from the longest way and many-to-one
+// sweeps split their source by the targets' outlines: both keep their own counts.
+Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
+  std::vector<EqualIntervals> constraints;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const auto& plan = plans[i];
+    if (!plan.verdict.sweepable || plan.curved_target) continue;
+    const TopoDS_Shape& solid = impl.volumes[i].solid;
+    const auto chains = side_chains(solid, plan.sources, plan.targets);
+    for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
+    if (plan.sources.size() != 1 || plan.targets.size() != 1) continue;
+    for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
+      const TopoDS_Face& f = TopoDS::Face(ex.Current());
+      if (f.IsSame(plan.sources[0]) || f.IsSame(plan.targets[0])) continue;
+      auto on_source = edges_on(f, plan.sources[0]), on_target = edges_on(f, plan.targets[0]);
+      if (!on_source.empty() && !on_target.empty()) constraints.push_back({std::move(on_source), std::move(on_target)});
+    }
+  }
+  Intervals intervals(size);
+  unmet = assign_intervals(intervals, constraints);
+
+  return intervals;
+}
+
 MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (model.empty()) throw ModelError("mesh: the model has no volumes");
   const auto start = std::chrono::steady_clock::now();
@@ -1271,6 +1315,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // through (a slab between two others, meshed after both, would have two meshes to match).
   std::vector<SweepPlan> plans;
   for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
+  Intervals intervals = model_intervals(impl, plans, r.size, r.unmet_interval_constraints);
   // Of those with none, the one with most end faces goes first: a many-to-one sweep lays its
   // ends' meshes from its own pieces, which its one-to-one neighbours then take (the other way,
   // a neighbour's mesh on one piece need not meet the next piece's nodes).
@@ -1304,7 +1349,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       // left out; the others are still meshed.
       VolumeMesh vm;
       try {
-        vm = sweep_volume(plan, v.solid, impl.ids, r.size, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
+        vm = sweep_volume(plan, v.solid, impl.ids, intervals, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();

@@ -62,6 +62,9 @@ struct MeshResult {
   // Edges of boundary hex faces that are not on exactly two of them: where the mesh cracks
   // inside a volume (two pieces of a source face with different nodes on their common curve).
   int open_edges = 0;
+  // Constraints of the model's interval assignment left unmet (core/interval_assignment.hpp):
+  // their curves keep their own counts, and the surfaces on them may not conform.
+  int unmet_interval_constraints = 0;
   double seconds = 0;                   // the whole of mesh_model()
   double seconds_surfaces = 0;          // of which meshing the source faces
 };
