@@ -4,6 +4,7 @@
 #include <GCPnts_AbscissaPoint.hxx>
 
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "core/quad_mesher.hpp"
@@ -29,8 +30,9 @@ namespace {
 // curve by two segments (counts stay even): the coarsest of its smaller side up, or the finest of
 // its larger side down, whichever leaves that curve's segments nearer the size (a hole's two
 // half circles, 22 + 22, against its full circle's 46: the circle goes to 44, rather than one
-// half to 24). No curve goes under 4/5 of its own rule nor over four times it: a set that can
-// be met no other way (a = b and a = b + c) would otherwise run away. Each curve moves one way
+// half to 24). No curve goes over four times its own rule, nor under its turning's count or to
+// segments over 1.5 times the size: a set that can be met no other way (a = b and a = b + c)
+// would otherwise run away. Each curve moves one way
 // only, so it ends.
 bool meet(Intervals& intervals, const std::vector<const EqualIntervals*>& constraints,
           std::map<const TopoDS_TShape*, double>& length) {
@@ -50,6 +52,9 @@ bool meet(Intervals& intervals, const std::vector<const EqualIntervals*>& constr
     const auto it = way.find(e.TShape().get());
     return it == way.end() || it->second == step;
   };
+  // The fewest a curve may have: two, and its turning's (at an infinite size, the rule counts
+  // only that), so a hole stays round.
+  auto fewest = [&](const TopoDS_Edge& e) { return edge_intervals(e, std::numeric_limits<double>::infinity()); };
   auto off_size = [&](const TopoDS_Edge& e, int n) { return std::abs(std::log(length_of(e) / n / size)); };
   // Each round moves one curve of each unmet constraint; a chain of constraints settles in
   // about as many rounds as it is long.
@@ -68,7 +73,7 @@ bool meet(Intervals& intervals, const std::vector<const EqualIntervals*>& constr
             (!up || length_of(e) / intervals.of(e) > length_of(*up) / intervals.of(*up)))
           up = &e;
       for (const auto& e : larger)
-        if (may(e, -2) && 5 * (intervals.of(e) - 2) >= 4 * edge_intervals(e, size) && intervals.of(e) > 2 &&
+        if (may(e, -2) && intervals.of(e) - 2 >= fewest(e) && length_of(e) / (intervals.of(e) - 2) <= 1.5 * size &&
             (!down || length_of(e) / intervals.of(e) < length_of(*down) / intervals.of(*down)))
           down = &e;
       if (!up && !down) return false;

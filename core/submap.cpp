@@ -45,7 +45,7 @@ bool inside(const std::vector<Cell>& polygon, int i, int j) {
 
 }  // namespace
 
-std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
+std::optional<SubmapSides> submap_sides(const TopoDS_Face& face) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   const auto outward = planar_outward_normal(face);
@@ -75,19 +75,32 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
     for (auto& t : turn) t = -t;
   else if (total != 4)
     return std::nullopt;
+  SubmapSides sides{edges, starts, {}};
+  for (int k = 0, dir = 0; k < m; ++k) {
+    sides.direction.push_back(dir);
+    dir = (dir + turn[k] + 4) % 4;
+  }
+  return sides;
+}
 
+std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
+  const auto sides = submap_sides(face);
+  if (!sides) return std::nullopt;
+  const auto& edges = sides->edges;
+  const auto& starts = sides->starts;
+  const int m = int(edges.size());
   // Walk the boundary on the grid: each edge's intervals are its steps in its direction.
   constexpr int kStep[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
   QuadMesh mesh;
   std::map<Cell, int> node_at;
   std::vector<Cell> polygon;  // every boundary grid point, in order
-  int dir = 0, i = 0, j = 0;
+  int i = 0, j = 0;
   auto add_node = [&](const gp_Pnt& p) {
     mesh.nodes.push_back({p.X(), p.Y(), p.Z()});
     return int(mesh.nodes.size()) - 1;
   };
   for (int k = 0; k < m; ++k) {
-    const int n = intervals.of(edges[k]);
+    const int n = intervals.of(edges[k]), dir = sides->direction[k];
     const auto points = edge_points(edges[k], n, starts[k]);
     if (points.empty()) return std::nullopt;
     if (k == 0) node_at[{0, 0}] = add_node(points[0]), polygon.push_back({0, 0});
@@ -106,7 +119,6 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
       mesh.boundary.push_back({previous, id, edges[k]});
       previous = id;
     }
-    dir = (dir + turn[k] + 4) % 4;
   }
   const std::set<Cell> on_boundary(polygon.begin(), polygon.end());
   int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
@@ -150,6 +162,7 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
     }
   if (mesh.quads.empty()) return std::nullopt;
   // A face far from its grid (curved sides bent past square) is left to the free mesher.
+  const gp_Dir normal = *planar_outward_normal(face);
   const MeshPoint n{normal.X(), normal.Y(), normal.Z()};
   orient_planar_quads(mesh.nodes, mesh.quads, n);
   if (planar_quad_quality(mesh.nodes, mesh.quads, n).min < 0.2) return std::nullopt;

@@ -1270,9 +1270,9 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
 }
 
 // The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
-// sides as many intervals as one another, and each linking face of a sweep from one face to one
+// sides as many intervals as one another; for a sweep from one face to one, each linking face
 // as many along its target edges as along its source edges (a tapered sweep's smaller end, a
-// turn's inner arc). Curved targets take their layers from the longest way and many-to-one
+// turn's inner arc), and a source face that submaps as many each way as the opposite way. Curved targets take their layers from the longest way and many-to-one
 // sweeps split their source by the targets' outlines: both keep their own counts.
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
@@ -1283,6 +1283,14 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     const auto chains = side_chains(solid, plan.sources, plan.targets);
     for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
     if (plan.sources.size() != 1 || plan.targets.size() != 1) continue;
+    // A source face that submaps (its corners quarter turns: a rectangle, an L, a sector of a
+    // ring) balances its opposite directions, and maps instead of being paved.
+    if (const auto sides = submap_sides(plan.sources[0])) {
+      std::array<std::vector<TopoDS_Edge>, 4> along;
+      for (std::size_t k = 0; k < sides->edges.size(); ++k) along[sides->direction[k]].push_back(sides->edges[k]);
+      constraints.push_back({along[0], along[2]});
+      constraints.push_back({along[1], along[3]});
+    }
     for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
       const TopoDS_Face& f = TopoDS::Face(ex.Current());
       if (f.IsSame(plan.sources[0]) || f.IsSame(plan.targets[0])) continue;

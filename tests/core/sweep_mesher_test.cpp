@@ -868,6 +868,25 @@ TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
   EXPECT_NEAR(volume, exact, 0.01 * exact);
 }
 
+TEST(SweepMesher, AnLShapedSourceSubmapsOnceItsOppositeSidesAreGivenAsManyIntervals) {
+  // An L, 10 by 10 with legs 5 wide, at size 2: by their lengths alone its long sides take 6
+  // intervals and each short one 2, so the directions do not balance (6 against 2 + 2) and the
+  // face would be paved. The interval assignment gives one short side 4, and the L submaps into
+  // square cells.
+  BRepBuilderAPI_MakePolygon outline;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {10, 0}, {10, 5}, {5, 5}, {5, 10}, {0, 10}})
+    outline.Add(gp_Pnt(x, y, 0));
+  outline.Close();
+  const TopoDS_Shape l = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(), gp_Vec(0, 0, 4)).Shape();
+  MeshOptions o;
+  o.size = 2;
+  const auto r = mesh_model(model_from_shape(l), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  ASSERT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  EXPECT_EQ(r.unmet_interval_constraints, 0);
+  EXPECT_GT(r.quality.min, 0.999);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
