@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <unordered_map>
 
 #include "core/quad_mesher.hpp"
 
@@ -26,90 +28,112 @@ void Intervals::set(const TopoDS_Edge& edge, int intervals) { assigned_[edge.TSh
 
 namespace {
 
-// Meets every constraint, or says it cannot (within a round cap). An unmet constraint moves one
-// curve by two segments (counts stay even): the coarsest of its smaller side up, or the finest of
-// its larger side down, whichever leaves that curve's segments nearer the size (a hole's two
-// half circles, 22 + 22, against its full circle's 46: the circle goes to 44, rather than one
-// half to 24). No curve goes over four times its own rule, nor under its turning's count or to
-// segments over 1.5 times the size: a set that can be met no other way (a = b and a = b + c)
-// would otherwise run away. Each curve moves one way
-// only, so it ends.
-bool meet(Intervals& intervals, const std::vector<const EqualIntervals*>& constraints,
-          std::map<const TopoDS_TShape*, double>& length) {
-  auto length_of = [&](const TopoDS_Edge& e) {
-    auto [it, fresh] = length.try_emplace(e.TShape().get(), 0.0);
-    if (fresh) {
-      BRepAdaptor_Curve curve(e);
-      it->second = GCPnts_AbscissaPoint::Length(curve);
+// The constraints over numbered curves, each curve's length, own rule and fewest counts worked
+// out once.
+struct Curve {
+  TopoDS_Edge edge;
+  double length;
+  int rule, fewest;  // fewest: two, or its turning's (the rule at an infinite size), so a hole stays round
+};
+struct Problem {
+  std::vector<Curve> curves;
+  std::vector<std::pair<std::vector<int>, std::vector<int>>> constraints;  // by curve index
+};
+
+Problem numbered(const Intervals& intervals, const std::vector<EqualIntervals>& constraints) {
+  Problem p;
+  std::unordered_map<const TopoDS_TShape*, int> index;
+  auto number = [&](const std::vector<TopoDS_Edge>& side) {
+    std::vector<int> out;
+    for (const auto& e : side) {
+      auto [it, fresh] = index.try_emplace(e.TShape().get(), int(p.curves.size()));
+      if (fresh) {
+        BRepAdaptor_Curve curve(e);
+        p.curves.push_back({e, GCPnts_AbscissaPoint::Length(curve), intervals.of(e),
+                            edge_intervals(e, std::numeric_limits<double>::infinity())});
+      }
+      out.push_back(it->second);
     }
-    return it->second;
+    return out;
   };
-  const double size = intervals.size();
-  // A curve, once moved, moves only the same way again: without it two constraints can pass a
-  // curve up and down between them for ever.
-  std::map<const TopoDS_TShape*, int> way;
-  auto may = [&](const TopoDS_Edge& e, int step) {
-    const auto it = way.find(e.TShape().get());
-    return it == way.end() || it->second == step;
+  for (const auto& c : constraints) p.constraints.emplace_back(number(c.a), number(c.b));
+  return p;
+}
+
+// Meets the constraints listed in `use`, from the curves' own counts, or says it cannot (within
+// a round cap). An unmet constraint moves one curve by two segments (counts stay even): the
+// coarsest of its smaller side up, or the finest of its larger side down, whichever leaves that
+// curve's segments nearer the size (a hole's two half circles, 22 + 22, against its full
+// circle's 46: the circle goes to 44, rather than one half to 24). No curve goes over four times
+// its own rule, nor under its fewest or to segments over 4 times the size: a set that can be
+// met no other way (a = b and a = b + c) would otherwise run away. Each curve turns back at
+// most twice, so it ends.
+std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& use, double size) {
+  std::vector<int> n(p.curves.size()), way(p.curves.size(), 0), turns(p.curves.size(), 0);
+  // A curve may turn back (one constraint raised it past what another, pulling it down, needs)
+  // but only twice: two constraints could otherwise pass it up and down for ever.
+  auto may = [&](int k, int step) { return way[k] == 0 || way[k] == step || turns[k] < 2; };
+  for (std::size_t k = 0; k < n.size(); ++k) n[k] = p.curves[k].rule;
+  auto sum = [&](const std::vector<int>& side) {
+    int total = 0;
+    for (int k : side) total += n[k];
+    return total;
   };
-  // The fewest a curve may have: two, and its turning's (at an infinite size, the rule counts
-  // only that), so a hole stays round.
-  auto fewest = [&](const TopoDS_Edge& e) { return edge_intervals(e, std::numeric_limits<double>::infinity()); };
-  auto off_size = [&](const TopoDS_Edge& e, int n) { return std::abs(std::log(length_of(e) / n / size)); };
+  auto per = [&](int k, int count) { return p.curves[k].length / count; };
+  auto off_size = [&](int k, int count) { return std::abs(std::log(per(k, count) / size)); };
   // Each round moves one curve of each unmet constraint; a chain of constraints settles in
   // about as many rounds as it is long.
-  const int rounds = 64 + 4 * int(constraints.size());
+  const int rounds = 64 + 4 * int(use.size());
   for (int round = 0; round < rounds; ++round) {
     bool met = true;
-    for (const auto* c : constraints) {
-      const int a = intervals.of(c->a), b = intervals.of(c->b);
-      if (a == b) continue;
+    for (int c : use) {
+      const auto& [a, b] = p.constraints[c];
+      const int sa = sum(a), sb = sum(b);
+      if (sa == sb) continue;
       met = false;
-      const auto& smaller = a < b ? c->a : c->b;
-      const auto& larger = a < b ? c->b : c->a;
-      const TopoDS_Edge *up = nullptr, *down = nullptr;
-      for (const auto& e : smaller)
-        if (may(e, +2) && intervals.of(e) + 2 <= 4 * edge_intervals(e, size) &&
-            (!up || length_of(e) / intervals.of(e) > length_of(*up) / intervals.of(*up)))
-          up = &e;
-      for (const auto& e : larger)
-        if (may(e, -2) && intervals.of(e) - 2 >= fewest(e) && length_of(e) / (intervals.of(e) - 2) <= 1.5 * size &&
-            (!down || length_of(e) / intervals.of(e) < length_of(*down) / intervals.of(*down)))
-          down = &e;
-      if (!up && !down) return false;
-      const bool raise = up && (!down || off_size(*up, intervals.of(*up) + 2) <= off_size(*down, intervals.of(*down) - 2));
-      const TopoDS_Edge& moved = raise ? *up : *down;
-      const int step = raise ? +2 : -2;
-      intervals.set(moved, intervals.of(moved) + step);
-      way[moved.TShape().get()] = step;
+      const auto& smaller = sa < sb ? a : b;
+      const auto& larger = sa < sb ? b : a;
+      int up = -1, down = -1;
+      for (int k : smaller)
+        if (may(k, +1) && n[k] + 2 <= 4 * p.curves[k].rule && (up < 0 || per(k, n[k]) > per(up, n[up]))) up = k;
+      for (int k : larger)
+        if (may(k, -1) && n[k] - 2 >= p.curves[k].fewest && per(k, n[k] - 2) <= 4 * size &&
+            (down < 0 || per(k, n[k]) < per(down, n[down])))
+          down = k;
+      if (up < 0 && down < 0) return std::nullopt;
+      const bool raise = up >= 0 && (down < 0 || off_size(up, n[up] + 2) <= off_size(down, n[down] - 2));
+      const int k = raise ? up : down;
+      if (way[k] != 0 && way[k] != (raise ? +1 : -1)) ++turns[k];
+      way[k] = raise ? +1 : -1;
+      n[k] += raise ? 2 : -2;
     }
-    if (met) return true;
+    if (met) return n;
   }
-  return false;
+  return std::nullopt;
 }
 
 }  // namespace
 
 int assign_intervals(Intervals& intervals, const std::vector<EqualIntervals>& constraints) {
-  std::map<const TopoDS_TShape*, double> length;
-  std::vector<const EqualIntervals*> all;
-  for (const auto& c : constraints) all.push_back(&c);
-  if (Intervals trial = intervals; meet(trial, all, length)) {
-    intervals = std::move(trial);
-    return 0;
+  const Problem p = numbered(intervals, constraints);
+  std::vector<int> use(p.constraints.size());
+  for (std::size_t c = 0; c < use.size(); ++c) use[c] = int(c);
+  auto counts = meet(p, use, intervals.size());
+  int left_out = 0;
+  if (!counts) {
+    // Some cannot be met together: keep each that can be with those kept before it.
+    std::vector<int> kept;
+    counts = meet(p, kept, intervals.size());  // the own counts
+    for (int c : use) {
+      kept.push_back(c);
+      if (auto trial = meet(p, kept, intervals.size()))
+        counts = std::move(trial);
+      else
+        kept.pop_back(), ++left_out;
+    }
   }
-  // Some cannot be met together: keep each that can be with those kept before it.
-  std::vector<const EqualIntervals*> kept;
-  Intervals best = intervals;
-  for (const auto* c : all) {
-    kept.push_back(c);
-    if (Intervals trial = intervals; meet(trial, kept, length))
-      best = std::move(trial);
-    else
-      kept.pop_back();
-  }
-  intervals = std::move(best);
-  return int(all.size() - kept.size());
+  for (std::size_t k = 0; k < p.curves.size(); ++k) intervals.set(p.curves[k].edge, (*counts)[k]);
+  return left_out;
 }
 
 void spread_intervals(Intervals& intervals, const std::vector<TopoDS_Edge>& parts, int total) {

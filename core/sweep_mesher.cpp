@@ -150,11 +150,30 @@ bool same_axis(const gp_Ax1& a, const gp_Ax1& b, double tolerance) {
   return a.Direction().IsParallel(b.Direction(), 1e-6) && gp_Lin(a).Distance(b.Location()) <= tolerance;
 }
 
-// Does the face stay on itself when turned about the axis?
+// Does the face stay on itself when turned about the axis? A plane across it, a surface of
+// revolution about it, a sphere centred on it; any other surface (a revolved fillet stored as a
+// B-spline: the shared pump cover's) where, on a 5 x 5 grid of its parameters, the turn's
+// direction lies in its tangent plane (within a milliradian).
 bool revolves_about(const TopoDS_Face& face, const gp_Ax1& axis, double tolerance) {
   if (const auto n = planar_outward_normal(face)) return n->IsParallel(axis.Direction(), 1e-6);
-  const auto own = revolution_axis(face);
-  return own && same_axis(*own, axis, tolerance);
+  if (const auto own = revolution_axis(face)) return same_axis(*own, axis, tolerance);
+  BRepAdaptor_Surface s(face, false);
+  if (s.GetType() == GeomAbs_Sphere) return gp_Lin(axis).Distance(s.Sphere().Location()) <= tolerance;
+  if (s.GetType() == GeomAbs_Plane) return false;
+  const double u0 = s.FirstUParameter(), u1 = s.LastUParameter(), v0 = s.FirstVParameter(), v1 = s.LastVParameter();
+  if (!std::isfinite(u1 - u0) || !std::isfinite(v1 - v0)) return false;
+  int tested = 0;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      gp_Pnt p;
+      gp_Vec du, dv;
+      s.D1(u0 + (u1 - u0) * (i + 0.5) / 5, v0 + (v1 - v0) * (j + 0.5) / 5, p, du, dv);
+      const gp_Vec normal = du.Crossed(dv), turning = gp_Vec(axis.Direction()).Crossed(gp_Vec(axis.Location(), p));
+      if (normal.Magnitude() < 1e-12 || turning.Magnitude() <= tolerance) continue;  // singular, or on the axis
+      if (std::abs(normal.Normalized().Dot(turning.Normalized())) > 1e-3) return false;
+      ++tested;
+    }
+  return tested > 0;
 }
 
 // A rotational sweep from `source` about `axis`, or nothing: the target is the planar face the
@@ -1161,8 +1180,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       if (on_target.Contains(ex.Current())) return true;
     return false;
   };
+  // (Each face's box first: projecting onto a B-spline face costs a millisecond.)
+  std::vector<Bnd_Box> linking_box(linking.size());
+  for (std::size_t i = 0; i < linking.size(); ++i) {
+    BRepBndLib::Add(linking[i], linking_box[i]);
+    linking_box[i].Enlarge(tol);
+  }
   auto surface_on = [&](const gp_Pnt& p) {
-    for (const auto& f : linking) {
+    for (std::size_t i = 0; i < linking.size(); ++i) {
+      const TopoDS_Face& f = linking[i];
+      if (linking_box[i].IsOut(p)) continue;
       GeomAPI_ProjectPointOnSurf onto(p, BRep_Tool::Surface(f));
       if (onto.NbPoints() == 0 || onto.LowerDistance() > tol) continue;
       if (BRepClass_FaceClassifier(f, p, tol).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);

@@ -472,6 +472,32 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   EXPECT_GT(r.quality.mean, 0.94);
 }
 
+TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
+  // Pump_TopCover: a domed shell with a hole at its top and a flange, its fillets stored as
+  // B-splines. Cut in four through its axis (x = 81.301, z = 0, along y), each quarter turns
+  // about it: its spheres are centred on the axis and its B-spline faces turn on themselves.
+  const auto path = test::shared_data("cad/occt/Pump_TopCover.brep");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  for (const std::string& c : {"import \"" + path + "\"", std::string("webcut volume all with plane xplane offset 81.301"),
+                               std::string("webcut volume all with plane zplane offset 0"), std::string("imprint volume all"),
+                               std::string("merge volume all")})
+    s.execute(c);
+  MeshOptions o;
+  o.size = 6;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 4u);
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_NEAR(std::abs(v.verdict.direction[1]), 0, 1e-9);  // turned round y, not swept along it
+  }
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  EXPECT_EQ(r.unmet_interval_constraints, 0);
+  // measured: 8550 hexes, min 0.726, mean 0.944
+  EXPECT_GT(r.quality.min, 0.7);
+}
+
 TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   // Cut at the head, the head's top is two faces (the shank's end imprinted): many-to-one, and
   // Gmsh's full-size quads of one piece keep triangles, so the split mesh is used alone.
