@@ -63,11 +63,12 @@ Model imported_and_cut(const Model& model, const std::string& webcut) {
   return s.model();
 }
 
-// A shared part imported, cut with `webcut`, imprinted and merged, as a journal would.
-Model shared_part_cut(const std::string& path, const std::string& webcut) {
+// A shared part imported, cut with each of `webcuts`, imprinted and merged, as a journal would.
+Model shared_part_cut(const std::string& path, const std::vector<std::string>& webcuts) {
   Session s;
   s.execute("import \"" + path + "\"");
-  for (const std::string& c : {webcut, std::string("imprint volume all"), std::string("merge volume all")}) s.execute(c);
+  for (const auto& c : webcuts) s.execute(c);
+  for (const std::string& c : {"imprint volume all", "merge volume all"}) s.execute(c);
   return s.model();
 }
 
@@ -431,7 +432,7 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
   // mesh, and Gmsh's Delaunay mesh is recombined instead.
   const auto path = test::shared_data("cad/hexme/i01o_m1.step");
   HEXPEN_REQUIRE_SHARED(path);
-  const Model model = shared_part_cut(path, "webcut volume all with plane zplane offset 20");
+  const Model model = shared_part_cut(path, {"webcut volume all with plane zplane offset 20"});
   for (double size : {0.0, 4.0}) {
     MeshOptions o;
     o.size = size;
@@ -453,15 +454,12 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   // the part does better than sin(19.9) = 0.340 there.
   const auto path = test::shared_data("cad/hexme/i06o_m6.step");
   HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  for (const std::string& c : {"import \"" + path + "\"", std::string("webcut volume all with plane zplane offset 6"),
-                               std::string("webcut volume all with plane yplane offset 6"),
-                               std::string("webcut volume all with plane yplane offset -6"), std::string("imprint volume all"),
-                               std::string("merge volume all")})
-    s.execute(c);
   MeshOptions o;
   o.size = 3;
-  const auto r = mesh_model(s.model(), o);
+  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 6",
+                                                   "webcut volume all with plane yplane offset 6",
+                                                   "webcut volume all with plane yplane offset -6"}),
+                            o);
   ASSERT_EQ(r.volumes.size(), 9u);
   for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
   EXPECT_EQ(r.nonconformal_surfaces, 0);
@@ -478,14 +476,11 @@ TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
   // about it: its spheres are centred on the axis and its B-spline faces turn on themselves.
   const auto path = test::shared_data("cad/occt/Pump_TopCover.brep");
   HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  for (const std::string& c : {"import \"" + path + "\"", std::string("webcut volume all with plane xplane offset 81.301"),
-                               std::string("webcut volume all with plane zplane offset 0"), std::string("imprint volume all"),
-                               std::string("merge volume all")})
-    s.execute(c);
   MeshOptions o;
   o.size = 6;
-  const auto r = mesh_model(s.model(), o);
+  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane xplane offset 81.301",
+                                                   "webcut volume all with plane zplane offset 0"}),
+                            o);
   ASSERT_EQ(r.volumes.size(), 4u);
   for (const auto& v : r.volumes) {
     ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
@@ -503,7 +498,7 @@ TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   // Gmsh's full-size quads of one piece keep triangles, so the split mesh is used alone.
   const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_bolt.stp");
   HEXPEN_REQUIRE_SHARED(path);
-  const auto r = mesh_model(shared_part_cut(path, "webcut volume all with plane zplane offset 3"), {});
+  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 3"}), {});
   ASSERT_EQ(r.volumes.size(), 2u);
   EXPECT_EQ(r.mesh.blocks.size(), 2u);
   for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
