@@ -38,6 +38,7 @@
 #include <map>
 #include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/affine_fit.hpp"
 #include "core/disk_mesh.hpp"
@@ -252,6 +253,18 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
 // the target, through vertices on neither end (where a periodic face's seam splits an arc in
 // two). Seams are no sides: a ring's seam crosses it.
 using EdgeChain = std::vector<TopoDS_Edge>;
+
+// The edge's unit tangent at its vertex `v`, pointing away from it along the edge.
+gp_Vec leaving(const TopoDS_Edge& e, const TopoDS_Vertex& v) {
+  BRepAdaptor_Curve c(e);
+  gp_Pnt p;
+  gp_Vec t;
+  c.D1(BRep_Tool::Parameter(v, e), p, t);
+  if (t.Magnitude() < 1e-12) return gp_Vec(0, 0, 0);
+  const double first = c.FirstParameter(), last = c.LastParameter();
+  const bool at_end = std::abs(BRep_Tool::Parameter(v, e) - last) < std::abs(BRep_Tool::Parameter(v, e) - first);
+  return (at_end ? -t : t).Normalized();
+}
 std::vector<EdgeChain> side_chains(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& sources,
                                    const std::vector<TopoDS_Face>& targets) {
   TopTools_IndexedMapOfShape on_source, on_target, end_edges;
@@ -287,10 +300,17 @@ std::vector<EdgeChain> side_chains(const TopoDS_Shape& solid, const std::vector<
           break;
         }
         if (on_source.Contains(at)) break;
-        std::vector<TopoDS_Edge> next;  // the side edges on from `at`: one, or it is no chain
+        // On from `at`: the one side edge there, or where a neighbour's edge meets the side (its
+        // top edge imprinted across this volume's side), the one going straight on (within 30
+        // degrees); else it is no chain.
+        std::vector<TopoDS_Edge> next;
         for (const auto& g : edges_at.FindFromKey(at))
           if (side(g) && !g.IsSame(e) && std::none_of(next.begin(), next.end(), [&](const TopoDS_Edge& n) { return n.IsSame(g); }))
             next.push_back(TopoDS::Edge(g));
+        if (next.size() > 1) {
+          const gp_Vec arriving = -leaving(e, at);
+          std::erase_if(next, [&](const TopoDS_Edge& g) { return leaving(g, at).Dot(arriving) < std::cos(M_PI / 6); });
+        }
         if (next.size() != 1) break;
         e = next[0];
       }
@@ -952,6 +972,7 @@ double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<M
 }
 
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
+                        const std::unordered_set<const TopoDS_TShape*>& shared_edges,
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
                         bool rings) {
   const auto start = std::chrono::steady_clock::now();
@@ -1000,14 +1021,40 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // as many as the longest way needs. Sides the assignment could not match: a turn takes its
   // shortest (the arc a core inside it shares), a straight sweep its height's rule.
   int layers = edge_intervals(longest, intervals.size());
+  std::vector<double> share;  // how far along the sweep each layer is, 0 to 1
   if (!plan.curved_target) {
+    const auto chains = side_chains(solid, plan.sources, plan.targets);
     std::vector<int> sides;
-    for (const auto& chain : side_chains(solid, plan.sources, plan.targets)) sides.push_back(intervals.of(chain));
+    for (const auto& chain : chains) sides.push_back(intervals.of(chain));
     if (!sides.empty() && std::all_of(sides.begin(), sides.end(), [&](int n) { return n == sides[0]; }))
       layers = sides[0];
     else if (!sides.empty() && plan.axis)
       layers = *std::min_element(sides.begin(), sides.end());
+    // A side split by a neighbour's vertex (a low block beside this one, its top edge imprinted
+    // on this one's side) places the layers: the neighbour's nodes up its part of the side are
+    // where its own intervals put them, and this volume's layers must meet them. (A side split
+    // only within this volume, where two of its faces meet, leaves the layers even: its other
+    // sides' neighbours need them so.)
+    auto bounds_a_neighbour = [&](const EdgeChain& chain) {
+      return std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return shared_edges.count(e.TShape().get()); });
+    };
+    for (const auto& chain : chains) {
+      if (chain.size() < 2 || plan.axis || intervals.of(chain) != layers || !bounds_a_neighbour(chain)) continue;
+      double total = 0;
+      std::vector<double> length;
+      for (const auto& e : chain) total += length.emplace_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)));
+      share = {0.0};
+      double before = 0;
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        const int n = intervals.of(chain[k]);
+        for (int j = 1; j <= n; ++j) share.push_back((before + length[k] * j / n) / total);
+        before += length[k];
+      }
+      break;
+    }
   }
+  if (share.empty())
+    for (int k = 0; k <= layers; ++k) share.push_back(double(k) / layers);
   // Onto a curved target the layers stay square to the sweep as far as `flat`, then bend to the
   // target's shape over three times its depth's spread, so that the layers on the short side keep
   // two thirds of their thickness or more (a rod cut at 26.6 degrees: mean 0.915 -> 0.947, each
@@ -1093,7 +1140,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     if (!curved_side[from_node[b]].IsNull()) on_curved_side.push_back(int(b));
   std::vector<MeshPoint> layer(n);
   for (int k = 0; k <= layers; ++k) {
-    const double t = double(k) / layers;
+    const double t = share[k];
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
@@ -1351,6 +1398,17 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   std::vector<SweepPlan> plans;
   for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
   Intervals intervals = model_intervals(impl, plans, r.size, r.unmet_interval_constraints);
+  // Curves of more than one volume: where a neighbour's mesh meets this one's.
+  std::unordered_set<const TopoDS_TShape*> shared_edges;
+  {
+    std::unordered_map<const TopoDS_TShape*, int> volumes_on;
+    for (const auto& v : impl.volumes) {
+      TopTools_IndexedMapOfShape edges;
+      TopExp::MapShapes(v.solid, TopAbs_EDGE, edges);
+      for (int i = 1; i <= edges.Extent(); ++i)
+        if (++volumes_on[edges(i).TShape().get()] == 2) shared_edges.insert(edges(i).TShape().get());
+    }
+  }
   // Of those with none, the one with most end faces goes first: a many-to-one sweep lays its
   // ends' meshes from its own pieces, which its one-to-one neighbours then take (the other way,
   // a neighbour's mesh on one piece need not meet the next piece's nodes).
@@ -1384,7 +1442,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       // left out; the others are still meshed.
       VolumeMesh vm;
       try {
-        vm = sweep_volume(plan, v.solid, impl.ids, intervals, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
+        vm = sweep_volume(plan, v.solid, impl.ids, intervals, shared_edges, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();

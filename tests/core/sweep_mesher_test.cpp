@@ -908,6 +908,32 @@ TEST(SweepMesher, AnLShapedSourceSubmapsOnceItsOppositeSidesAreGivenAsManyInterv
   EXPECT_GT(r.quality.min, 0.999);
 }
 
+TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
+  // Two bored blocks side by side, 10 and 4 high, each swept down its bore. The low one's top
+  // edge, imprinted across the tall one's side, splits that side's corner edges at 4: the tall
+  // block's layers follow them (4 over the top 6, then the low block's 2 over 4), not an even
+  // 6 over 10 that misses the low block's nodes.
+  TopoDS_Compound both;
+  BRep_Builder b;
+  b.MakeCompound(both);
+  b.Add(both, BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
+                              BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 5, -1), gp::DZ()), 2, 12).Shape())
+                   .Shape());
+  b.Add(both, BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 10, 10, 4).Shape(),
+                              BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(15, 5, -1), gp::DZ()), 2, 12).Shape())
+                   .Shape());
+  MeshOptions o;
+  o.size = 1.5;
+  const auto r = mesh_model(imprinted_and_merged(both, "step.step"), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_NEAR(v.verdict.direction[2], -1, 1e-9);  // down the bores
+  }
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
