@@ -249,11 +249,6 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
   return true;
 }
 
-// The sides of a sweep: each chain of the solid's edges from a vertex of the source to one of
-// the target, through vertices on neither end (where a periodic face's seam splits an arc in
-// two). Seams are no sides: a ring's seam crosses it.
-using EdgeChain = std::vector<TopoDS_Edge>;
-
 // The edge's unit tangent at its vertex `v`, pointing away from it along the edge.
 gp_Vec leaving(const TopoDS_Edge& e, const TopoDS_Vertex& v) {
   BRepAdaptor_Curve c(e);
@@ -265,6 +260,12 @@ gp_Vec leaving(const TopoDS_Edge& e, const TopoDS_Vertex& v) {
   const bool at_end = std::abs(BRep_Tool::Parameter(v, e) - last) < std::abs(BRep_Tool::Parameter(v, e) - first);
   return (at_end ? -t : t).Normalized();
 }
+
+// The sides of a sweep: each chain of the solid's edges from a vertex of the source to one of
+// the target, through vertices on neither end (where a periodic face's seam splits an arc in
+// two, or a neighbour's edge meets the side). Seams are no sides: a ring's seam crosses it.
+using EdgeChain = std::vector<TopoDS_Edge>;
+
 std::vector<EdgeChain> side_chains(const TopoDS_Shape& solid, const std::vector<TopoDS_Face>& sources,
                                    const std::vector<TopoDS_Face>& targets) {
   TopTools_IndexedMapOfShape on_source, on_target, end_edges;
@@ -1346,8 +1347,9 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
 // The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
 // sides as many intervals as one another; for a sweep from one face to one, each linking face
 // as many along its target edges as along its source edges (a tapered sweep's smaller end, a
-// turn's inner arc), and a source face that submaps as many each way as the opposite way. Curved targets take their layers from the longest way and many-to-one
-// sweeps split their source by the targets' outlines: both keep their own counts.
+// turn's inner arc), and a source face that submaps as many each way as the opposite way.
+// Curved targets take their layers from the longest way and many-to-one sweeps split their
+// source by the targets' outlines: both keep their own counts.
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
   for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -1358,7 +1360,7 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
     if (plan.sources.size() != 1 || plan.targets.size() != 1) continue;
     // A source face that submaps (its corners quarter turns: a rectangle, an L, a sector of a
-    // ring) balances its opposite directions, and maps instead of being paved.
+    // ring) balances its opposite directions, and submaps instead of being paved.
     if (const auto sides = submap_sides(plan.sources[0])) {
       std::array<std::vector<TopoDS_Edge>, 4> along;
       for (std::size_t k = 0; k < sides->edges.size(); ++k) along[sides->direction[k]].push_back(sides->edges[k]);
