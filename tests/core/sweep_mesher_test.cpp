@@ -68,7 +68,7 @@ Model shared_part_cut(const std::string& path, const std::vector<std::string>& w
   Session s;
   s.execute("import \"" + path + "\"");
   for (const auto& c : webcuts) s.execute(c);
-  for (const std::string& c : {"imprint volume all", "merge volume all"}) s.execute(c);
+  for (const char* c : {"imprint volume all", "merge volume all"}) s.execute(c);
   return s.model();
 }
 
