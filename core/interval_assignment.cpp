@@ -116,23 +116,46 @@ std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& u
 
 int assign_intervals(Intervals& intervals, const std::vector<EqualIntervals>& constraints) {
   const Problem p = numbered(intervals, constraints);
-  std::vector<int> use(p.constraints.size());
-  for (std::size_t c = 0; c < use.size(); ++c) use[c] = int(c);
-  auto counts = meet(p, use, intervals.size());
-  int left_out = 0;
-  if (!counts) {
-    // Some cannot be met together: keep each that can be with those kept before it.
-    std::vector<int> kept;
-    counts = meet(p, kept, intervals.size());  // the own counts
-    for (int c : use) {
-      kept.push_back(c);
-      if (auto trial = meet(p, kept, intervals.size()))
-        counts = std::move(trial);
-      else
-        kept.pop_back(), ++left_out;
-    }
+  // Constraints meet only through the curves they share: each group of them, so joined, is met
+  // on its own (a model's volumes far apart do not wait for each other).
+  std::vector<int> root(p.curves.size());
+  for (std::size_t k = 0; k < root.size(); ++k) root[k] = int(k);
+  auto find = [&](int k) {
+    while (root[k] != k) k = root[k] = root[root[k]];
+    return k;
+  };
+  for (const auto& [a, b] : p.constraints) {
+    const int first = a.empty() ? (b.empty() ? -1 : b[0]) : a[0];
+    for (const auto* side : {&a, &b})
+      for (int k : *side) root[find(k)] = find(first);
   }
-  for (std::size_t k = 0; k < p.curves.size(); ++k) intervals.set(p.curves[k].edge, (*counts)[k]);
+  std::map<int, std::vector<int>> groups;  // root curve -> its constraints
+  for (std::size_t c = 0; c < p.constraints.size(); ++c) {
+    const auto& [a, b] = p.constraints[c];
+    groups[find(a.empty() ? (b.empty() ? 0 : b[0]) : a[0])].push_back(int(c));
+  }
+  std::vector<int> counts(p.curves.size());
+  for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = p.curves[k].rule;
+  int left_out = 0;
+  for (const auto& [group_root, use] : groups) {
+    auto met = meet(p, use, intervals.size());
+    if (!met) {
+      // Some cannot be met together: keep each that can be with those kept before it.
+      std::vector<int> kept;
+      for (int c : use) {
+        kept.push_back(c);
+        if (auto trial = meet(p, kept, intervals.size()))
+          met = std::move(trial);
+        else
+          kept.pop_back(), ++left_out;
+      }
+    }
+    if (!met) continue;  // none could be kept: the own counts stand
+    for (int c : use)
+      for (const auto* side : {&p.constraints[c].first, &p.constraints[c].second})
+        for (int k : *side) counts[k] = (*met)[k];
+  }
+  for (std::size_t k = 0; k < p.curves.size(); ++k) intervals.set(p.curves[k].edge, counts[k]);
   return left_out;
 }
 
