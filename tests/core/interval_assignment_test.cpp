@@ -62,6 +62,16 @@ TEST(IntervalAssignment, ConstraintsThatCannotHoldTogetherAreLeftOutWithoutRunni
   EXPECT_EQ(intervals.of(c), 4);
 }
 
+TEST(IntervalAssignment, AGroupThatCannotBeMetLeavesTheOthersAlone) {
+  // Two volumes far apart: one's constraints cannot all hold (a = b, a = b + c), the other's
+  // (d = e) can, and is met as if alone.
+  Intervals intervals(1.0);
+  const auto a = line(10), b = line(10), c = line(4), d = line(10), e = line(7);
+  EXPECT_EQ(assign_intervals(intervals, {{{a}, {b}}, {{a}, {b, c}}, {{d}, {e}}}), 1);
+  EXPECT_EQ(intervals.of(d), 8);
+  EXPECT_EQ(intervals.of(e), 8);
+}
+
 TEST(IntervalAssignment, ACurveSplitInPartsSharesItsCountByLength) {
   // A source edge of 20 segments cut at a quarter and a half: 5, 5 and 10 long.
   Intervals intervals(1.0);
