@@ -56,7 +56,8 @@ Problem numbered(const Intervals& intervals, const std::vector<EqualIntervals>& 
     }
     return out;
   };
-  for (const auto& c : constraints) p.constraints.emplace_back(number(c.a), number(c.b));
+  for (const auto& c : constraints)
+    if (!c.a.empty() && !c.b.empty()) p.constraints.emplace_back(number(c.a), number(c.b));
   return p;
 }
 
@@ -124,16 +125,11 @@ int assign_intervals(Intervals& intervals, const std::vector<EqualIntervals>& co
     while (root[k] != k) k = root[k] = root[root[k]];
     return k;
   };
-  for (const auto& [a, b] : p.constraints) {
-    const int first = a.empty() ? (b.empty() ? -1 : b[0]) : a[0];
+  for (const auto& [a, b] : p.constraints)
     for (const auto* side : {&a, &b})
-      for (int k : *side) root[find(k)] = find(first);
-  }
+      for (int k : *side) root[find(k)] = find(a[0]);
   std::map<int, std::vector<int>> groups;  // root curve -> its constraints
-  for (std::size_t c = 0; c < p.constraints.size(); ++c) {
-    const auto& [a, b] = p.constraints[c];
-    groups[find(a.empty() ? (b.empty() ? 0 : b[0]) : a[0])].push_back(int(c));
-  }
+  for (std::size_t c = 0; c < p.constraints.size(); ++c) groups[find(p.constraints[c].first[0])].push_back(int(c));
   std::vector<int> counts(p.curves.size());
   for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = p.curves[k].rule;
   int left_out = 0;

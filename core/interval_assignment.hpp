@@ -27,7 +27,8 @@ class Intervals {
   std::unordered_map<const TopoDS_TShape*, int> assigned_;
 };
 
-// The curves of `a` together get as many segments as those of `b`.
+// The curves of `a` together get as many segments as those of `b` (both sides non-empty: a
+// constraint with an empty side is ignored).
 struct EqualIntervals {
   std::vector<TopoDS_Edge> a, b;
 };

@@ -72,6 +72,13 @@ TEST(IntervalAssignment, AGroupThatCannotBeMetLeavesTheOthersAlone) {
   EXPECT_EQ(intervals.of(e), 8);
 }
 
+TEST(IntervalAssignment, AConstraintWithAnEmptySideIsIgnored) {
+  Intervals intervals(1.0);
+  const auto a = line(10);
+  EXPECT_EQ(assign_intervals(intervals, {{{}, {a}}, {{}, {}}}), 0);
+  EXPECT_EQ(intervals.of(a), 10);
+}
+
 TEST(IntervalAssignment, ACurveSplitInPartsSharesItsCountByLength) {
   // A source edge of 20 segments cut at a quarter and a half: 5, 5 and 10 long.
   Intervals intervals(1.0);
