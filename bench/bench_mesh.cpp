@@ -7,6 +7,8 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "core/cad_io.hpp"
 #include "core/session.hpp"
@@ -18,17 +20,20 @@ namespace {
 
 using namespace hexpen::core;
 
+// `part` through a STEP file into a session, cut with each of `webcuts`, imprinted and merged,
+// as a journal would.
+Model cut_and_merged(const Model& part, const std::string& name, const std::vector<std::string>& webcuts) {
+  const auto step = std::filesystem::temp_directory_path() / ("hexpen_bench_mesh_" + name + ".step");
+  export_step(part, step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  for (const auto& c : webcuts) s.execute(c);
+  for (const char* c : {"imprint volume all", "merge volume all"}) s.execute(c);
+  return s.model();
+}
+
 const Model& decomposed_block() {
-  static const Model model = [] {
-    const auto step = std::filesystem::temp_directory_path() / "hexpen_bench_mesh_block.step";
-    export_step(make_two_hole_block(), step.string());
-    Session s;
-    s.execute("import \"" + step.string() + "\"");
-    s.execute("webcut volume 1 with plane xplane offset 50");
-    s.execute("imprint volume all");
-    s.execute("merge volume all");
-    return s.model();
-  }();
+  static const Model model = cut_and_merged(make_two_hole_block(), "block", {"webcut volume 1 with plane xplane offset 50"});
   return model;
 }
 
@@ -50,16 +55,12 @@ BENCHMARK(BM_MeshTwoHoleBlock)->Arg(47)->Arg(12)->Unit(benchmark::kMillisecond);
 
 const Model& sliced_plate() {
   static const Model model = [] {
-    const auto step = std::filesystem::temp_directory_path() / "hexpen_bench_mesh_plate.step";
-    export_step(make_perforated_plate(16), step.string());
-    Session s;
-    s.execute("import \"" + step.string() + "\"");
-    const auto box = s.model().summary().bbox;
+    const Model plate = make_perforated_plate(16);
+    const auto box = plate.summary().bbox;
+    std::vector<std::string> cuts;
     for (int k = 1; k < 8; ++k)
-      s.execute("webcut volume all with plane xplane offset " + std::to_string(box[0] + (box[3] - box[0]) * k / 8));
-    s.execute("imprint volume all");
-    s.execute("merge volume all");
-    return s.model();
+      cuts.push_back("webcut volume all with plane xplane offset " + std::to_string(box[0] + (box[3] - box[0]) * k / 8));
+    return cut_and_merged(plate, "plate", cuts);
   }();
   return model;
 }

@@ -102,12 +102,11 @@ std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, const Intervals&
   return disk_face_mesh(face, size, *wire);
 }
 
-std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, const WireNodes& outline_nodes) {
+std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, const WireNodes& wire) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   if (wires.Extent() != 1) return std::nullopt;
-  const WireNodes* wire = &outline_nodes;
-  const std::vector<gp_Pnt>& outline = wire->points;
+  const std::vector<gp_Pnt>& outline = wire.points;
   const int n = int(outline.size());
   if (n < 8 || n % 2 != 0) return std::nullopt;
   gp_XYZ newell(0, 0, 0);
@@ -124,7 +123,7 @@ std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, con
   QuadQuality best_quality{0, 0};
   const int step = std::max(1, n / 16);
   for (int start = 0; start < n / 2; start += step) {
-    QuadMesh m = disk_layout(*wire, start, a, b, size);
+    QuadMesh m = disk_layout(wire, start, a, b, size);
     const auto q = planar_quad_quality(m.nodes, m.quads, normal);
     if (q.min > 0 && (!best || q.min > best_quality.min ||
                       (q.min == best_quality.min && q.mean > best_quality.mean)))

@@ -1,6 +1,5 @@
 #include "core/mesh_import.hpp"
 
-
 #include <filesystem>
 #include <unordered_map>
 

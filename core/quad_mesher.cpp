@@ -148,7 +148,6 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, con
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && subdivide; ex.Next()) {
     const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
     if (BRep_Tool::Degenerated(e)) continue;
-    BRepAdaptor_Curve c(e);
     const bool closed = TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
     subdivide = intervals.of(e) / 2 >= (closed ? 3 : 2);
   }

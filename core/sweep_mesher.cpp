@@ -252,12 +252,12 @@ bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Fa
 // The edge's unit tangent at its vertex `v`, pointing away from it along the edge.
 gp_Vec leaving(const TopoDS_Edge& e, const TopoDS_Vertex& v) {
   BRepAdaptor_Curve c(e);
+  const double u = BRep_Tool::Parameter(v, e);
   gp_Pnt p;
   gp_Vec t;
-  c.D1(BRep_Tool::Parameter(v, e), p, t);
+  c.D1(u, p, t);
   if (t.Magnitude() < 1e-12) return gp_Vec(0, 0, 0);
-  const double first = c.FirstParameter(), last = c.LastParameter();
-  const bool at_end = std::abs(BRep_Tool::Parameter(v, e) - last) < std::abs(BRep_Tool::Parameter(v, e) - first);
+  const bool at_end = std::abs(u - c.LastParameter()) < std::abs(u - c.FirstParameter());
   return (at_end ? -t : t).Normalized();
 }
 
