@@ -138,18 +138,21 @@ std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& 
   return nodes;
 }
 
-QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name, bool subdivide) {
+QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name, Halving halving) {
   const double size = intervals.size();
   const auto lock = lock_gmsh();
   gmsh_api::clear();
   gmsh_api::model::add("face");
   QuadMesh result;
-  // Halving needs every curve left with a polygon: two segments, three on a closed curve.
+  // Halving needs every closed curve left with a polygon, three segments; an open one keeps
+  // two unless the last resort allows one.
+  bool subdivide = halving != Halving::never;
+  const int open_least = halving == Halving::even_to_one ? 1 : 2;
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && subdivide; ex.Next()) {
     const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
     if (BRep_Tool::Degenerated(e)) continue;
     const bool closed = TopExp::FirstVertex(e).IsSame(TopExp::LastVertex(e));
-    subdivide = intervals.of(e) / 2 >= (closed ? 3 : 2);
+    subdivide = intervals.of(e) / 2 >= (closed ? 3 : open_least);
   }
   const int coarse = subdivide ? 2 : 1;
   result.subdivided = subdivide;

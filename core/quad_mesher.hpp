@@ -52,13 +52,21 @@ struct WireNodes {
 // Nothing if OpenCASCADE cannot space the points on an edge.
 std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, const Intervals& intervals);
 
-// With `subdivide`, Gmsh meshes at twice the size (quads, and triangles where the matching leaves
-// some) and every element is split into quads through its edge midpoints: all new nodes are
-// regular but the triangles' centres, so fewer nodes are irregular (a plate with a hole: 11 %
-// against 18 %), which lifts the mean quality (a regular node's quads can all be square). Skipped, and `subdivided` left false, when a curve would be
-// left with a single segment (two on a closed curve).
-// Throws ModelError (naming `face_name`) when Gmsh fails or leaves triangles.
+// How quad_mesh_face may halve. Halved, Gmsh meshes at twice the size (quads, and triangles
+// where the matching leaves some) and every element is split into quads through its edge
+// midpoints: all new nodes are regular but the triangles' centres, so fewer nodes are irregular (a
+// plate with a hole: 11 % against 18 %), which lifts the mean quality (a regular node's quads can
+// all be square). A closed curve is never halved below three segments.
+enum class Halving {
+  never,             // Gmsh's quads at the size
+  where_two_remain,  // halved unless a curve would be left with a single segment
+  even_to_one,       // halved even so: where Blossom leaves triangles at the size (a small face
+                     // whose short curves have two intervals each), the split is all quads
+};
+
+// `subdivided` says whether the mesh was halved.
+// Throws ModelError (naming `face_name`) when Gmsh fails or, unhalved, leaves triangles.
 QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name,
-                        bool subdivide = false);
+                        Halving halving = Halving::never);
 
 }  // namespace hexpen::core

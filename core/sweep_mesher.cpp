@@ -632,8 +632,17 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   std::vector<Candidate> candidates;
   // The split mesh first: Gmsh at full size costs about four times as much (half the bench's
   // time), and is only made when the split one has a quad under 0.5. A face whose curves are
-  // too short to halve gets no split mesh: the first call then made the full-size one.
-  QuadMesh split = quad_mesh_face(face, intervals, name, true);
+  // too short to halve gets no split mesh: the first call then made the full-size one, and where
+  // Blossom left triangles in that, the face is halved even so (i03o_m3's plate beside its legs,
+  // a 7 mm side at size 3).
+  auto first = [&] {
+    try {
+      return quad_mesh_face(face, intervals, name, Halving::where_two_remain);
+    } catch (const ModelError&) {
+      return quad_mesh_face(face, intervals, name, Halving::even_to_one);
+    }
+  };
+  QuadMesh split = first();
   const bool subdivided = split.subdivided;
   candidates.push_back(rated(std::move(split)));
   if (subdivided && candidates[0].second.min < 0.5) {

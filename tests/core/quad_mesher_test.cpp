@@ -6,6 +6,7 @@
 #include <BRepBuilderAPI_MakeWire.hxx>
 #include <BRepBuilderAPI_MakeVertex.hxx>
 #include <BRepExtrema_DistShapeShape.hxx>
+#include <GC_MakeArcOfCircle.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -14,8 +15,11 @@
 #include <gp_Circ.hxx>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <map>
 
+#include "core/model.hpp"
 #include "core/quad_smoothing.hpp"
 
 namespace hexpen::core {
@@ -70,7 +74,7 @@ TEST(QuadMeshFace, GmshGivesQuadsWithEachEdgeSplitIntoItsIntervals) {
 TEST(QuadMeshFace, SubdividedMeshKeepsTheIntervalsAndHasFewerIrregularNodes) {
   const auto face = plate_with_hole();
   const auto plain = quad_mesh_face(face, 2, "plate");
-  const auto split = quad_mesh_face(face, 2, "plate", true);
+  const auto split = quad_mesh_face(face, 2, "plate", Halving::where_two_remain);
   ASSERT_TRUE(split.subdivided);
   expect_valid(split, face, 2);
   // Interior nodes not of valence 4, as a share of interior nodes.
@@ -91,9 +95,45 @@ TEST(QuadMeshFace, SubdividedMeshKeepsTheIntervalsAndHasFewerIrregularNodes) {
 TEST(QuadMeshFace, ACurveTooShortToHalveLeavesTheFaceUnsplit) {
   // A 40 x 6 strip at size 4: its short sides get 2 intervals, halved a single segment.
   const TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(gp::XOY()), 0, 40, 0, 6).Face();
-  const auto m = quad_mesh_face(face, 4, "strip", true);
+  const auto m = quad_mesh_face(face, 4, "strip", Halving::where_two_remain);
   EXPECT_FALSE(m.subdivided);
   expect_valid(m, face, 4);
+}
+
+// The outline of HexMe i03o_m3's plate beside one leg (z = 0, x 45..75): a 7 mm side, lines and
+// concave quarter circles of radius 12 and 6.
+TopoDS_Face i03_plate_wing() {
+  auto line = [](gp_Pnt a, gp_Pnt b) { return BRepBuilderAPI_MakeEdge(a, b).Edge(); };
+  auto arc = [](gp_Pnt a, gp_Pnt m, gp_Pnt b) { return BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(a, m, b).Value()).Edge(); };
+  const double s = std::sqrt(0.5);
+  BRepBuilderAPI_MakeWire wire;
+  wire.Add(line({45, 44, 0}, {45, 37, 0}));
+  wire.Add(line({45, 37, 0}, {45, 0, 0}));
+  wire.Add(arc({45, 0, 0}, {57 - 12 * s, 12 * s, 0}, {57, 12, 0}));
+  wire.Add(arc({57, 12, 0}, {57 + 12 * s, 24 - 12 * s, 0}, {69, 24, 0}));
+  wire.Add(line({69, 24, 0}, {69, 44, 0}));
+  wire.Add(arc({69, 44, 0}, {75 - 6 * s, 44 + 6 * s, 0}, {75, 50, 0}));
+  wire.Add(line({75, 50, 0}, {51, 50, 0}));
+  wire.Add(arc({51, 50, 0}, {51 - 6 * s, 44 + 6 * s, 0}, {45, 44, 0}));
+  return BRepBuilderAPI_MakeFace(wire.Wire(), true).Face();
+}
+
+TEST(QuadMeshFace, WhereBlossomLeavesTrianglesAFaceWithShortCurvesIsHalvedEvenSo) {
+  const auto face = i03_plate_wing();
+  // At size 3 the 7 mm side gets two intervals, so the face is not halved, and Blossom's
+  // matching of Gmsh's triangles at the size leaves some (with every algorithm and a finer inside).
+  EXPECT_THROW(quad_mesh_face(face, 3, "wing", Halving::where_two_remain), ModelError);
+  auto m = quad_mesh_face(face, 3, "wing", Halving::even_to_one);
+  EXPECT_TRUE(m.subdivided);
+  // A single coarse segment's midpoint put on its curve can fold a quad; the smoothing every
+  // planar source face gets (core/quad_smoothing.hpp) unfolds it.
+  orient_planar_quads(m.nodes, m.quads, {0, 0, 1});
+  std::vector<bool> fixed(m.nodes.size(), false);
+  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  smooth_planar_quads(m.nodes, m.quads, fixed, {0, 0, 1});
+  expect_valid(m, face, 3);
+  const auto q = planar_quad_quality(m.nodes, m.quads, {0, 0, 1});
+  std::printf("i03 wing halved at size 3: %zu quads, min %.3f, mean %.3f\n", m.quads.size(), q.min, q.mean);
 }
 
 }  // namespace
