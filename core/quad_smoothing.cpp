@@ -5,27 +5,43 @@
 
 namespace hexpen::core {
 
-double quad_scaled_jacobian(const std::array<MeshPoint, 4>& q, const MeshPoint& n) {
+namespace {
+
+// The sines of the quad's corner angles about `n` (corner i between its edges to corners i - 1 and
+// i + 1), negative where a corner turns the wrong way, 0 where one of its edges has no length.
+std::array<double, 4> corner_sines(const std::array<MeshPoint, 4>& q, const MeshPoint& n) {
   // Edge i runs from corner i to corner i + 1; corner i's sine is edge i-1 reversed across edge i.
   double e[4][3], length[4];
   for (int i = 0; i < 4; ++i) {
     for (int c = 0; c < 3; ++c) e[i][c] = q[(i + 1) % 4][c] - q[i][c];
     length[i] = std::sqrt(e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
   }
-  double m = 1;
+  std::array<double, 4> sines{};
   for (int i = 0; i < 4; ++i) {
     const double *a = e[i], *b = e[(i + 3) % 4];  // next - at, and at - prev (so b is reversed)
-    if (!(length[i] > 0 && length[(i + 3) % 4] > 0)) return std::min(m, 0.0);
+    if (!(length[i] > 0 && length[(i + 3) % 4] > 0)) continue;
     // (a x -b) . n = (b x a) . n
     const double cross = (b[1] * a[2] - b[2] * a[1]) * n[0] + (b[2] * a[0] - b[0] * a[2]) * n[1] + (b[0] * a[1] - b[1] * a[0]) * n[2];
-    m = std::min(m, cross / (length[i] * length[(i + 3) % 4]));
+    sines[i] = cross / (length[i] * length[(i + 3) % 4]);
   }
-  return m;
+  return sines;
+}
+
+}  // namespace
+
+double quad_scaled_jacobian(const std::array<MeshPoint, 4>& q, const MeshPoint& n) {
+  const auto sines = corner_sines(q, n);
+  return std::min(1.0, *std::min_element(sines.begin(), sines.end()));
 }
 
 namespace {
 
 constexpr double kSquareEnough = 0.99;  // worst corner sine above which a node skips the search
+// Worst corner sine under which a node's move must lift it, before anything else: against raising
+// the quads' quality together everywhere, bench/mesh_quality's worst hexes rise (the shared nut
+// 0.787 -> 0.850, mal_vis 0.769 -> 0.846, the pump cover 0.764 -> 0.844) for a mean 0.002 lower
+// at most; lifting the worst everywhere (1) lowers the means by up to 0.012.
+constexpr double kLiftFirst = 0.85;
 
 // `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
 MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
@@ -80,7 +96,11 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
-  // The worst and the summed quality of the quads around a node.
+  // The worst quality of the quads around a node, and what the search raises: each quad's least
+  // corner sine (its quality) and its mean corner sine, half and half. The least alone is flat
+  // where a move squares a quad's other corners, so a node beside a fair quad had nothing to
+  // gain; the mean pulls all four corners square (with kLiftFirst, bench/mesh_quality's mean
+  // over its 14 cases 0.9552 -> 0.9573, i01o_m1 0.948 -> 0.951 and its worst 0.523 -> 0.607).
   struct Score {
     double worst, sum;
   };
@@ -88,8 +108,10 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     Score s{1, 0};
     for (int qi : around[node]) {
       const auto& q = quads[qi];
-      const double sj = quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
-      s.worst = std::min(s.worst, sj), s.sum += sj;
+      const auto sines = corner_sines({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
+      const double least = std::min(1.0, *std::min_element(sines.begin(), sines.end()));
+      s.worst = std::min(s.worst, least);
+      s.sum += (least + (sines[0] + sines[1] + sines[2] + sines[3]) / 4) / 2;
     }
     return s;
   };
@@ -122,8 +144,13 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       MeshPoint best = old;
       Score best_score = score(i);
       const double worst_before = best_score.worst;
-      // A place is better when it raises the quads' summed quality without lowering the worst.
-      auto better = [&](const Score& a, const Score& b) { return a.worst >= worst_before && a.sum > b.sum + 1e-12; };
+      // A place is better, never lowering the worst quad around the node, when it lifts that
+      // quad while it is under kLiftFirst, else when it raises their quality together.
+      auto better = [&](const Score& a, const Score& b) {
+        if (a.worst < worst_before) return false;
+        if (b.worst < kLiftFirst && std::abs(a.worst - b.worst) > 1e-12) return a.worst > b.worst;
+        return a.sum > b.sum + 1e-12;
+      };
       auto try_at = [&](const MeshPoint& p) {
         nodes[i] = p;
         const Score s = score(i);

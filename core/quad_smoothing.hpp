@@ -2,9 +2,10 @@
 // Smoothing of a planar quad mesh that never lowers its minimum quality: each free node tries the
 // mean of its edge neighbours (Laplacian), the mean of the corners of the quads around it, and
 // halfway to each, then searches the plane around the best of them (compass steps from a fifth of
-// its edges' length, halved down to 1 %), and takes the place that raises the quads' summed
-// quality most without making their worst corner worse. Swept along the plane's normal, a quad's corners are its hexes' corners,
-// so this is what raises the swept mesh's scaled Jacobian.
+// its edges' length, halved down to 1 %), and takes the place that raises the quads around it most
+// (each by its least and its mean corner sine, half and half) without making their worst corner
+// worse. Swept along the plane's normal, a quad's corners are its hexes' corners, so this is what
+// raises the swept mesh's scaled Jacobian.
 #include <array>
 #include <vector>
 
@@ -31,6 +32,6 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
 
 // `fixed[i]`: node i stays (boundary nodes). Returns the number of moves accepted.
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 5);
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 15);
 
 }  // namespace hexpen::core

@@ -84,7 +84,7 @@ TEST(PlanarQuadQuality, MeasuresAboutTheNormalTheQuadsTurnAbout) {
 
 TEST(SmoothPlanarQuads, SearchesAroundWhereTheMeansOfItsNeighboursFallShort) {
   // Four quads round a centre node whose outer nodes are skewed: the neighbours' mean and the
-  // corners' mean both sit at (1, 1), mean quality 0.715; the compass search finds better.
+  // corners' mean both sit at (1, 1), worst 0.489, mean 0.714; the compass search finds better.
   std::vector<MeshPoint> nodes{{0.26, -0.23, 0}, {0.74, 0.21, 0}, {2.11, -0.11, 0}, {0.30, 1.28, 0}, {1, 1, 0},
                                {1.99, 1.16, 0},  {-0.14, 1.92, 0}, {1.31, 2.31, 0},  {2.13, 2.11, 0}};
   const std::vector<std::array<int, 4>> quads{{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 7, 6}, {4, 5, 8, 7}};
@@ -93,8 +93,10 @@ TEST(SmoothPlanarQuads, SearchesAroundWhereTheMeansOfItsNeighboursFallShort) {
   const auto before = planar_quad_quality(nodes, quads, {0, 0, 1});
   smooth_planar_quads(nodes, quads, fixed, {0, 0, 1});
   const auto after = planar_quad_quality(nodes, quads, {0, 0, 1});
-  EXPECT_GT(after.mean, 0.83) << "was " << before.mean;
-  EXPECT_GE(after.min, before.min);
+  // Its worst quad lifted first, 0.489 -> 0.701 (raising the four together got 0.583), then
+  // the mean 0.714 -> 0.828.
+  EXPECT_GT(after.min, 0.69) << "was " << before.min;
+  EXPECT_GT(after.mean, 0.82) << "was " << before.mean;
 }
 
 }  // namespace
