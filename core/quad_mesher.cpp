@@ -11,11 +11,13 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Vertex.hxx>
+#include <gp_Vec.hxx>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 
 #include "core/gmsh_runtime.hpp"
 #include "core/model.hpp"
@@ -90,6 +92,39 @@ void subdivide_into_quads(QuadMesh& mesh, const std::vector<std::vector<int>>& c
     halves.push_back({m, seg.b, seg.edge});
   }
   mesh.boundary = std::move(halves);
+}
+
+// A Blossom quad with two boundary sides meeting at a node where the boundary runs on smoothly
+// splits into a quad with a flat corner there (mal_tige: 0.17). Geometrically a triangle with that
+// node on a side, it is cut into two triangles along the diagonal from that node, so the node gets
+// an inner edge and its split quads square corners (mal_tige 0.823 / 0.939 at full size -> 0.748 /
+// 0.970 split).
+void cut_flat_cornered_quads(const std::vector<MeshPoint>& nodes, const std::vector<QuadMesh::Segment>& boundary,
+                             std::vector<std::vector<int>>& cells) {
+  std::set<std::pair<int, int>> on_boundary;
+  for (const auto& seg : boundary) on_boundary.insert(std::minmax(seg.a, seg.b));
+  auto outside = [&](int a, int b) { return on_boundary.count(std::minmax(a, b)) > 0; };
+  auto vec = [&](int a, int b) {
+    return gp_Vec(nodes[b][0] - nodes[a][0], nodes[b][1] - nodes[a][1], nodes[b][2] - nodes[a][2]);
+  };
+  auto turn = [&](int a, int b, int c) { return vec(a, b).Crossed(vec(b, c)); };
+  const std::size_t count = cells.size();
+  for (std::size_t t = 0; t < count; ++t) {
+    if (cells[t].size() != 4) continue;
+    for (int i = 0; i < 4; ++i) {
+      const auto q = cells[t];
+      const int a = q[(i + 3) % 4], b = q[i], c = q[(i + 1) % 4], d = q[(i + 2) % 4];
+      if (!outside(a, b) || !outside(b, c)) continue;
+      const gp_Vec in = vec(a, b), out = vec(b, c);
+      if (in.Dot(out) < std::cos(M_PI / 4) * in.Magnitude() * out.Magnitude()) continue;  // a true corner
+      // Both halves must turn as the quad does (its turn at the opposite corner, D).
+      const gp_Vec facing = turn(c, d, a);
+      if (turn(a, b, d).Dot(facing) <= 0 || turn(b, c, d).Dot(facing) <= 0) continue;
+      cells[t] = {a, b, d};
+      cells.push_back({b, c, d});
+      break;
+    }
+  }
 }
 
 }  // namespace
@@ -227,6 +262,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, con
           result.boundary.push_back({index.at(cnodes[t][i]), index.at(cnodes[t][i + 1]), edge_of_curve[tag]});
     }
     if (coarse == 2) {
+      cut_flat_cornered_quads(result.nodes, result.boundary, cells);
       subdivide_into_quads(result, cells);
     } else {
       for (const auto& c : cells) result.quads.push_back({c[0], c[1], c[2], c[3]});

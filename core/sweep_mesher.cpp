@@ -601,9 +601,9 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // mean 0.931 -> 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared
 // rod 0.920 -> 0.954), Gmsh's quads split from a mesh twice as coarse and, when that one has a
 // quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better
-// mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976), but a coarse triangle with two
-// sides on a smooth curve splits into a quad with a flat corner there (mal_tige: 0.17), so the
-// mesh whose worst quad is better, up to 0.5, then whose mean is, is kept.
+// mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but
+// may still hold a poor quad where the coarse mesh was poor, so the mesh whose worst quad is
+// better, up to 0.5, then whose mean is, is kept.
 // A planar face's quads turned to `normal` and smoothed, its boundary nodes fixed.
 QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   orient_planar_quads(m.nodes, m.quads, normal);

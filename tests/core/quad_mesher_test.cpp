@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "core/model.hpp"
 #include "core/quad_smoothing.hpp"
@@ -134,6 +135,47 @@ TEST(QuadMeshFace, WhereBlossomLeavesTrianglesAFaceWithShortCurvesIsHalvedEvenSo
   expect_valid(m, face, 3);
   const auto q = planar_quad_quality(m.nodes, m.quads, {0, 0, 1});
   std::printf("i03 wing halved at size 3: %zu quads, min %.3f, mean %.3f\n", m.quads.size(), q.min, q.mean);
+}
+
+// A link: two bosses of radius 30 whose centres lie 180 apart, joined by straight sides tangent
+// to them, each boss with a hole of radius 10. Its outline runs on smoothly everywhere.
+TopoDS_Face link_face() {
+  const gp_Circ left(gp_Ax2(gp_Pnt(0, 0, 0), gp::DZ()), 30), right(gp_Ax2(gp_Pnt(180, 0, 0), gp::DZ()), 30);
+  BRepBuilderAPI_MakeWire outline;
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, -30, 0), gp_Pnt(180, -30, 0)).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(right, gp_Pnt(180, -30, 0), gp_Pnt(180, 30, 0), true).Value()).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(180, 30, 0), gp_Pnt(0, 30, 0)).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(left, gp_Pnt(0, 30, 0), gp_Pnt(0, -30, 0), true).Value()).Edge());
+  BRepBuilderAPI_MakeFace link(outline.Wire(), true);
+  for (double x : {0.0, 180.0}) {
+    const TopoDS_Wire hole = BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(gp_Circ(gp_Ax2(gp_Pnt(x, 0, 0), gp::DZ()), 10)));
+    link.Add(TopoDS::Wire(hole.Reversed()));
+  }
+  return link.Face();
+}
+
+TEST(QuadMeshFace, AHalvedMeshHasNoFlatCornerWhereTheBoundaryRunsOnSmoothly) {
+  // Blossom leaves quads with two boundary sides at a node of the link's smooth outline; split as
+  // they were, each gave a quad whose corner there was nearly straight (at size 4: 0.131, at 6:
+  // 0.195). Cut into triangles from that node first, no corner on two boundary sides is flat.
+  const auto face = link_face();
+  for (double size : {4.0, 6.0}) {
+    const auto m = quad_mesh_face(face, size, "link", Halving::where_two_remain);
+    ASSERT_TRUE(m.subdivided);
+    expect_valid(m, face, size);
+    std::set<std::pair<int, int>> outside;
+    for (const auto& seg : m.boundary) outside.insert(std::minmax(seg.a, seg.b));
+    auto quads = m.quads;
+    orient_planar_quads(m.nodes, quads, {0, 0, 1});
+    int flat = 0;
+    for (const auto& q : quads)
+      for (int c = 0; c < 4; ++c)
+        if (outside.count(std::minmax(q[(c + 3) % 4], q[c])) && outside.count(std::minmax(q[c], q[(c + 1) % 4]))) {
+          const std::array<MeshPoint, 4> corner{m.nodes[q[c]], m.nodes[q[(c + 1) % 4]], m.nodes[q[(c + 2) % 4]], m.nodes[q[(c + 3) % 4]]};
+          flat += quad_scaled_jacobian(corner, {0, 0, 1}) < 0.5;
+        }
+    EXPECT_EQ(flat, 0) << "size " << size;
+  }
 }
 
 }  // namespace
