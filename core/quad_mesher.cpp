@@ -173,7 +173,8 @@ std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& 
   return nodes;
 }
 
-QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name, Halving halving) {
+QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name, Halving halving,
+                        Triangulation triangulation) {
   const double size = intervals.size();
   const auto lock = lock_gmsh();
   gmsh_api::clear();
@@ -220,10 +221,13 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, con
     // Laplacian passes over the quads: 5 lift the demo's worst hex from 0.59 to 0.69 and its
     // mean from 0.914 to 0.919; more change nothing.
     gmsh_api::option::setNumber("Mesh.Smoothing", 5);
-    // Frontal-Delaunay first; where Blossom leaves triangles in its mesh (a flange of i01o_m1
-    // with nine holes, coarsely: 4), Delaunay, then MeshAdapt. (Gmsh 4.8's frontal mesh for
-    // quads, 8, crashes in its cross field on that flange.)
-    for (int algorithm : {6, 5, 1}) {
+    // The triangulation asked for first; where Blossom leaves triangles in its mesh (a flange of
+    // i01o_m1 with nine holes, coarsely: 4), the other, then MeshAdapt. (Gmsh 4.8's frontal mesh
+    // for quads, 8, crashes in its cross field on every face tried; its packing of
+    // parallelograms, 9, orders its front by pointer, so meshes the same face differently from
+    // one call to the next.)
+    const bool frontal = triangulation == Triangulation::frontal_delaunay;
+    for (int algorithm : {frontal ? 6 : 5, frontal ? 5 : 6, 1}) {
       gmsh_api::option::setNumber("Mesh.Algorithm", algorithm);
       gmsh_api::model::mesh::generate(2);
       std::vector<int> types;

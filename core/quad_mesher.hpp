@@ -64,9 +64,14 @@ enum class Halving {
                      // whose short curves have two intervals each), the split is all quads
 };
 
+// The triangles Gmsh's Blossom matching pairs into quads: its Frontal-Delaunay (Mesh.Algorithm
+// 6) or its Delaunay (5), whose different triangles pair differently. Where Blossom leaves
+// triangles in a mesh at the size, the other, then MeshAdapt (1), is tried.
+enum class Triangulation { frontal_delaunay, delaunay };
+
 // `subdivided` says whether the mesh was halved.
 // Throws ModelError (naming `face_name`) when Gmsh fails or, unhalved, leaves triangles.
 QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, const std::string& face_name,
-                        Halving halving = Halving::never);
+                        Halving halving = Halving::never, Triangulation triangulation = Triangulation::frontal_delaunay);
 
 }  // namespace hexpen::core

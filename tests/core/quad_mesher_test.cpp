@@ -93,6 +93,16 @@ TEST(QuadMeshFace, SubdividedMeshKeepsTheIntervalsAndHasFewerIrregularNodes) {
   EXPECT_LT(irregular(split), 0.75 * irregular(plain));  // measured 11 % against 18 %
 }
 
+TEST(QuadMeshFace, DelaunaysTrianglesPairIntoAnotherMesh) {
+  // A second candidate for the sweeper to compare: as valid, laid out otherwise.
+  const auto face = plate_with_hole();
+  const auto frontal = quad_mesh_face(face, 2, "plate", Halving::where_two_remain);
+  const auto delaunay = quad_mesh_face(face, 2, "plate", Halving::where_two_remain, Triangulation::delaunay);
+  ASSERT_TRUE(delaunay.subdivided);
+  expect_valid(delaunay, face, 2);
+  EXPECT_NE(delaunay.nodes.size(), frontal.nodes.size());
+}
+
 TEST(QuadMeshFace, ACurveTooShortToHalveLeavesTheFaceUnsplit) {
   // A 40 x 6 strip at size 4: its short sides get 2 intervals, halved a single segment.
   const TopoDS_Face face = BRepBuilderAPI_MakeFace(gp_Pln(gp::XOY()), 0, 40, 0, 6).Face();
