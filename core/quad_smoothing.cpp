@@ -123,10 +123,18 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   }
   const MeshPoint v{n[1] * u[2] - n[2] * u[1], n[2] * u[0] - n[0] * u[2], n[0] * u[1] - n[1] * u[0]};
   int accepted = 0;
+  // A node is searched again only when it or a node of its quads moved since its last search:
+  // from the same places the search finds the same place, so skipping it changes nothing.
+  std::vector<char> stale(nodes.size(), 1);
+  auto moved_at = [&](int i) {
+    for (int qi : around[i])
+      for (int j : quads[qi]) stale[j] = 1;
+  };
   for (int pass = 0; pass < passes; ++pass) {
     int moved = 0;
     for (int i = 0; i < int(nodes.size()); ++i) {
-      if (fixed[i] || neighbours[i].empty()) continue;
+      if (fixed[i] || neighbours[i].empty() || !stale[i]) continue;
+      stale[i] = 0;
       // Candidates: the mean of the edge neighbours (Laplacian), the mean of the corners of the
       // quads around (which pulls towards square quads at irregular nodes), and halfway to each.
       MeshPoint mean{0, 0, 0}, corners{0, 0, 0};
@@ -165,7 +173,7 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       // every quad around is already square to within 1 % (most of a regular mesh).
       if (best_score.worst >= kSquareEnough) {
         nodes[i] = best;
-        moved += best != old;
+        if (best != old) ++moved, moved_at(i);
         continue;
       }
       double reach = 0;
@@ -182,7 +190,7 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
           if (!improved) break;
         }
       nodes[i] = best;
-      moved += best != old;
+      if (best != old) ++moved, moved_at(i);
     }
     accepted += moved;
     if (moved == 0) break;

@@ -654,11 +654,13 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
     }
   }
   // Delaunay's triangles, split the same way, pair otherwise (bench/mesh_quality 0.9579 ->
-  // 0.9603: i06o_m6 0.952 -> 0.958, i01o_m1's worst 0.607 -> 0.711); not made where the first
-  // split mesh is already as good as any paving here gets (the demo's block halves, 0.97 over
-  // 2000 quads each, where it cost a fifth of the meshing time and lost).
-  const bool fine = candidates[0].second.min >= 0.5 && candidates[0].second.mean >= 0.97;
-  if (subdivided && !fine) {
+  // 0.9602: i06o_m6 0.952 -> 0.957, i01o_m1's worst 0.607 -> 0.711); made only between: not
+  // where the first split mesh is already as good as any paving here gets (the demo's block
+  // halves, 0.97 over 2000 quads each, where it cost a fifth of the meshing time and lost), nor
+  // where it has a quad under 0.5 and the full-size one is made (the sliced plate's slabs, 0.45
+  // all three, where it doubled the time).
+  const bool between = candidates[0].second.min >= 0.5 && candidates[0].second.mean < 0.97;
+  if (subdivided && between) {
     try {
       candidates.push_back(rated(quad_mesh_face(face, intervals, name, Halving::where_two_remain, Triangulation::delaunay)));
     } catch (const ModelError&) {
