@@ -664,6 +664,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
     try {
       candidates.push_back(rated(quad_mesh_face(face, intervals, name, Halving::where_two_remain, Triangulation::delaunay)));
     } catch (const ModelError&) {
+      // Gmsh failed on it: the first stands.
     }
   }
   if (submap) candidates.push_back(std::move(*submap));

@@ -234,7 +234,7 @@ TEST(SweepMesher, SweepsTheSharedPartsThatAreExtrusions) {
     const auto r = mesh_model(import_cad(path), {});
     ASSERT_EQ(r.volumes.size(), 1u) << part;
     EXPECT_TRUE(r.volumes[0].verdict.sweepable) << part << ": " << r.volumes[0].verdict.reason;
-    // measured min 0.634 to 0.863, mean 0.920 (the rod) to 0.976 (`hexpen mesh PART --out m.vtu`)
+    // measured min 0.684 to 0.861, mean 0.955 (the rod) to 0.992 (`hexpen mesh PART --out m.vtu`)
     EXPECT_GT(r.quality.min, 0.6) << part;
     EXPECT_GT(r.quality.mean, 0.915) << part;
   }
@@ -396,7 +396,7 @@ TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t i = 1; i < sorted.size(); ++i)
     ASSERT_GT(std::hypot(sorted[i][0] - sorted[i - 1][0], sorted[i][1] - sorted[i - 1][1], sorted[i][2] - sorted[i - 1][2]), 1e-6);
-  // measured 2296 hexes, min 0.664, mean 0.966 (`hexpen mesh --journal` with these commands)
+  // measured 2328 hexes, min 0.688, mean 0.964 (`hexpen mesh --journal` with these commands)
   EXPECT_GT(r.quality.mean, 0.96);
   EXPECT_GT(r.quality.min, 0.6);
   // Cut at x = 10 alone, the upright leg keeps the corner and its far end is two faces: swept
@@ -442,7 +442,7 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
     EXPECT_EQ(r.mesh.blocks.size(), 2u) << "size " << size;
     EXPECT_EQ(r.nonconformal_surfaces, 0);
     for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
-    // measured at size 4: 8112 hexes, min 0.464, mean 0.906; at 2.5 (bench/mesh_quality) 0.523, 0.948
+    // measured at size 4: 8112 hexes, min 0.687, mean 0.910; at 2.5 (bench/mesh_quality) 0.711, 0.953
     EXPECT_GT(r.quality.min, 0.4);
   }
 }
@@ -465,7 +465,7 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   EXPECT_EQ(r.open_edges, 0);
   for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
-  // measured at size 3: 11580 hexes, min 0.295, mean 0.952; at 2 (bench/mesh_quality) 0.340, 0.949
+  // measured at size 3: 11624 hexes, min 0.340, mean 0.962; at 2 (bench/mesh_quality) 0.340, 0.957
   EXPECT_GT(r.quality.min, 0.25);
   EXPECT_GT(r.quality.mean, 0.94);
 }
@@ -489,7 +489,7 @@ TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   EXPECT_EQ(r.open_edges, 0);
   EXPECT_EQ(r.unmet_interval_constraints, 0);
-  // measured: 8550 hexes, min 0.726, mean 0.944
+  // measured: 8550 hexes, min 0.844, mean 0.943
   EXPECT_GT(r.quality.min, 0.7);
 }
 
