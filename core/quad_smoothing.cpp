@@ -104,13 +104,16 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   struct Score {
     double worst, sum;
   };
-  auto score = [&](int node) {
+  // Scoring stops at the first quad whose least sine falls under `floor` (the place cannot be
+  // better then), leaving the worst under it.
+  auto score = [&](int node, double floor = -2) {
     Score s{1, 0};
     for (int qi : around[node]) {
       const auto& q = quads[qi];
       const auto sines = corner_sines({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
       const double least = std::min(1.0, *std::min_element(sines.begin(), sines.end()));
       s.worst = std::min(s.worst, least);
+      if (least < floor) break;
       s.sum += (least + (sines[0] + sines[1] + sines[2] + sines[3]) / 4) / 2;
     }
     return s;
@@ -161,7 +164,10 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       };
       auto try_at = [&](const MeshPoint& p) {
         nodes[i] = p;
-        const Score s = score(i);
+        // Under the floor a place loses whatever the other quads give: under the worst before,
+        // or, while lifting the worst, under the best place's worst.
+        const double floor = best_score.worst < kLiftFirst ? std::max(worst_before, best_score.worst - 1e-12) : worst_before;
+        const Score s = score(i, floor);
         if (!better(s, best_score)) return false;
         best = p, best_score = s;
         return true;
