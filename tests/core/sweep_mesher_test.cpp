@@ -89,6 +89,14 @@ std::map<std::array<int, 4>, int> hex_face_uses(const HexMesh& mesh) {
   return count;
 }
 
+// Volumes that meet conformally in a closed mesh: no surface meshed two ways, every boundary
+// edge on two boundary faces, no hex face used by three hexes.
+void expect_conformal_and_closed(const MeshResult& r) {
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
+}
+
 fs::path temp_file(const std::string& name) {
   return fs::temp_directory_path() / ("hexpen_mesh_" + std::to_string(::getpid()) + "_" + name);
 }
@@ -440,8 +448,7 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
     ASSERT_EQ(r.volumes.size(), 2u);
     for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
     EXPECT_EQ(r.mesh.blocks.size(), 2u) << "size " << size;
-    EXPECT_EQ(r.nonconformal_surfaces, 0);
-    for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+    expect_conformal_and_closed(r);
     // measured at size 4: 8112 hexes, min 0.687, mean 0.910; at 2.5 (bench/mesh_quality) 0.711, 0.953
     EXPECT_GT(r.quality.min, 0.4);
   }
@@ -462,9 +469,7 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
                             o);
   ASSERT_EQ(r.volumes.size(), 9u);
   for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
-  for (const auto& [q, n] : hex_face_uses(r.mesh)) ASSERT_LE(n, 2);
+  expect_conformal_and_closed(r);
   // measured at size 3: 11624 hexes, min 0.340, mean 0.962; at 2 (bench/mesh_quality) 0.340, 0.957
   EXPECT_GT(r.quality.min, 0.25);
   EXPECT_GT(r.quality.mean, 0.94);
@@ -486,8 +491,7 @@ TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
     ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
     EXPECT_NEAR(std::abs(v.verdict.direction[1]), 0, 1e-9);  // turned round y, not swept along it
   }
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
+  expect_conformal_and_closed(r);
   EXPECT_EQ(r.unmet_interval_constraints, 0);
   // measured: 8550 hexes, min 0.844, mean 0.943
   EXPECT_GT(r.quality.min, 0.7);
@@ -880,9 +884,7 @@ TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
   const auto r = mesh_model(s.model(), o);
   ASSERT_EQ(r.volumes.size(), 6u);
   for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
-  for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
+  expect_conformal_and_closed(r);
   double volume = 0;
   for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
   const double exact = 40 * 30 * 8 - M_PI * 4 * 30 + 10 * 6 * 6 + 6 * 30 * 6;
@@ -930,8 +932,7 @@ TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
     ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
     EXPECT_NEAR(v.verdict.direction[2], -1, 1e-9);  // down the bores
   }
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
+  expect_conformal_and_closed(r);
 }
 
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
