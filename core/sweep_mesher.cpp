@@ -9,6 +9,10 @@
 #include <GeomAPI_IntCS.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Line.hxx>
+#include <Geom_TrimmedCurve.hxx>
+#include <Geom_Plane.hxx>
+#include <GeomProjLib.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
 #include <IntCurvesFace_Intersector.hxx>
 #include <Geom_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -36,6 +40,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <unordered_set>
@@ -119,9 +124,11 @@ double face_area(const TopoDS_Face& f) {
 // (a frustum, a drafted boss) has one source and one target face, parallel, and linking faces
 // that each bridge them (one edge on either end, the others from end to end), not all
 // containing the direction.
-// A sweep onto a curved end (a domed or sculpted target): planar source faces in one plane, one
+// A sweep onto a curved end (a domed or sculpted target): planar source faces in one plane, a
 // target face that is not planar but looks along the direction everywhere, every other face
-// containing the direction; each node goes straight along it onto the target.
+// containing the direction; each node goes straight along it onto the target. The end may be
+// several such faces and planar ones facing along the sweep (the flat ring round a blind hole's
+// drill point): the source is then split along their common curves carried onto it.
 // A rotational sweep (a bend): one planar source face and one target face, both in planes
 // through an axis, the target the source turned about it, every other face a surface of
 // revolution about it (a torus, a coaxial cylinder, a plane across the axis).
@@ -372,8 +379,9 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     const gp_Dir d = n->Reversed();  // into the volume
     const double base = level(TopoDS::Face(faces(i)), d);
     std::vector<TopoDS_Face> sources, targets, slanted;  // slanted: linking faces not along d
+    std::vector<TopoDS_Face> facing, linking;             // planar faces facing along d at any level; the rest
     int passing = 0;
-    std::string broken;
+    std::string broken, uneven;  // uneven: a face facing along d off the targets' level
     for (int j = 1; j <= faces.Extent(); ++j) {
       const TopoDS_Face f = TopoDS::Face(faces(j));
       const auto m = planar_outward_normal(f);
@@ -382,20 +390,37 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
         ok = std::abs(level(f, d) - base) <= tolerance;
         if (ok) sources.push_back(f);
       } else if (m && m->Dot(d) > 1 - 1e-9) {
-        ok = targets.empty() || std::abs(level(f, d) - level(targets[0], d)) <= tolerance;
-        if (ok) targets.push_back(f);
+        facing.push_back(f);
+        if (!targets.empty() && std::abs(level(f, d) - level(targets[0], d)) > tolerance) {
+          if (uneven.empty()) uneven = surface_name(ids, f);
+          continue;
+        }
+        targets.push_back(f);
       } else if (!face_contains_direction(f, d)) {
         slanted.push_back(f);
         continue;
+      } else {
+        linking.push_back(f);
       }
       if (ok && j != i) ++passing;
       if (!ok && broken.empty()) broken = surface_name(ids, f);
     }
-    // One slanted face and no planar target: a curved target, if it looks along the sweep and
-    // meets no source (where it did, the hexes there would have no height).
-    const bool curved = targets.empty() && broken.empty() && slanted.size() == 1 && faces_along(slanted[0], d) &&
-                        std::all_of(sources.begin(), sources.end(), [&](const TopoDS_Face& f) { return edges_on(slanted[0], f).empty(); });
-    if (curved) targets = slanted, passing += 1;
+    // A curved end: slanted faces that each look along the sweep, with the planar faces facing
+    // it at any level (a blind hole's drilled tip in a flat end), none meeting a source (where
+    // one did, the hexes there would have no height). Of several faces, each linking face must
+    // reach a source: one that did not would be a step in the end, which a line along the sweep
+    // meets along its length.
+    auto meets_a_source = [&](const TopoDS_Face& f) {
+      return std::any_of(sources.begin(), sources.end(), [&](const TopoDS_Face& s) { return !edges_on(f, s).empty(); });
+    };
+    std::vector<TopoDS_Face> end = facing;
+    end.insert(end.end(), slanted.begin(), slanted.end());
+    const bool curved = !slanted.empty() && broken.empty() &&
+                        std::all_of(slanted.begin(), slanted.end(), [&](const TopoDS_Face& f) { return faces_along(f, d); }) &&
+                        std::none_of(end.begin(), end.end(), meets_a_source) &&
+                        (end.size() == 1 || std::all_of(linking.begin(), linking.end(), meets_a_source));
+    if (curved) passing += int(end.size() - targets.size()), targets = end;
+    if (!curved && broken.empty() && !uneven.empty()) broken = uneven;
     // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
     bool tapered = false;
     if (!slanted.empty() && !curved) {
@@ -431,7 +456,10 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     for (const auto& f : targets) best.verdict.target_surfaces.push_back(ids.id(EntityKind::Surface, f));
     best.verdict.direction = {d.X(), d.Y(), d.Z()};
     if (broken.empty()) {
-      best.verdict.height = (curved ? reach(targets[0], d) : level(targets[0], d)) - base;  // a dome's deepest
+      double far = curved ? -1e300 : level(targets[0], d);  // a curved end's deepest
+      for (const auto& f : targets)
+        if (curved) far = std::max(far, reach(f, d));
+      best.verdict.height = far - base;
       best.verdict.sweepable = true;
       best.verdict.reason.clear();
       bool mapped = faces.Extent() == 6 && !curved;  // (an end at a slant sweeps, and may sweep straight)
@@ -683,6 +711,40 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
 // each piece is meshed on its own, and the pieces' meshes joined where they meet, so the swept
 // top layer has mesh lines along every target face's boundary (a many-to-one sweep). Segments on
 // the split lines keep their piece's edge; segments on a split edge of the solid get that edge.
+// The curves two or more of `faces` share, each once.
+std::vector<TopoDS_Edge> common_curves(const std::vector<TopoDS_Face>& faces) {
+  std::vector<std::pair<TopoDS_Edge, int>> out;  // with how many faces it bounds
+  std::map<const TopoDS_TShape*, std::size_t> at;
+  for (const auto& f : faces) {
+    TopTools_IndexedMapOfShape edges;
+    TopExp::MapShapes(f, TopAbs_EDGE, edges);
+    for (int i = 1; i <= edges.Extent(); ++i) {
+      const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+      if (BRep_Tool::Degenerated(e)) continue;
+      const auto [it, fresh] = at.try_emplace(e.TShape().get(), out.size());
+      if (fresh) out.emplace_back(e, 0);
+      ++out[it->second].second;
+    }
+  }
+  std::vector<TopoDS_Edge> common;
+  for (const auto& [e, n] : out)
+    if (n > 1) common.push_back(e);
+  return common;
+}
+
+// The surface ID of the face of `faces` that the line along `d` from `p` meets first, or 0.
+int first_along(const std::vector<TopoDS_Face>& faces, const gp_Pnt& p, const gp_Dir& d, double tolerance, const EntityIds& ids) {
+  int found = 0;
+  double nearest = Precision::Infinite();
+  for (const auto& f : faces) {
+    IntCurvesFace_Intersector on_face(f, tolerance);
+    on_face.Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
+    for (int k = 1; on_face.IsDone() && k <= on_face.NbPnt(); ++k)
+      if (on_face.WParameter(k) < nearest) nearest = on_face.WParameter(k), found = ids.id(EntityKind::Surface, f);
+  }
+  return found;
+}
+
 struct SourceMesh {
   QuadMesh mesh;
   std::vector<int> source_surface, target_surface;  // per quad
@@ -790,19 +852,45 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     return out;
   }
   // The pieces: the source faces as they are towards one curved target, else split along the
-  // target faces' outlines moved down onto them.
+  // target faces' outlines moved down onto them (along the sweep onto the source's plane, for a
+  // curved end of several faces: their common curves).
   std::vector<TopoDS_Face> pieces;
   std::map<const TopoDS_TShape*, TopoDS_Edge> original;  // split part -> the solid's edge
   Intervals piece_intervals = intervals;
-  if (plan.curved_target) {
+  if (plan.curved_target && plan.targets.size() == 1) {
     pieces = plan.sources;
   } else {
+    for (const auto& f : plan.sources)
+      if (meshed.count(f.TShape().get()))
+        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a sweep from several faces or to several cannot take " +
+                         surface_name(ids, f) + "'s mesh from a volume meshed before");
+    if (plan.curved_target)
+      for (const auto& f : plan.targets)
+        if (meshed.count(f.TShape().get()))
+          throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a curved end of several faces cannot take " +
+                           surface_name(ids, f) + "'s mesh from a volume meshed before");
     gp_Trsf down;
     down.SetTranslation(-up);
     TopTools_ListOfShape objects, tools;
     for (const auto& f : plan.sources) objects.Append(f);
     std::vector<BRepBuilderAPI_Transform> moved;  // each target moved down, kept to find its edges
-    for (const auto& f : plan.targets) tools.Append(moved.emplace_back(f, down, true).Shape());
+    std::vector<std::pair<TopoDS_Edge, TopoDS_Edge>> projected;  // (curve on the source's plane, the end's curve)
+    if (plan.curved_target) {
+      const gp_Pln plane = BRepAdaptor_Surface(plan.sources[0]).Plane();
+      for (const auto& edge : common_curves(plan.targets)) {
+        double first = 0, last = 0;
+        const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, first, last);
+        if (curve.IsNull()) continue;
+        const Handle(Geom_Curve) flat = GeomProjLib::ProjectOnPlane(new Geom_TrimmedCurve(curve, first, last), new Geom_Plane(plane), plan.direction, true);
+        BRepBuilderAPI_MakeEdge make(flat, first, last);
+        if (!make.IsDone())
+          throw ModelError(name + ": cannot carry a curve of the curved end along the sweep onto the source's plane");
+        projected.emplace_back(make.Edge(), edge);
+        tools.Append(make.Edge());
+      }
+    } else {
+      for (const auto& f : plan.targets) tools.Append(moved.emplace_back(f, down, true).Shape());
+    }
     BRepAlgoAPI_Splitter splitter;
     splitter.SetArguments(objects);
     splitter.SetTools(tools);
@@ -820,9 +908,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
       if (parts.empty()) parts.push_back(TopoDS::Edge(edge));
       spread_intervals(piece_intervals, parts, total);
     };
-    for (std::size_t t = 0; t < plan.targets.size(); ++t)
+    for (std::size_t t = 0; t < moved.size(); ++t)
       for (TopExp_Explorer ex(plan.targets[t], TopAbs_EDGE); ex.More(); ex.Next())
         keep_counts(moved[t].ModifiedShape(ex.Current()), intervals.of(TopoDS::Edge(ex.Current())));
+    for (const auto& [flat, edge] : projected) keep_counts(flat, intervals.of(edge));
     for (const auto& f : plan.sources)
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) keep_counts(ex.Current(), intervals.of(TopoDS::Edge(ex.Current())));
   }
@@ -911,7 +1000,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     gp_XYZ centre(0, 0, 0);
     for (int k : q0) centre += gp_XYZ(m.nodes[k][0], m.nodes[k][1], m.nodes[k][2]) / 4;
     const int source = surface_at(plan.sources, gp_Pnt(centre));
-    const int target = plan.curved_target ? ids.id(EntityKind::Surface, plan.targets[0])
+    const int target = plan.curved_target ? first_along(plan.targets, gp_Pnt(centre), plan.direction, tolerance, ids)
                                           : surface_at(plan.targets, gp_Pnt(centre + plan.direction.XYZ() * plan.verdict.height));
     for (const auto& q : m.quads) {
       out.mesh.quads.push_back({id[q[0]], id[q[1]], id[q[2]], id[q[3]]});
@@ -960,24 +1049,26 @@ gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_F
 }
 
 // Each source node carried along `d` onto the curved target (the first point where its line
-// meets the face, or the face's surface just past its outline, where a boundary node's line runs
+// meets one of its faces, or a face's surface just past its outline, where a boundary node's line runs
 // along a linking face into the target's edge). Returns the longest way any went; throws when a
 // line misses the target or meets it at the source. `ways`: how far each node went.
-double drop_onto(const TopoDS_Face& target, const gp_Dir& d, const std::vector<MeshPoint>& from, std::vector<MeshPoint>& onto,
-                 std::vector<double>& ways, double tolerance, int volume_id) {
-  IntCurvesFace_Intersector on_face(target, tolerance);
-  const Handle(Geom_Surface) surface = BRep_Tool::Surface(target);
+double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const std::vector<MeshPoint>& from,
+                 std::vector<MeshPoint>& onto, std::vector<double>& ways, double tolerance, int volume_id) {
+  std::vector<std::unique_ptr<IntCurvesFace_Intersector>> on_face;
+  for (const auto& f : targets) on_face.push_back(std::make_unique<IntCurvesFace_Intersector>(f, tolerance));
   double longest = 0;
   onto.resize(from.size());
   ways.resize(from.size());
   for (std::size_t i = 0; i < from.size(); ++i) {
     const gp_Pnt p(from[i][0], from[i][1], from[i][2]);
     double way = -1;
-    on_face.Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
-    for (int k = 1; on_face.IsDone() && k <= on_face.NbPnt(); ++k)
-      if (way < 0 || on_face.WParameter(k) < way) way = on_face.WParameter(k);
-    if (way < 0) {
-      GeomAPI_IntCS on_surface(new Geom_Line(p, d), surface);
+    for (auto& face : on_face) {
+      face->Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
+      for (int k = 1; face->IsDone() && k <= face->NbPnt(); ++k)
+        if (way < 0 || face->WParameter(k) < way) way = face->WParameter(k);
+    }
+    for (std::size_t t = 0; t < targets.size() && way < 0; ++t) {
+      GeomAPI_IntCS on_surface(new Geom_Line(p, d), BRep_Tool::Surface(targets[t]));
       for (int k = 1; on_surface.IsDone() && k <= on_surface.NbPoints(); ++k) {
         const double w = gp_Vec(p, on_surface.Point(k)).Dot(gp_Vec(d));
         if (w > -tolerance && (way < 0 || w < way)) way = w;
@@ -1037,7 +1128,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) top[i][c] = source.nodes[i][c] + h * d.Coord(c + 1);
   std::vector<double> ways;  // onto a curved target: how far each node goes
-  const double longest = plan.curved_target ? drop_onto(plan.targets[0], plan.direction, source.nodes, top, ways,
+  const double longest = plan.curved_target ? drop_onto(plan.targets, plan.direction, source.nodes, top, ways,
                                                         merger.tolerance(), plan.verdict.volume_id)
                                             : std::abs(h);
   // As many layers as each side has intervals (the model's interval assignment made them
@@ -1154,8 +1245,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   if (plan.tapered || plan.axis || plan.curved_target) {
     QuadMesh target_mesh = source;  // for a volume sharing the target, in place of the moved source
     target_mesh.nodes = top;
-    meshed[plan.targets[0].TShape().get()] =
-        quads_on(target_mesh, end.target_surface, ids.id(EntityKind::Surface, plan.targets[0]), gp_Vec(0, 0, 0));
+    for (const auto& f : plan.targets)
+      meshed[f.TShape().get()] = quads_on(target_mesh, end.target_surface, ids.id(EntityKind::Surface, f), gp_Vec(0, 0, 0));
   }
   std::vector<int> id(n * (layers + 1));
   std::vector<MeshPoint> turned = source.nodes;  // a rotational sweep's layer k

@@ -775,6 +775,56 @@ TEST(SweepMesher, SweepsARodOntoTheBowlHollowedInItsEnd) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
 
+// A 20 x 20 x 10 block with a blind hole drilled from its top, radius 2 to z = 6, then the
+// drill's 118-degree point (a cone to its tip at z = 6 - 2 / tan 59 = 4.80).
+TopoDS_Shape block_with_blind_hole() {
+  const double tip = 6 - 2 / std::tan(59 * M_PI / 180);
+  const TopoDS_Shape drill = BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(10, 10, 6), gp::DZ()), 2, 5).Shape(),
+                                              BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(10, 10, tip), gp::DZ()), 0, 2, 6 - tip).Shape()).Shape();
+  return BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(20, 20, 10).Shape(), drill).Shape();
+}
+
+TEST(SweepMesher, ABlockSweepsUpOntoTheDrillPointBelowABlindHole) {
+  // Whole, the block sweeps nowhere: the hole's wall would be a step in its top. Cut at the
+  // hole's shoulder, the slab above sweeps round the hole, and the block below sweeps up onto
+  // a curved end of two faces, the flat ring and the drill's cone: its source is split along
+  // the circle between them carried down, so its nodes land on that circle.
+  const Model whole = model_from_shape(block_with_blind_hole());
+  const auto verdict = sweep_verdict(whole, whole.volume_ids().at(0));
+  EXPECT_FALSE(verdict.sweepable);
+  EXPECT_NE(verdict.reason.find("surface"), std::string::npos) << verdict.reason;
+
+  const Model cut = imported_and_cut(whole, "webcut volume all with plane zplane offset 6");
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(cut, o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  const auto& below = r.volumes[0].verdict.target_surfaces.size() == 2 ? r.volumes[0] : r.volumes[1];
+  ASSERT_EQ(below.verdict.target_surfaces.size(), 2u);
+  EXPECT_NEAR(below.verdict.direction[2], 1, 1e-9);
+  std::printf("block under a blind hole: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.5);
+  // Nodes on the drill's point lie on its cone; some lie on the circle where it meets the ring.
+  const double tip = 6 - 2 / std::tan(59 * M_PI / 180);
+  int on_cone = 0, on_circle = 0;
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0] - 10, p[1] - 10);
+    if (radius > 2 + 1e-9 || p[2] < tip - 1e-9 || p[2] > 6 + 1e-9 || radius < 1e-9) continue;
+    if (std::abs(p[2] - (tip + radius * std::tan(31 * M_PI / 180))) < 1e-6) ++on_cone;
+    on_circle += std::abs(radius - 2) < 1e-6 && std::abs(p[2] - 6) < 1e-6;
+  }
+  EXPECT_GT(on_cone, 10);
+  EXPECT_GE(on_circle, 8);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(block_with_blind_hole(), exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.005 * exact.Mass());
+}
+
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
   // so a line down from the rod's flat end would meet it twice.
