@@ -346,6 +346,51 @@ double level(const TopoDS_Face& f, const gp_Dir& d) {
   return p.XYZ().Dot(d.XYZ());
 }
 
+// The curves two or more of `faces` share, each once.
+std::vector<TopoDS_Edge> common_curves(const std::vector<TopoDS_Face>& faces) {
+  std::vector<std::pair<TopoDS_Edge, int>> out;  // with how many faces it bounds
+  std::map<const TopoDS_TShape*, std::size_t> at;
+  for (const auto& f : faces) {
+    TopTools_IndexedMapOfShape edges;
+    TopExp::MapShapes(f, TopAbs_EDGE, edges);
+    for (int i = 1; i <= edges.Extent(); ++i) {
+      const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+      if (BRep_Tool::Degenerated(e)) continue;
+      const auto [it, fresh] = at.try_emplace(e.TShape().get(), out.size());
+      if (fresh) out.emplace_back(e, 0);
+      ++out[it->second].second;
+    }
+  }
+  std::vector<TopoDS_Edge> common;
+  for (const auto& [e, n] : out)
+    if (n > 1) common.push_back(e);
+  return common;
+}
+
+// Do the faces of a curved end join into one sheet over the sources, as a line along `d` from
+// them meets it once? Each curve of the end that is not between two of its faces must lie
+// straight along `d` above the sources' outline (one inside it: the edge of a step, whose wall a
+// line along the sweep would run up).
+bool end_is_one_sheet(const std::vector<TopoDS_Face>& end, const std::vector<TopoDS_Face>& sources, const gp_Dir& d, double base) {
+  const auto common = common_curves(end);
+  std::unordered_set<const TopoDS_TShape*> inner;
+  for (const auto& e : common) inner.insert(e.TShape().get());
+  for (const auto& f : end)
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(e) || BRep_Tool::IsClosed(e, f) || inner.count(e.TShape().get())) continue;  // (a seam)
+      const BRepAdaptor_Curve c(e);
+      const gp_Pnt mid = c.Value((c.FirstParameter() + c.LastParameter()) / 2);
+      const gp_Pnt below = mid.Translated(-gp_Vec(d) * (gp_Vec(mid.XYZ()).Dot(gp_Vec(d)) - base));
+      const double tolerance = 1e-6 * std::max(1.0, gp_Vec(mid.XYZ()).Magnitude());
+      if (std::none_of(sources.begin(), sources.end(), [&](const TopoDS_Face& s) {
+            return BRepClass_FaceClassifier(s, below, tolerance).State() == TopAbs_ON;
+          }))
+        return false;
+    }
+  return true;
+}
+
 // A rotational plan's verdict: sweepable, from its source to its target.
 void describe_turn(SweepPlan& plan, const EntityIds& ids, int volume_id) {
   SweepVerdict& v = plan.verdict;
@@ -379,7 +424,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     const gp_Dir d = n->Reversed();  // into the volume
     const double base = level(TopoDS::Face(faces(i)), d);
     std::vector<TopoDS_Face> sources, targets, slanted;  // slanted: linking faces not along d
-    std::vector<TopoDS_Face> facing, linking;             // planar faces facing along d at any level; the rest
+    std::vector<TopoDS_Face> facing;                      // planar faces facing along d, at any level
     int passing = 0;
     std::string broken, uneven;  // uneven: a face facing along d off the targets' level
     for (int j = 1; j <= faces.Extent(); ++j) {
@@ -399,17 +444,13 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
       } else if (!face_contains_direction(f, d)) {
         slanted.push_back(f);
         continue;
-      } else {
-        linking.push_back(f);
       }
       if (ok && j != i) ++passing;
       if (!ok && broken.empty()) broken = surface_name(ids, f);
     }
     // A curved end: slanted faces that each look along the sweep, with the planar faces facing
     // it at any level (a blind hole's drilled tip in a flat end), none meeting a source (where
-    // one did, the hexes there would have no height). Of several faces, each linking face must
-    // reach a source: one that did not would be a step in the end, which a line along the sweep
-    // meets along its length.
+    // one did, the hexes there would have no height).
     auto meets_a_source = [&](const TopoDS_Face& f) {
       return std::any_of(sources.begin(), sources.end(), [&](const TopoDS_Face& s) { return !edges_on(f, s).empty(); });
     };
@@ -417,8 +458,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     end.insert(end.end(), slanted.begin(), slanted.end());
     const bool curved = !slanted.empty() && broken.empty() &&
                         std::all_of(slanted.begin(), slanted.end(), [&](const TopoDS_Face& f) { return faces_along(f, d); }) &&
-                        std::none_of(end.begin(), end.end(), meets_a_source) &&
-                        (end.size() == 1 || std::all_of(linking.begin(), linking.end(), meets_a_source));
+                        std::none_of(end.begin(), end.end(), meets_a_source) && (end.size() == 1 || end_is_one_sheet(end, sources, d, base));
     if (curved) passing += int(end.size() - targets.size()), targets = end;
     if (!curved && broken.empty() && !uneven.empty()) broken = uneven;
     // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
@@ -711,27 +751,6 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
 // each piece is meshed on its own, and the pieces' meshes joined where they meet, so the swept
 // top layer has mesh lines along every target face's boundary (a many-to-one sweep). Segments on
 // the split lines keep their piece's edge; segments on a split edge of the solid get that edge.
-// The curves two or more of `faces` share, each once.
-std::vector<TopoDS_Edge> common_curves(const std::vector<TopoDS_Face>& faces) {
-  std::vector<std::pair<TopoDS_Edge, int>> out;  // with how many faces it bounds
-  std::map<const TopoDS_TShape*, std::size_t> at;
-  for (const auto& f : faces) {
-    TopTools_IndexedMapOfShape edges;
-    TopExp::MapShapes(f, TopAbs_EDGE, edges);
-    for (int i = 1; i <= edges.Extent(); ++i) {
-      const TopoDS_Edge& e = TopoDS::Edge(edges(i));
-      if (BRep_Tool::Degenerated(e)) continue;
-      const auto [it, fresh] = at.try_emplace(e.TShape().get(), out.size());
-      if (fresh) out.emplace_back(e, 0);
-      ++out[it->second].second;
-    }
-  }
-  std::vector<TopoDS_Edge> common;
-  for (const auto& [e, n] : out)
-    if (n > 1) common.push_back(e);
-  return common;
-}
-
 // The surface ID of the face of `faces` that the line along `d` from `p` meets first, or 0.
 int first_along(const std::vector<TopoDS_Face>& faces, const gp_Pnt& p, const gp_Dir& d, double tolerance, const EntityIds& ids) {
   int found = 0;
@@ -1231,6 +1250,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       top[i] = (*map)(x);
       for (int c = 0; c < 3; ++c) top[i][c] += correction[c] / weights;
     }
+    // Where the ends differ much (a hole that widens to twice its radius through a slab, as
+    // i02o_m2's countersink does), the inner nodes' share of the boundary's move can tangle the
+    // target's quads: they are smoothed in its plane, the boundary fixed, as a source face's are
+    // (that slab: 31 hexes inverted, then 0.585 / 0.831; no other tapered target here changes).
+    smooth_planar_quads(top, source.quads, fixed, MeshPoint{d.X(), d.Y(), d.Z()});
   }
   gp_Trsf step;  // a rotational sweep's turn from one layer to the next
   if (plan.axis) {

@@ -663,6 +663,21 @@ TEST(SweepMesher, SweepsATubeWhoseOuterWallDrawsInWhileItsBoreStands) {
   }
 }
 
+TEST(SweepMesher, SweepsASlabWhoseHoleWidensToTwiceItsRadiusWithoutTanglingIt) {
+  // HexMe i02o_m2's countersink: through a slab 6.35 x 6.86 and 1.105 thick, a hole widening at
+  // 45 degrees from radius 0.889 to 1.994, which halves the wall beside it. The inner nodes'
+  // share of the hole's move leaves the target's quads tangled until they are smoothed.
+  const TopoDS_Shape slab = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(-3.175, -3.43, 0), gp_Pnt(3.175, 3.43, 1.105)).Shape(),
+                                            BRepPrimAPI_MakeCone(0.889, 1.994, 1.105).Shape()).Shape();
+  MeshOptions o;
+  o.size = 0.4;
+  const auto r = mesh_model(model_from_shape(slab), o);
+  ASSERT_EQ(r.volumes.size(), 1u);
+  EXPECT_TRUE(r.volumes[0].verdict.sweepable) << r.volumes[0].verdict.reason;
+  std::printf("countersink slab: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
 TEST(SweepMesher, SweepsATubeWhoseOuterWallBulgesAlongItsArc) {
   // A ring turned from a section whose outer side is an arc from radius 20 at z = 0 to 16 at
   // z = 4, bulging 0.3 out of its chord: a tapered sweep whose linking face is not ruled. (The
