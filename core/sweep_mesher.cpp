@@ -1152,15 +1152,46 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
                                             : std::abs(h);
   // As many layers as each side has intervals (the model's interval assignment made them
   // equal: a turning sweep's arcs, a side split by a neighbour's vertex); onto a curved target,
-  // as many as the longest way needs. Sides the assignment could not match: a turn takes its
+  // as many as the longest way needs, unless a side bounds a neighbour (below). Sides the
+  // assignment could not match: a turn takes its
   // shortest (the arc a core inside it shares), a straight sweep its height's rule.
   int layers = edge_intervals(longest, intervals.size());
   std::vector<double> share;  // how far along the sweep each layer is, 0 to 1
+  const auto chains = side_chains(solid, plan.sources, plan.targets);
+  std::vector<int> sides;
+  for (const auto& chain : chains) sides.push_back(intervals.of(chain));
+  const bool even_sides = !sides.empty() && std::all_of(sides.begin(), sides.end(), [&](int n) { return n == sides[0]; });
+  auto bounds_a_neighbour = [&](const EdgeChain& chain) {
+    return std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return shared_edges.count(e.TShape().get()); });
+  };
+  // Onto a curved end, a side that bounds a neighbour places the layers along each side as its
+  // edges' intervals do, so that the neighbour's nodes up it meet them (i02o_m2's bore between
+  // the strip's top end and the gusset's foot): each side's share at each layer, by the
+  // vertex it leaves the source from.
+  std::vector<std::pair<gp_Pnt, std::vector<double>>> side_shares;
+  if (plan.curved_target && even_sides && std::any_of(chains.begin(), chains.end(), bounds_a_neighbour)) {
+    layers = sides[0];
+    for (const auto& chain : chains) {
+      double total = 0;
+      std::vector<double> length;
+      for (const auto& e : chain) total += length.emplace_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)));
+      std::vector<double> at{0.0};
+      double before = 0;
+      for (std::size_t k = 0; k < chain.size(); ++k) {
+        const int m = intervals.of(chain[k]);
+        for (int j = 1; j <= m; ++j) at.push_back((before + length[k] * j / m) / total);
+        before += length[k];
+      }
+      // The chain's first edge leaves the source from the vertex of it that lies on the source.
+      const TopoDS_Vertex a = TopExp::FirstVertex(chain[0]), b = TopExp::LastVertex(chain[0]);
+      const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
+      const double base_level = level(plan.sources[0], plan.direction);
+      const bool a_on_source = std::abs(pa.XYZ().Dot(plan.direction.XYZ()) - base_level) <= std::abs(pb.XYZ().Dot(plan.direction.XYZ()) - base_level);
+      side_shares.emplace_back(a_on_source ? pa : pb, std::move(at));
+    }
+  }
   if (!plan.curved_target) {
-    const auto chains = side_chains(solid, plan.sources, plan.targets);
-    std::vector<int> sides;
-    for (const auto& chain : chains) sides.push_back(intervals.of(chain));
-    if (!sides.empty() && std::all_of(sides.begin(), sides.end(), [&](int n) { return n == sides[0]; }))
+    if (even_sides)
       layers = sides[0];
     else if (!sides.empty() && plan.axis)
       layers = *std::min_element(sides.begin(), sides.end());
@@ -1169,9 +1200,6 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // where its own intervals put them, and this volume's layers must meet them. (A side split
     // only within this volume, where two of its faces meet, leaves the layers even: its other
     // sides' neighbours need them so.)
-    auto bounds_a_neighbour = [&](const EdgeChain& chain) {
-      return std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return shared_edges.count(e.TShape().get()); });
-    };
     for (const auto& chain : chains) {
       if (chain.size() < 2 || plan.axis || intervals.of(chain) != layers || !bounds_a_neighbour(chain)) continue;
       double total = 0;
@@ -1197,6 +1225,46 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   if (plan.curved_target) {
     const double shortest = ways.empty() ? longest : *std::min_element(ways.begin(), ways.end());
     flat = std::max(0.0, shortest - 2 * (longest - shortest));
+  }
+  // Each node's share of its way at each layer, from the sides' shares: a node on an edge of the
+  // source's outline between two sides' vertices (the edge a linking face rises from) takes
+  // theirs in proportion to where it lies between them, so that it meets the nodes up that
+  // face's sides; any other node, the sides' by the inverse square of its distance to each.
+  std::vector<std::vector<double>> node_share;
+  if (!side_shares.empty()) {
+    node_share.resize(n);
+    auto blend = [&](std::vector<double>& out, const std::vector<std::pair<double, const std::vector<double>*>>& weighted) {
+      out.assign(layers + 1, 0.0);
+      double total = 0;
+      for (const auto& [w, at] : weighted) total += w;
+      for (const auto& [w, at] : weighted)
+        for (int k = 0; k <= layers; ++k) out[k] += w / total * (*at)[k];
+    };
+    auto side_at = [&](const gp_Pnt& p) -> const std::vector<double>* {
+      for (const auto& [v, at] : side_shares)
+        if (v.Distance(p) <= 10 * merger.tolerance()) return &at;
+      return nullptr;
+    };
+    std::vector<bool> done(n, false);
+    for (const auto& seg : source.boundary) {
+      const gp_Pnt a = BRep_Tool::Pnt(TopExp::FirstVertex(seg.edge)), b = BRep_Tool::Pnt(TopExp::LastVertex(seg.edge));
+      const auto *sa = side_at(a), *sb = side_at(b);
+      if (!sa || !sb) continue;
+      for (int node : {seg.a, seg.b}) {
+        if (done[node]) continue;
+        const gp_Pnt p(source.nodes[node][0], source.nodes[node][1], source.nodes[node][2]);
+        const double da = p.Distance(a), db = p.Distance(b);
+        blend(node_share[node], {{db / std::max(da + db, 1e-300), sa}, {da / std::max(da + db, 1e-300), sb}});
+        done[node] = true;
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+      if (done[i]) continue;
+      const gp_Pnt p(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]);
+      std::vector<std::pair<double, const std::vector<double>*>> weighted;
+      for (const auto& [v, at] : side_shares) weighted.push_back({1 / std::max(p.SquareDistance(v), 1e-300), &at});
+      blend(node_share[i], weighted);
+    }
   }
   // How far along the sweep a node whose whole way is `way` is at layer share t.
   auto along_sweep = [&](double way, double t) {
@@ -1284,7 +1352,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       const auto& p = source.nodes[i];
       MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
       if (plan.curved_target) {
-        const double s = k == layers ? ways[i] : along_sweep(ways[i], t);
+        const double s = k == layers ? ways[i] : node_share.empty() ? along_sweep(ways[i], t) : node_share[i][k] * ways[i];
         q = {p[0] + s * d.X(), p[1] + s * d.Y(), p[2] + s * d.Z()};
       }
       if (plan.axis) {
@@ -1486,17 +1554,17 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
 // sides as many intervals as one another; for a sweep from one face to one, each linking face
 // as many along its target edges as along its source edges (a tapered sweep's smaller end, a
 // turn's inner arc), and a source face that submaps as many each way as the opposite way.
-// Curved targets take their layers from the longest way and many-to-one sweeps split their
-// source by the targets' outlines: both keep their own counts.
+// (A curved target's sides are made equal too, for when one bounds a neighbour.) Many-to-one
+// sweeps split their source by the targets' outlines, whose parts keep their own counts.
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const auto& plan = plans[i];
-    if (!plan.verdict.sweepable || plan.curved_target) continue;
+    if (!plan.verdict.sweepable) continue;
     const TopoDS_Shape& solid = impl.volumes[i].solid;
     const auto chains = side_chains(solid, plan.sources, plan.targets);
     for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
-    if (plan.sources.size() != 1 || plan.targets.size() != 1) continue;
+    if (plan.sources.size() != 1 || plan.targets.size() != 1 || plan.curved_target) continue;
     // A source face that submaps (its corners quarter turns: a rectangle, an L, a sector of a
     // ring) balances its opposite directions, and submaps instead of being paved.
     if (const auto sides = submap_sides(plan.sources[0])) {

@@ -975,28 +975,60 @@ TEST(SweepMesher, AnLShapedSourceSubmapsOnceItsOppositeSidesAreGivenAsManyInterv
   EXPECT_GT(r.quality.min, 0.999);
 }
 
+// `block` bored through along z at (x, y), radius 2 (its height under 13).
+TopoDS_Shape bored(const TopoDS_Shape& block, double x, double y) {
+  return BRepAlgoAPI_Cut(block, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(x, y, -1), gp::DZ()), 2, 14).Shape()).Shape();
+}
+
+// Two solids side by side, through a STEP file `name`, imprinted and merged.
+Model side_by_side(const TopoDS_Shape& a, const TopoDS_Shape& b, const std::string& name) {
+  TopoDS_Compound both;
+  BRep_Builder builder;
+  builder.MakeCompound(both);
+  builder.Add(both, a);
+  builder.Add(both, b);
+  return imprinted_and_merged(both, name);
+}
+
+void expect_two_swept_along_their_bores(const MeshResult& r) {
+  ASSERT_EQ(r.volumes.size(), 2u);
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    EXPECT_NEAR(std::abs(v.verdict.direction[2]), 1, 1e-9);
+  }
+}
+
+TEST(SweepMesher, ABlockSweptOntoASlantedTopMeetsItsNeighboursLayersUpTheirCommonSide) {
+  // Two bored blocks side by side, each swept along its bore: the first's top slants from 11
+  // high down to 10 where it meets the second, 10 high. Onto a slanted end the layers would
+  // stay square for the first 8 and then close up on the low side; up the side the blocks
+  // share, they must fall where the second block's even layers do.
+  BRepBuilderAPI_MakePolygon section(gp_Pnt(0, 0, 0), gp_Pnt(10, 0, 0), gp_Pnt(10, 0, 11), gp_Pnt(0, 0, 10), true);
+  const TopoDS_Shape slanted = BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(section.Wire()).Face(), gp_Vec(0, 10, 0)).Shape();
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(side_by_side(bored(slanted, 5, 5), bored(BRepPrimAPI_MakeBox(gp_Pnt(-10, 0, 0), 10, 10, 10).Shape(), -5, 5),
+                                         "slanted_beside.step"),
+                            o);
+  expect_two_swept_along_their_bores(r);
+  std::printf("slanted block beside a block: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
 TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
   // Two bored blocks side by side, 10 and 4 high, each swept down its bore. The low one's top
   // edge, imprinted across the tall one's side, splits that side's corner edges at 4: the tall
   // block's layers follow them (4 over the top 6, then the low block's 2 over 4), not an even
   // 6 over 10 that misses the low block's nodes.
-  TopoDS_Compound both;
-  BRep_Builder b;
-  b.MakeCompound(both);
-  b.Add(both, BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(),
-                              BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 5, -1), gp::DZ()), 2, 12).Shape())
-                   .Shape());
-  b.Add(both, BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 10, 10, 4).Shape(),
-                              BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(15, 5, -1), gp::DZ()), 2, 12).Shape())
-                   .Shape());
   MeshOptions o;
   o.size = 1.5;
-  const auto r = mesh_model(imprinted_and_merged(both, "step.step"), o);
-  ASSERT_EQ(r.volumes.size(), 2u);
-  for (const auto& v : r.volumes) {
-    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-    EXPECT_NEAR(v.verdict.direction[2], -1, 1e-9);  // down the bores
-  }
+  const auto r = mesh_model(side_by_side(bored(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 10, 10, 10).Shape(), 5, 5),
+                                         bored(BRepPrimAPI_MakeBox(gp_Pnt(10, 0, 0), 10, 10, 4).Shape(), 15, 5), "step.step"),
+                            o);
+  expect_two_swept_along_their_bores(r);
+  for (const auto& v : r.volumes) EXPECT_NEAR(v.verdict.direction[2], -1, 1e-9);  // down the bores
   expect_conformal_and_closed(r);
 }
 
