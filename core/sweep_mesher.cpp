@@ -1105,6 +1105,29 @@ double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const
   return longest;
 }
 
+// Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
+// `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
+void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
+  const std::size_t n = mesh.nodes.size();
+  std::vector<std::vector<int>> next_to(n);
+  for (const auto& q : mesh.quads)
+    for (int c = 0; c < 4; ++c) next_to[q[c]].push_back(q[(c + 1) % 4]), next_to[q[(c + 1) % 4]].push_back(q[c]);
+  std::vector<MeshPoint> move(n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) move[i][c] = moved[i][c] - mesh.nodes[i][c];
+  for (int pass = 0; pass < passes; ++pass)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (fixed[i] || next_to[i].empty()) continue;
+      MeshPoint mean{0, 0, 0};
+      for (int j : next_to[i])
+        for (int c = 0; c < 3; ++c) mean[c] += move[j][c] / double(next_to[i].size());
+      move[i] = mean;
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    if (!fixed[i])
+      for (int c = 0; c < 3; ++c) moved[i][c] = mesh.nodes[i][c] + move[i][c];
+}
+
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
                         const std::unordered_set<const TopoDS_TShape*>& shared_edges,
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
@@ -1320,9 +1343,14 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
     // Where the ends differ much (a hole that widens to twice its radius through a slab, as
     // i02o_m2's countersink does), the inner nodes' share of the boundary's move can tangle the
-    // target's quads: they are smoothed in its plane, the boundary fixed, as a source face's are
-    // (that slab: 31 hexes inverted, then 0.585 / 0.831; no other tapered target here changes).
-    smooth_planar_quads(top, source.quads, fixed, MeshPoint{d.X(), d.Y(), d.Z()});
+    // target's quads. Tangled (a quad under 0.2), the moves are first evened out over the mesh's
+    // edges (five passes: more spread the boundary's move too far in, twenty gave i02o_m2's
+    // countersink slab 0.426 against 0.510 in the part), then the target is smoothed in its plane, the
+    // boundary fixed, as a source face is (the slab built in the test: 31 hexes inverted, then
+    // 0.585 / 0.831 smoothed, 0.635 / 0.842 evened out first; no other tapered target here changes).
+    const MeshPoint along{d.X(), d.Y(), d.Z()};
+    if (planar_quad_quality(top, source.quads, along).min < 0.2) even_out_moves(source, fixed, top, 5);
+    smooth_planar_quads(top, source.quads, fixed, along);
   }
   gp_Trsf step;  // a rotational sweep's turn from one layer to the next
   if (plan.axis) {
