@@ -475,6 +475,31 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   EXPECT_GT(r.quality.mean, 0.94);
 }
 
+TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45Degrees) {
+  // HexMe's i02o_m2, cut by the journal bench/mesh_quality meshes: ten volumes swept along y, x
+  // and the hole's axis, whose neighbours across the oblique planes sweep other ways, and the
+  // bore's part sweeps onto the pocket's floor and the ring round it.
+  HEXPEN_REQUIRE_SHARED(test::shared_data("cad/hexme/i02o_m2.step"));
+  const auto journal = fs::path(test::source_path("data/decompositions/i02o_m2_strip_pocket_gusset.jou"));
+  Session s("", journal.parent_path().string());
+  run_journal(s, journal.string());
+  MeshOptions o;
+  o.size = 0.4;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 10u);
+  int onto_two = 0;
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    onto_two += v.verdict.target_surfaces.size() == 2 && std::abs(v.verdict.direction[0]) < 1e-9 &&
+                std::abs(v.verdict.direction[1] + v.verdict.direction[2]) < 1e-9;  // along the hole, onto the floor
+  }
+  EXPECT_EQ(onto_two, 1);
+  expect_conformal_and_closed(r);
+  // measured at size 0.4: 15504 hexes, min 0.377, mean 0.915 (at 0.35: 0.128 / 0.882)
+  EXPECT_GT(r.quality.min, 0.3);
+  EXPECT_GT(r.quality.mean, 0.9);
+}
+
 TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
   // Pump_TopCover: a domed shell with a hole at its top and a flange, its fillets stored as
   // B-splines. Cut in four through its axis (x = 81.301, z = 0, along y), each quarter turns
