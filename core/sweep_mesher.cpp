@@ -746,11 +746,6 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   return std::move(candidates[best].first);
 }
 
-// The source end's mesh, with the source and target surface of each quad. Several faces at
-// either end: the source faces are split along the target faces' outlines moved down onto them,
-// each piece is meshed on its own, and the pieces' meshes joined where they meet, so the swept
-// top layer has mesh lines along every target face's boundary (a many-to-one sweep). Segments on
-// the split lines keep their piece's edge; segments on a split edge of the solid get that edge.
 // The surface ID of the face of `faces` that the line along `d` from `p` meets first, or 0.
 int first_along(const std::vector<TopoDS_Face>& faces, const gp_Pnt& p, const gp_Dir& d, double tolerance, const EntityIds& ids) {
   int found = 0;
@@ -764,6 +759,11 @@ int first_along(const std::vector<TopoDS_Face>& faces, const gp_Pnt& p, const gp
   return found;
 }
 
+// The source end's mesh, with the source and target surface of each quad. Several faces at
+// either end: the source faces are split along the target faces' outlines moved down onto them,
+// each piece is meshed on its own, and the pieces' meshes joined where they meet, so the swept
+// top layer has mesh lines along every target face's boundary (a many-to-one sweep). Segments on
+// the split lines keep their piece's edge; segments on a split edge of the solid get that edge.
 struct SourceMesh {
   QuadMesh mesh;
   std::vector<int> source_surface, target_surface;  // per quad
@@ -1176,8 +1176,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // As many layers as each side has intervals (the model's interval assignment made them
   // equal: a turning sweep's arcs, a side split by a neighbour's vertex); onto a curved target,
   // as many as the longest way needs, unless a side bounds a neighbour (below). Sides the
-  // assignment could not match: a turn takes its
-  // shortest (the arc a core inside it shares), a straight sweep its height's rule.
+  // assignment could not match: a turn takes its shortest (the arc a core inside it shares), a
+  // straight sweep its height's rule.
   int layers = edge_intervals(longest, intervals.size());
   std::vector<double> share;  // how far along the sweep each layer is, 0 to 1
   const auto chains = side_chains(solid, plan.sources, plan.targets);
@@ -1343,11 +1343,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
     // Where the ends differ much (a hole that widens to twice its radius through a slab, as
     // i02o_m2's countersink does), the inner nodes' share of the boundary's move can tangle the
-    // target's quads. Tangled (a quad under 0.2), the moves are first evened out over the mesh's
-    // edges (five passes: more spread the boundary's move too far in, twenty gave i02o_m2's
-    // countersink slab 0.426 against 0.510 in the part), then the target is smoothed in its plane, the
-    // boundary fixed, as a source face is (the slab built in the test: 31 hexes inverted, then
-    // 0.585 / 0.831 smoothed, 0.635 / 0.842 evened out first; no other tapered target here changes).
+    // target's quads. Tangled (a quad under 0.2), the moves are first evened out over the
+    // mesh's edges (five passes: twenty gave the countersink's slab in the part 0.426 against
+    // 0.510), then the target is smoothed in its plane, the boundary fixed, as a source face is
+    // (the slab built in the test: 31 hexes inverted, then 0.585 / 0.831 smoothed, 0.635 /
+    // 0.842 evened out first; no other tapered target here changes).
     const MeshPoint along{d.X(), d.Y(), d.Z()};
     if (planar_quad_quality(top, source.quads, along).min < 0.2) even_out_moves(source, fixed, top, 5);
     smooth_planar_quads(top, source.quads, fixed, along);
