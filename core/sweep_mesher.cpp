@@ -5,6 +5,7 @@
 #include <BRepBuilderAPI_Transform.hxx>
 #include <BRepClass_FaceClassifier.hxx>
 #include <Precision.hxx>
+#include <Standard_Failure.hxx>
 #include <ShapeAnalysis_Curve.hxx>
 #include <GeomAPI_IntCS.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
@@ -1682,6 +1683,10 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();
+      } catch (const Standard_Failure& e) {
+        report.verdict.sweepable = false;
+        report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: OpenCASCADE failed (" +
+                                (e.GetMessageString() ? e.GetMessageString() : "no message") + ")";
       }
       std::vector<double> sj;
       for (const auto& h : vm.hexes) {
