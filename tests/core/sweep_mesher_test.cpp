@@ -691,7 +691,8 @@ TEST(SweepMesher, SweepsATubeWhoseOuterWallDrawsInWhileItsBoreStands) {
 TEST(SweepMesher, SweepsASlabWhoseHoleWidensToTwiceItsRadiusWithoutTanglingIt) {
   // HexMe i02o_m2's countersink: through a slab 6.35 x 6.86 and 1.105 thick, a hole widening at
   // 45 degrees from radius 0.889 to 1.994, which halves the wall beside it. The inner nodes'
-  // share of the hole's move leaves the target's quads tangled until they are smoothed.
+  // share of the hole's move tangles the target's quads, until the moves are evened out and
+  // the target smoothed.
   const TopoDS_Shape slab = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(-3.175, -3.43, 0), gp_Pnt(3.175, 3.43, 1.105)).Shape(),
                                             BRepPrimAPI_MakeCone(0.889, 1.994, 1.105).Shape()).Shape();
   MeshOptions o;
