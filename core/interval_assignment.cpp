@@ -68,12 +68,14 @@ Problem numbered(const Intervals& intervals, const std::vector<EqualIntervals>& 
 // circle's 46: the circle goes to 44, rather than one half to 24). No curve goes over four times
 // its own rule, nor under its fewest or to segments over 4 times the size: a set that can be
 // met no other way (a = b and a = b + c) would otherwise run away. Each curve turns back at
-// most twice, so it ends.
+// most four times, so it ends.
 std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& use, double size) {
   std::vector<int> n(p.curves.size()), way(p.curves.size(), 0), turns(p.curves.size(), 0);
   // A curve may turn back (one constraint raised it past what another, pulling it down, needs)
-  // but only twice: two constraints could otherwise pass it up and down for ever.
-  auto may = [&](int k, int step) { return way[k] == 0 || way[k] == step || turns[k] < 2; };
+  // but only four times: two constraints could otherwise pass it up and down for ever. (Twice
+  // was too few where two constraints pull a curve both ways before the others settle: HexMe
+  // i02o_m2 at size 0.3, its bore's part against the strip's end beside it.)
+  auto may = [&](int k, int step) { return way[k] == 0 || way[k] == step || turns[k] < 4; };
   for (std::size_t k = 0; k < n.size(); ++k) n[k] = p.curves[k].rule;
   auto sum = [&](const std::vector<int>& side) {
     int total = 0;

@@ -280,7 +280,7 @@ std::vector<EdgeChain> side_chains(const TopoDS_Shape& solid, const std::vector<
   for (const auto& f : sources) TopExp::MapShapes(f, TopAbs_VERTEX, on_source), TopExp::MapShapes(f, TopAbs_EDGE, end_edges);
   for (const auto& f : targets) TopExp::MapShapes(f, TopAbs_VERTEX, on_target), TopExp::MapShapes(f, TopAbs_EDGE, end_edges);
   TopTools_IndexedDataMapOfShapeListOfShape edges_at, faces_of;
-  TopExp::MapShapesAndAncestors(solid, TopAbs_VERTEX, TopAbs_EDGE, edges_at);
+  TopExp::MapShapesAndUniqueAncestors(solid, TopAbs_VERTEX, TopAbs_EDGE, edges_at);  // each edge once: no side twice
   TopExp::MapShapesAndAncestors(solid, TopAbs_EDGE, TopAbs_FACE, faces_of);
   // A seam (a periodic face's edge onto itself) runs across the sweep's sides, not along one.
   auto seam = [&](const TopoDS_Edge& e) {

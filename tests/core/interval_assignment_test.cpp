@@ -52,6 +52,28 @@ TEST(IntervalAssignment, OneCurveAgainstTwoAndAChainThroughThem) {
   for (const auto& e : {a, b, c, d}) EXPECT_EQ(intervals.of(e) % 2, 0);
 }
 
+TEST(IntervalAssignment, ACurveTwoConstraintsPullBothWaysAtFirstStillSettles) {
+  // HexMe i02o_m2 at size 0.3: the bore's part has short sides (0.378) and long ones of two
+  // edges (5.879 and 1.078), whose 1.078 edges are also sides of the strip's end beside it,
+  // with sides 0.762 long. The 1.078 edges are pulled down by the first and up by the second
+  // in the first rounds; allowed to turn back only twice, they stuck, the long sides were left
+  // out, and two surfaces came out nonconformal.
+  Intervals intervals(0.3);
+  const auto end1 = line(0.762), end2 = line(0.762), short1 = line(0.378), short2 = line(0.378);
+  const auto foot1 = line(1.078), foot2 = line(1.078), long1 = line(5.879), long2 = line(5.879);
+  EXPECT_EQ(assign_intervals(intervals, {{{end1}, {foot1}},
+                                         {{end1}, {end2}},
+                                         {{end1}, {foot2}},
+                                         {{short1}, {long1, foot2}},
+                                         {{short1}, {long2, foot1}},
+                                         {{short1}, {short2}},
+                                         {{short2}, {short1}}}),
+            0);
+  EXPECT_EQ(intervals.of(short1), intervals.of(long1) + intervals.of(foot2));
+  EXPECT_EQ(intervals.of(short1), intervals.of(long2) + intervals.of(foot1));
+  EXPECT_EQ(intervals.of(end1), intervals.of(foot1));
+}
+
 TEST(IntervalAssignment, ConstraintsThatCannotHoldTogetherAreLeftOutWithoutRunningAway) {
   // a = b and a = b + c cannot both hold: the second is left out, and nothing is refined for it.
   Intervals intervals(1.0);
