@@ -81,21 +81,25 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
   return quality;
 }
 
-int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes) {
-  const MeshPoint n = turning_normal(nodes, quads, normal);
-
-  std::vector<std::vector<int>> around(nodes.size()), neighbours(nodes.size());
-  for (int qi = 0; qi < int(quads.size()); ++qi)
-    for (int c = 0; c < 4; ++c) {
-      const int a = quads[qi][c], b = quads[qi][(c + 1) % 4];
-      around[a].push_back(qi);
-      neighbours[a].push_back(b), neighbours[b].push_back(a);
-    }
+std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std::vector<std::array<int, 4>>& quads) {
+  std::vector<std::vector<int>> neighbours(node_count);
+  for (const auto& q : quads)
+    for (int c = 0; c < 4; ++c) neighbours[q[c]].push_back(q[(c + 1) % 4]), neighbours[q[(c + 1) % 4]].push_back(q[c]);
   for (auto& list : neighbours) {
     std::sort(list.begin(), list.end());
     list.erase(std::unique(list.begin(), list.end()), list.end());
   }
+  return neighbours;
+}
+
+int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes) {
+  const MeshPoint n = turning_normal(nodes, quads, normal);
+
+  std::vector<std::vector<int>> around(nodes.size());
+  for (int qi = 0; qi < int(quads.size()); ++qi)
+    for (int c = 0; c < 4; ++c) around[quads[qi][c]].push_back(qi);
+  const auto neighbours = edge_neighbours(nodes.size(), quads);
   // The worst quality of the quads around a node, and what the search raises: each quad's least
   // corner sine (its quality) and its mean corner sine, half and half. The least alone is flat
   // where a move squares a quad's other corners, so a node beside a fair quad had nothing to

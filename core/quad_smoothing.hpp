@@ -30,6 +30,9 @@ struct QuadQuality {
 QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                                 const MeshPoint& normal);
 
+// Each node's neighbours along the quads' edges, each once, in increasing order.
+std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std::vector<std::array<int, 4>>& quads);
+
 // `fixed[i]`: node i stays (boundary nodes). Returns the number of moves accepted.
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                         const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 15);

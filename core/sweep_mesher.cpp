@@ -747,17 +747,34 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   return std::move(candidates[best].first);
 }
 
+// Where lines meet a set of faces: each face's intersector made once, for every line asked of it.
+class FirstHits {
+ public:
+  FirstHits(const std::vector<TopoDS_Face>& faces, double tolerance) : tolerance_(tolerance) {
+    for (const auto& f : faces) on_face_.push_back(std::make_unique<IntCurvesFace_Intersector>(f, tolerance));
+  }
+  // The face the line along `d` from `p` meets first and how far along, or {-1, -1} when it
+  // meets none. (A meeting just behind `p`, within the tolerance, gives way to any after it.)
+  std::pair<int, double> operator()(const gp_Pnt& p, const gp_Dir& d) {
+    std::pair<int, double> first{-1, -1};
+    for (std::size_t f = 0; f < on_face_.size(); ++f) {
+      auto& face = *on_face_[f];
+      face.Perform(gp_Lin(p, d), -tolerance_, Precision::Infinite());
+      for (int k = 1; face.IsDone() && k <= face.NbPnt(); ++k)
+        if (first.second < 0 || face.WParameter(k) < first.second) first = {int(f), face.WParameter(k)};
+    }
+    return first;
+  }
+
+ private:
+  double tolerance_;
+  std::vector<std::unique_ptr<IntCurvesFace_Intersector>> on_face_;
+};
+
 // The surface ID of the face of `faces` that the line along `d` from `p` meets first, or 0.
 int first_along(const std::vector<TopoDS_Face>& faces, const gp_Pnt& p, const gp_Dir& d, double tolerance, const EntityIds& ids) {
-  int found = 0;
-  double nearest = Precision::Infinite();
-  for (const auto& f : faces) {
-    IntCurvesFace_Intersector on_face(f, tolerance);
-    on_face.Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
-    for (int k = 1; on_face.IsDone() && k <= on_face.NbPnt(); ++k)
-      if (on_face.WParameter(k) < nearest) nearest = on_face.WParameter(k), found = ids.id(EntityKind::Surface, f);
-  }
-  return found;
+  const auto [face, way] = FirstHits(faces, tolerance)(p, d);
+  return face < 0 ? 0 : ids.id(EntityKind::Surface, faces[face]);
 }
 
 // The source end's mesh, with the source and target surface of each quad. Several faces at
@@ -1074,19 +1091,13 @@ gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_F
 // line misses the target or meets it at the source. `ways`: how far each node went.
 double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const std::vector<MeshPoint>& from,
                  std::vector<MeshPoint>& onto, std::vector<double>& ways, double tolerance, int volume_id) {
-  std::vector<std::unique_ptr<IntCurvesFace_Intersector>> on_face;
-  for (const auto& f : targets) on_face.push_back(std::make_unique<IntCurvesFace_Intersector>(f, tolerance));
+  FirstHits first_hit(targets, tolerance);
   double longest = 0;
   onto.resize(from.size());
   ways.resize(from.size());
   for (std::size_t i = 0; i < from.size(); ++i) {
     const gp_Pnt p(from[i][0], from[i][1], from[i][2]);
-    double way = -1;
-    for (auto& face : on_face) {
-      face->Perform(gp_Lin(p, d), -tolerance, Precision::Infinite());
-      for (int k = 1; face->IsDone() && k <= face->NbPnt(); ++k)
-        if (way < 0 || face->WParameter(k) < way) way = face->WParameter(k);
-    }
+    double way = first_hit(p, d).second;
     for (std::size_t t = 0; t < targets.size() && way < 0; ++t) {
       GeomAPI_IntCS on_surface(new Geom_Line(p, d), BRep_Tool::Surface(targets[t]));
       for (int k = 1; on_surface.IsDone() && k <= on_surface.NbPoints(); ++k) {
@@ -1110,9 +1121,7 @@ double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const
 // `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
-  std::vector<std::vector<int>> next_to(n);
-  for (const auto& q : mesh.quads)
-    for (int c = 0; c < 4; ++c) next_to[q[c]].push_back(q[(c + 1) % 4]), next_to[q[(c + 1) % 4]].push_back(q[c]);
+  const auto next_to = edge_neighbours(n, mesh.quads);
   std::vector<MeshPoint> move(n);
   for (std::size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) move[i][c] = moved[i][c] - mesh.nodes[i][c];
@@ -1192,6 +1201,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // edges' intervals do, so that the neighbour's nodes up it meet them (i02o_m2's bore between
   // the strip's top end and the gusset's foot): each side's share at each layer, by the
   // vertex it leaves the source from.
+  const double base = level(plan.sources[0], plan.direction);
   std::vector<std::pair<gp_Pnt, std::vector<double>>> side_shares;
   if (plan.curved_target && even_sides && std::any_of(chains.begin(), chains.end(), bounds_a_neighbour)) {
     layers = sides[0];
@@ -1209,8 +1219,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       // The chain's first edge leaves the source from the vertex of it that lies on the source.
       const TopoDS_Vertex a = TopExp::FirstVertex(chain[0]), b = TopExp::LastVertex(chain[0]);
       const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
-      const double base_level = level(plan.sources[0], plan.direction);
-      const bool a_on_source = std::abs(pa.XYZ().Dot(plan.direction.XYZ()) - base_level) <= std::abs(pb.XYZ().Dot(plan.direction.XYZ()) - base_level);
+      const bool a_on_source = std::abs(pa.XYZ().Dot(plan.direction.XYZ()) - base) <= std::abs(pb.XYZ().Dot(plan.direction.XYZ()) - base);
       side_shares.emplace_back(a_on_source ? pa : pb, std::move(at));
     }
   }
@@ -1445,7 +1454,6 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   VolumeMesh vm;
   const double tol = 10 * merger.tolerance();
-  const double base = level(plan.sources[0], plan.direction);
   auto spans_sweep = [&](const TopoDS_Face& f) {
     double lo = 1e300, hi = -1e300;
     for (TopExp_Explorer ex(f, TopAbs_VERTEX); ex.More(); ex.Next()) {
