@@ -43,6 +43,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -897,15 +898,6 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
   if (plan.curved_target && plan.targets.size() == 1) {
     pieces = plan.sources;
   } else {
-    for (const auto& f : plan.sources)
-      if (meshed.count(f.TShape().get()))
-        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a sweep from several faces or to several cannot take " +
-                         surface_name(ids, f) + "'s mesh from a volume meshed before");
-    if (plan.curved_target)
-      for (const auto& f : plan.targets)
-        if (meshed.count(f.TShape().get()))
-          throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a curved end of several faces cannot take " +
-                           surface_name(ids, f) + "'s mesh from a volume meshed before");
     gp_Trsf down;
     down.SetTranslation(-up);
     TopTools_ListOfShape objects, tools;
@@ -958,6 +950,47 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
       if (BRepClass_FaceClassifier(f, p, tolerance).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
     return 0;
   };
+  // The surfaces a piece lies on and under, from a point inside it.
+  auto source_of = [&](const gp_Pnt& p) { return surface_at(plan.sources, p); };
+  auto target_of = [&](const gp_Pnt& p) {
+    return plan.curved_target ? first_along(plan.targets, p, plan.direction, tolerance, ids)
+                              : surface_at(plan.targets, p.Translated(up));
+  };
+  // An end face a volume meshed before keeps its mesh where it is one piece, not cut by the
+  // other ends' outlines (a neighbour's mesh across a cut lies on it whole): that piece takes
+  // it, moved onto the source's plane, and the pieces beside it must meet its nodes (checked
+  // below). A face cut into several pieces cannot: its mesh knows nothing of the cut.
+  std::map<std::size_t, QuadMesh> premeshed;  // by piece
+  {
+    std::vector<int> piece_source(pieces.size(), 0), piece_target(pieces.size(), 0);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+      gp_Pnt inside;
+      if (!point_inside_face(pieces[i], inside)) continue;
+      piece_source[i] = source_of(inside), piece_target[i] = target_of(inside);
+    }
+    auto take = [&](const TopoDS_Face& f, const std::vector<int>& piece_of, auto&& moved) {
+      const auto it = meshed.find(f.TShape().get());
+      if (it == meshed.end()) return;
+      const int id = ids.id(EntityKind::Surface, f);
+      const auto n = std::count(piece_of.begin(), piece_of.end(), id);
+      if (n != 1)
+        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a sweep from several faces or to several cannot take " +
+                         surface_name(ids, f) + "'s mesh from a volume meshed before: the other ends' outlines cut it in " +
+                         std::to_string(n) + " pieces");
+      const auto piece = std::size_t(std::find(piece_of.begin(), piece_of.end(), id) - piece_of.begin());
+      if (!premeshed.count(piece)) premeshed[piece] = reused_mesh(moved(it->second), pieces[piece], gp_Vec(0, 0, 0));
+    };
+    const double base = level(plan.sources[0], plan.direction);
+    for (const auto& f : plan.sources) take(f, piece_source, [](const QuadMesh& m) { return m; });
+    for (const auto& f : plan.targets)
+      take(f, piece_target, [&](const QuadMesh& m) {
+        if (plan.curved_target) return carried_back(m, plan.direction, base);
+        QuadMesh down = m;
+        for (auto& p : down.nodes) p = {p[0] - up.X(), p[1] - up.Y(), p[2] - up.Z()};
+        return down;
+      });
+  }
+  const std::size_t taken = premeshed.size();
   // A ring spaces its hole's nodes as its outline's: where the hole is another piece's outline
   // (the shared bolt's shank on its head, the head swept from the disc and the ring round it),
   // that piece's nodes on it differ, and the volume would crack there. So a piece gets no ring
@@ -984,7 +1017,6 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
   // Unless the piece inside the ring takes the ring's hole nodes: a piece bounded by one wire,
   // all of it the ring's hole, gets the circle scheme on them (the bolt's head: the shank's end
   // inside the ring round it), and the two are meshed together.
-  std::map<std::size_t, QuadMesh> premeshed;  // by piece
   for (std::size_t i = 0; i < pieces.size() && rings; ++i) {
     if (premeshed.count(i) || !hole_bounds_another_piece(pieces[i])) continue;
     auto ring = ring_face_mesh(pieces[i], piece_intervals);
@@ -1018,6 +1050,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
       break;
     }
   }
+  std::map<std::pair<int, int>, int> between_pieces;  // a segment of a curve two pieces share -> pieces with it
   for (std::size_t piece = 0; piece < pieces.size(); ++piece) {
     const TopoDS_Face& face = pieces[piece];
     const auto ready = premeshed.find(piece);
@@ -1036,9 +1069,8 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     const auto& q0 = m.quads.at(0);
     gp_XYZ centre(0, 0, 0);
     for (int k : q0) centre += gp_XYZ(m.nodes[k][0], m.nodes[k][1], m.nodes[k][2]) / 4;
-    const int source = surface_at(plan.sources, gp_Pnt(centre));
-    const int target = plan.curved_target ? first_along(plan.targets, gp_Pnt(centre), plan.direction, tolerance, ids)
-                                          : surface_at(plan.targets, gp_Pnt(centre + plan.direction.XYZ() * plan.verdict.height));
+    const int source = source_of(gp_Pnt(centre));
+    const int target = target_of(gp_Pnt(centre));
     for (const auto& q : m.quads) {
       out.mesh.quads.push_back({id[q[0]], id[q[1]], id[q[2]], id[q[3]]});
       out.source_surface.push_back(source), out.target_surface.push_back(target);
@@ -1046,8 +1078,14 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     for (const auto& seg : m.boundary) {
       const auto it = original.find(seg.edge.TShape().get());
       out.mesh.boundary.push_back({id[seg.a], id[seg.b], it == original.end() ? seg.edge : it->second});
+      if (pieces_on[seg.edge.TShape().get()] > 1) ++between_pieces[std::minmax(id[seg.a], id[seg.b])];
     }
   }
+  if (taken > 0)
+    for (const auto& [ends, count] : between_pieces)
+      if (count != 2)
+        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": " + name +
+                         ": the mesh an end face took from a volume meshed before does not meet the next piece's nodes");
   orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
   remember();
   return out;
@@ -1654,20 +1692,22 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         if (++volumes_on[edges(i).TShape().get()] == 2) shared_edges.insert(edges(i).TShape().get());
     }
   }
-  // Of those with none, the one with most end faces goes first: a many-to-one sweep lays its
-  // ends' meshes from its own pieces, which its one-to-one neighbours then take (the other way,
-  // a neighbour's mesh on one piece need not meet the next piece's nodes).
+  // Of those with none, a sweep onto a curved end of several faces goes first (the curves it
+  // carries onto its source would not meet a neighbour's nodes), then the one with most end
+  // faces: a many-to-one sweep lays its ends' meshes from its own pieces, which its one-to-one
+  // neighbours then take (the other way, a neighbour's mesh on a face cut into pieces cannot be
+  // taken).
   auto priority = [&](const SweepPlan& p) {
     int ready = 0;
     for (const auto* ends : {&p.sources, &p.targets})
       for (const auto& f : *ends) ready += int(meshed.count(f.TShape().get()));
-    return std::make_pair(ready, p.sources.size() + p.targets.size());
+    return std::make_tuple(ready, p.curved_target && p.targets.size() > 1, p.sources.size() + p.targets.size());
   };
   std::vector<bool> done(plans.size(), false);
   r.volumes.resize(plans.size());
   for (std::size_t step = 0; step < plans.size(); ++step) {
     std::size_t next = plans.size();
-    std::pair<int, std::size_t> best{-1, 0};
+    std::tuple<int, bool, std::size_t> best{-1, false, 0};
     for (std::size_t i = 0; i < plans.size(); ++i)
       if (!done[i] && plans[i].verdict.sweepable && priority(plans[i]) > best) next = i, best = priority(plans[i]);
     if (next == plans.size())  // the unsweepable ones, in order

@@ -818,11 +818,13 @@ TEST(SweepMesher, SweepsARodOntoTheBowlHollowedInItsEnd) {
 
 // A 20 x 20 x 10 block with a blind hole drilled from its top, radius 2 to z = 6, then the
 // drill's 118-degree point (a cone to its tip at z = 6 - 2 / tan 59 = 4.80).
-TopoDS_Shape block_with_blind_hole() {
+// A block `length` x 20 x 10 with a blind hole of radius 2 drilled 4 deep at (10, 10) from its
+// top, with a 118-degree drill point.
+TopoDS_Shape block_with_blind_hole(double length = 20) {
   const double tip = 6 - 2 / std::tan(59 * M_PI / 180);
   const TopoDS_Shape drill = BRepAlgoAPI_Fuse(BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(10, 10, 6), gp::DZ()), 2, 5).Shape(),
                                               BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(10, 10, tip), gp::DZ()), 0, 2, 6 - tip).Shape()).Shape();
-  return BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(20, 20, 10).Shape(), drill).Shape();
+  return BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(length, 20, 10).Shape(), drill).Shape();
 }
 
 TEST(SweepMesher, ABlockSweepsUpOntoTheDrillPointBelowABlindHole) {
@@ -863,6 +865,48 @@ TEST(SweepMesher, ABlockSweepsUpOntoTheDrillPointBelowABlindHole) {
   for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
   GProp_GProps exact;
   BRepGProp::VolumeProperties(block_with_blind_hole(), exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.005 * exact.Mass());
+}
+
+TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem) {
+  // A 30 x 20 x 10 block drilled blind, cut at the hole's shoulder and, below it, at x = 20: the
+  // slab above sweeps down onto two faces, the ring round the hole and the top of the block
+  // beside the drill point. The block under the drill point sweeps up onto the ring and the
+  // cone, a curved end of several faces, so it goes first and lays its mesh on the ring; the
+  // slab then takes that mesh for the piece of its source over the ring and meshes the other
+  // piece to meet it.
+  const auto step = temp_file("drilled_block.step");
+  export_step(model_from_shape(block_with_blind_hole(30)), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  s.execute("webcut volume all with plane zplane offset 6");
+  int lower = 0;
+  for (const auto& v : s.model().volumes())
+    if (v.centroid[2] < 6) lower = v.id;
+  ASSERT_NE(lower, 0);
+  for (const std::string& c : {"webcut volume " + std::to_string(lower) + " with plane xplane offset 20",
+                               std::string("imprint volume all"), std::string("merge volume all")})
+    s.execute(c);
+  MeshOptions o;
+  o.size = 1;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 3u);
+  int onto_two = 0, from_two = 0;
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    onto_two += v.verdict.target_surfaces.size() == 2;
+    from_two += v.verdict.source_surfaces.size() == 2;
+  }
+  EXPECT_EQ(onto_two + from_two, 2);  // the drill point's block and the slab
+  std::printf("slab over a drill point and a block: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
+              r.quality.min, r.quality.mean);
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.5);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(block_with_blind_hole(30), exact);
   EXPECT_NEAR(volume, exact.Mass(), 0.005 * exact.Mass());
 }
 
