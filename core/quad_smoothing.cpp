@@ -93,8 +93,26 @@ std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std:
 }
 
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes) {
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes, const DropOntoPlane* dropped) {
   const MeshPoint n = turning_normal(nodes, quads, normal);
+  // The dropped image's quality: its sines about the end plane's normal turned as the quads are
+  // (a drop along the sweep keeps their turn about it), times the cosine.
+  MeshPoint end_normal{};
+  double cosine = 0;
+  if (dropped) {
+    const auto& [a, m, offset] = *dropped;
+    const double along_m = a[0] * m[0] + a[1] * m[1] + a[2] * m[2], along_n = a[0] * n[0] + a[1] * n[1] + a[2] * n[2];
+    const double sign = along_m * along_n < 0 ? -1 : 1;
+    end_normal = {sign * m[0], sign * m[1], sign * m[2]};
+    cosine = std::abs(along_m) / std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+  }
+  // The best a dropped image can be is the cosine: the thresholds scale with it.
+  const double lift_first = kLiftFirst * (dropped ? cosine : 1), square_enough = kSquareEnough * (dropped ? cosine : 1);
+  auto drop = [&](const MeshPoint& p) {
+    const auto& [a, m, offset] = *dropped;
+    const double s = (offset - (m[0] * p[0] + m[1] * p[1] + m[2] * p[2])) / (m[0] * a[0] + m[1] * a[1] + m[2] * a[2]);
+    return MeshPoint{p[0] + s * a[0], p[1] + s * a[1], p[2] + s * a[2]};
+  };
 
   std::vector<std::vector<int>> around(nodes.size());
   for (int qi = 0; qi < int(quads.size()); ++qi)
@@ -114,11 +132,18 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     Score s{1, 0};
     for (int qi : around[node]) {
       const auto& q = quads[qi];
-      const auto sines = corner_sines({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
-      const double least = std::min(1.0, *std::min_element(sines.begin(), sines.end()));
+      const std::array<MeshPoint, 4> corners{nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]};
+      const auto sines = corner_sines(corners, n);
+      double least = std::min(1.0, *std::min_element(sines.begin(), sines.end()));
+      double mean = (sines[0] + sines[1] + sines[2] + sines[3]) / 4;
+      if (dropped) {
+        const auto image = corner_sines({drop(corners[0]), drop(corners[1]), drop(corners[2]), drop(corners[3])}, end_normal);
+        least = std::min(least, cosine * *std::min_element(image.begin(), image.end()));
+        mean = (mean + cosine * (image[0] + image[1] + image[2] + image[3]) / 4) / 2;
+      }
       s.worst = std::min(s.worst, least);
       if (least < floor) break;
-      s.sum += (least + (sines[0] + sines[1] + sines[2] + sines[3]) / 4) / 2;
+      s.sum += (least + mean) / 2;
     }
     return s;
   };
@@ -163,14 +188,14 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       // quad while it is under kLiftFirst, else when it raises their quality together.
       auto better = [&](const Score& a, const Score& b) {
         if (a.worst < worst_before) return false;
-        if (b.worst < kLiftFirst && std::abs(a.worst - b.worst) > 1e-12) return a.worst > b.worst;
+        if (b.worst < lift_first && std::abs(a.worst - b.worst) > 1e-12) return a.worst > b.worst;
         return a.sum > b.sum + 1e-12;
       };
       auto try_at = [&](const MeshPoint& p) {
         nodes[i] = p;
         // Under the floor a place loses whatever the other quads give: under the worst before,
         // or, while lifting the worst, under the best place's worst.
-        const double floor = best_score.worst < kLiftFirst ? std::max(worst_before, best_score.worst - 1e-12) : worst_before;
+        const double floor = best_score.worst < lift_first ? std::max(worst_before, best_score.worst - 1e-12) : worst_before;
         const Score s = score(i, floor);
         if (!better(s, best_score)) return false;
         best = p, best_score = s;
@@ -181,7 +206,7 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
           try_at({old[0] + step * (target[0] - old[0]), old[1] + step * (target[1] - old[1]), old[2] + step * (target[2] - old[2])});
       // Then a compass search in the plane from the best so far, halving the step; not where
       // every quad around is already square to within 1 % (most of a regular mesh).
-      if (best_score.worst >= kSquareEnough) {
+      if (best_score.worst >= square_enough) {
         nodes[i] = best;
         if (best != old) ++moved, moved_at(i);
         continue;

@@ -33,8 +33,20 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
 // Each node's neighbours along the quads' edges, each once, in increasing order.
 std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std::vector<std::array<int, 4>>& quads);
 
-// `fixed[i]`: node i stays (boundary nodes). Returns the number of moves accepted.
+// Where a sweep drops the quads' nodes: along `along` onto the plane of unit `normal` at
+// `offset` (normal . p = offset), slanted to the sweep. The hexes there are as square as the
+// dropped quads' corners times the cosine between the plane's normal and the sweep.
+struct DropOntoPlane {
+  MeshPoint along{}, normal{};
+  double offset = 0;
+};
+
+// `fixed[i]`: node i stays (boundary nodes). With `dropped`, each quad counts as the worse of
+// itself and its dropped image (that cosine times its corners' sines), so that the quads are
+// placed for the hexes at both ends of a sweep onto a slanted plane. Returns the number of
+// moves accepted.
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
-                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 15);
+                        const std::vector<bool>& fixed, const MeshPoint& normal, int passes = 15,
+                        const DropOntoPlane* dropped = nullptr);
 
 }  // namespace hexpen::core

@@ -1157,6 +1157,24 @@ double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const
 
 // Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
 // `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
+// A sweep's end when it is one plane (one face or several) slanted to the sweep: where the
+// source's nodes are dropped along it.
+std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
+  if (!plan.curved_target || plan.axis || plan.tapered || plan.targets.empty()) return std::nullopt;
+  std::optional<gp_Pln> plane;
+  for (const auto& f : plan.targets) {
+    const BRepAdaptor_Surface s(f, false);
+    if (s.GetType() != GeomAbs_Plane) return std::nullopt;
+    const gp_Pln p = s.Plane();
+    if (!plane) plane = p;
+    else if (!p.Axis().IsParallel(plane->Axis(), 1e-9) || plane->Distance(p.Location()) > 1e-7 * (1 + p.Location().XYZ().Modulus()))
+      return std::nullopt;
+  }
+  const gp_Dir n = plane->Axis().Direction();
+  if (std::abs(n.Dot(plan.direction)) > 1 - 1e-9) return std::nullopt;
+  return DropOntoPlane{{plan.direction.X(), plan.direction.Y(), plan.direction.Z()}, {n.X(), n.Y(), n.Z()}, n.XYZ().Dot(plane->Location().XYZ())};
+}
+
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
   const auto next_to = edge_neighbours(n, mesh.quads);
@@ -1181,10 +1199,34 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
                         bool rings) {
   const auto start = std::chrono::steady_clock::now();
-  const SourceMesh end = source_mesh(plan, ids, intervals, merger.tolerance(), meshed, rings);
+  const bool ends_fresh = std::none_of(plan.sources.begin(), plan.sources.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); }) &&
+                          std::none_of(plan.targets.begin(), plan.targets.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
+  SourceMesh end = source_mesh(plan, ids, intervals, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
   for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  // Onto a slanted plane, the hexes' corners at that end are the dropped quads' times the slant's
+  // cosine. Where one falls under 0.5 so, the source's quads are smoothed again for their images
+  // there too (i02o_m2's bore onto the pocket's floor at 45 degrees: 0.377 -> 0.496), unless
+  // the mesh is a neighbour's, whose hexes its inner nodes are. Not otherwise: it squares the
+  // far end at the cost of the near one (the slanted rod: worst 0.728 -> 0.764, mean 0.948 ->
+  // 0.943).
+  const auto slant = ends_fresh ? slanted_plane_end(plan) : std::nullopt;
+  auto dropped_worst = [&] {
+    const auto& [along, n, offset] = *slant;
+    std::vector<MeshPoint> image = end.mesh.nodes;
+    for (auto& p : image) {
+      const double t = (offset - (n[0] * p[0] + n[1] * p[1] + n[2] * p[2])) / (n[0] * along[0] + n[1] * along[1] + n[2] * along[2]);
+      for (int c = 0; c < 3; ++c) p[c] += t * along[c];
+    }
+    return std::abs(n[0] * along[0] + n[1] * along[1] + n[2] * along[2]) * planar_quad_quality(image, end.mesh.quads, n).min;
+  };
+  if (slant && dropped_worst() < 0.5) {
+    const MeshPoint along{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
+    smooth_planar_quads(end.mesh.nodes, end.mesh.quads, fixed, along, 15, &*slant);
+    for (const auto& f : plan.sources)
+      meshed[f.TShape().get()] = quads_on(end.mesh, end.source_surface, ids.id(EntityKind::Surface, f), gp_Vec(0, 0, 0));
+  }
   surface_seconds += seconds_since(start);
   const gp_Vec d(plan.direction);
   const double h = plan.verdict.height;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace hexpen::core {
 namespace {
 
@@ -59,6 +61,28 @@ TEST(SmoothPlanarQuads, NeverLowersTheWorstCorner) {
   const double before = q();
   smooth_planar_quads(nodes, quads, fixed, {0, 0, 1});
   EXPECT_GE(q(), before);
+}
+
+TEST(SmoothPlanarQuads, NeverLowersTheWorstCornerOfTheQuadsDroppedOntoASlantedPlane) {
+  // Three quads round a node of valence 3 in a hexagon, its node pushed off the middle, dropped
+  // along z onto the plane y + z = 0 (45 degrees): there its corners' sines times cos 45 are its
+  // hexes' corners. Smoothed for both ends, the images' worst rises from where it started and
+  // is no worse than smoothed for the quads alone.
+  const double r = std::sqrt(3.0);
+  const std::vector<MeshPoint> start{{0.6, -0.8, 0}, {2, 0, 0}, {1, r, 0}, {-1, r, 0}, {-2, 0, 0}, {-1, -r, 0}, {1, -r, 0}};
+  const std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {0, 3, 4, 5}, {0, 5, 6, 1}};
+  const std::vector<bool> fixed{false, true, true, true, true, true, true};
+  const DropOntoPlane slant{{0, 0, 1}, {0, 1 / std::sqrt(2.0), 1 / std::sqrt(2.0)}, 0};
+  auto dropped_worst = [&](std::vector<MeshPoint> nodes) {
+    for (auto& p : nodes) p[2] = -p[1];
+    return planar_quad_quality(nodes, quads, slant.normal).min / std::sqrt(2.0);
+  };
+  auto alone = start, both = start;
+  smooth_planar_quads(alone, quads, fixed, {0, 0, 1});
+  smooth_planar_quads(both, quads, fixed, {0, 0, 1}, 15, &slant);
+  EXPECT_GT(dropped_worst(both), dropped_worst(start) + 0.05);
+  EXPECT_GE(dropped_worst(both), dropped_worst(alone) - 1e-12);
+  EXPECT_EQ(both[1], start[1]);  // the boundary stays
 }
 
 TEST(OrientPlanarQuads, TurnsTheOddQuadRoundLikeTheOthers) {

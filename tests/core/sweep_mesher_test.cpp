@@ -770,20 +770,26 @@ TEST(SweepMesher, SweepsARodOntoItsDomedEnd) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
 
-TEST(SweepMesher, BothHalvesOfARodCutAtASlantSweepOntoTheirCommonFaceConformally) {
-  // A rod of radius 5 and length 40 cut at 26.6 degrees through its middle: each half sweeps
-  // from its square end onto the slanted one, the second taking the first's mesh of it. (The
-  // slant alone holds the corners on that face to cos 26.6 = 0.894 of the source's quads.)
-  const Model cut = imported_and_cut(model_from_shape(BRepPrimAPI_MakeCylinder(5, 40).Shape()),
-                                     "webcut volume all with plane normal 0 1 2 point 0 0 20");
+// `cut` meshed at `size`, expected to be two volumes both swept along z.
+MeshResult two_swept_along_z(const Model& cut, double size) {
   MeshOptions o;
-  o.size = 1;
-  const auto r = mesh_model(cut, o);
-  ASSERT_EQ(r.volumes.size(), 2u);
+  o.size = size;
+  auto r = mesh_model(cut, o);
+  EXPECT_EQ(r.volumes.size(), 2u);
   for (const auto& v : r.volumes) {
     EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
     EXPECT_NEAR(std::abs(v.verdict.direction[2]), 1, 1e-9);
   }
+  return r;
+}
+
+TEST(SweepMesher, BothHalvesOfARodCutAtASlantSweepOntoTheirCommonFaceConformally) {
+  // A rod of radius 5 and length 40 cut at 26.6 degrees through its middle: each half sweeps
+  // from its square end onto the slanted one, the second taking the first's mesh of it. (The
+  // slant alone holds the corners on that face to cos 26.6 = 0.894 of the source's quads.)
+  const auto r = two_swept_along_z(imported_and_cut(model_from_shape(BRepPrimAPI_MakeCylinder(5, 40).Shape()),
+                                                    "webcut volume all with plane normal 0 1 2 point 0 0 20"),
+                                   1);
   std::printf("rod cut at a slant: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
               r.quality.mean);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
@@ -804,6 +810,24 @@ TEST(SweepMesher, BothHalvesOfARodCutAtASlantSweepOntoTheirCommonFaceConformally
     }
   }
   EXPECT_GT(once, 0);
+}
+
+TEST(SweepMesher, ABlockCutAt45DegreesHasItsSourceSmoothedForTheSlantedEndToo) {
+  // A 20 x 20 x 40 block bored off-centre along z, cut at 45 degrees: each part sweeps along
+  // the bore onto the slanted face, where its hexes' corners are the dropped quads' times
+  // cos 45. The first swept has its source smoothed for the dropped quads as well, because
+  // some would give corners under 0.5 there; the second takes the slanted face's mesh. (0.409 /
+  // 0.839 smoothed for the source alone, 0.464 / 0.844 so: what is left is the paving's, a
+  // block corner split between two quads at 51 and 39 degrees.)
+  const TopoDS_Shape block = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(20, 20, 40).Shape(),
+                                             BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(7, 9, -1), gp::DZ()), 3, 42).Shape())
+                                 .Shape();
+  const auto r = two_swept_along_z(imported_and_cut(model_from_shape(block), "webcut volume all with plane normal 0 1 1 point 0 0 30"), 1.5);
+  std::printf("bored block cut at 45 degrees: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
+              r.quality.min, r.quality.mean);
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.45);
+  EXPECT_GT(r.quality.mean, 0.84);
 }
 
 TEST(SweepMesher, SweepsARodOntoTheBowlHollowedInItsEnd) {
