@@ -1277,31 +1277,37 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   auto bounds_a_neighbour = [&](const EdgeChain& chain) {
     return std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return shared_edges.count(e.TShape().get()); });
   };
-  // Onto a curved end, a side that bounds a neighbour places the layers along each side as its
-  // edges' intervals do, so that the neighbour's nodes up it meet them (i02o_m2's bore between
-  // the strip's top end and the gusset's foot): each side's share at each layer, by the
-  // vertex it leaves the source from.
+  // How far along a side chain its nodes are, 0 to 1, as its edges' intervals put them.
+  auto chain_shares = [&](const EdgeChain& chain) {
+    double total = 0;
+    std::vector<double> length;
+    for (const auto& e : chain) total += length.emplace_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)));
+    std::vector<double> at{0.0};
+    double before = 0;
+    for (std::size_t k = 0; k < chain.size(); ++k) {
+      const int m = intervals.of(chain[k]);
+      for (int j = 1; j <= m; ++j) at.push_back((before + length[k] * j / m) / total);
+      before += length[k];
+    }
+    return at;
+  };
+  // Each side's shares by the vertex it leaves the source from (its first edge's vertex that
+  // lies on the source), for the nodes' own shares below.
   const double base = level(plan.sources[0], plan.direction);
   std::vector<std::pair<gp_Pnt, std::vector<double>>> side_shares;
+  auto share_by_side = [&] {
+    for (const auto& chain : chains) {
+      const gp_Pnt pa = BRep_Tool::Pnt(TopExp::FirstVertex(chain[0])), pb = BRep_Tool::Pnt(TopExp::LastVertex(chain[0]));
+      const bool a_on_source = std::abs(pa.XYZ().Dot(plan.direction.XYZ()) - base) <= std::abs(pb.XYZ().Dot(plan.direction.XYZ()) - base);
+      side_shares.emplace_back(a_on_source ? pa : pb, chain_shares(chain));
+    }
+  };
+  // Onto a curved end, a side that bounds a neighbour places the layers along each side as its
+  // edges' intervals do, so that the neighbour's nodes up it meet them (i02o_m2's bore between
+  // the strip's top end and the gusset's foot).
   if (plan.curved_target && even_sides && std::any_of(chains.begin(), chains.end(), bounds_a_neighbour)) {
     layers = sides[0];
-    for (const auto& chain : chains) {
-      double total = 0;
-      std::vector<double> length;
-      for (const auto& e : chain) total += length.emplace_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)));
-      std::vector<double> at{0.0};
-      double before = 0;
-      for (std::size_t k = 0; k < chain.size(); ++k) {
-        const int m = intervals.of(chain[k]);
-        for (int j = 1; j <= m; ++j) at.push_back((before + length[k] * j / m) / total);
-        before += length[k];
-      }
-      // The chain's first edge leaves the source from the vertex of it that lies on the source.
-      const TopoDS_Vertex a = TopExp::FirstVertex(chain[0]), b = TopExp::LastVertex(chain[0]);
-      const gp_Pnt pa = BRep_Tool::Pnt(a), pb = BRep_Tool::Pnt(b);
-      const bool a_on_source = std::abs(pa.XYZ().Dot(plan.direction.XYZ()) - base) <= std::abs(pb.XYZ().Dot(plan.direction.XYZ()) - base);
-      side_shares.emplace_back(a_on_source ? pa : pb, std::move(at));
-    }
+    share_by_side();
   }
   if (!plan.curved_target) {
     if (even_sides)
@@ -1312,21 +1318,25 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // on this one's side) places the layers: the neighbour's nodes up its part of the side are
     // where its own intervals put them, and this volume's layers must meet them. (A side split
     // only within this volume, where two of its faces meet, leaves the layers even: its other
-    // sides' neighbours need them so.)
+    // sides' neighbours need them so.) Sides split differently (a slab between two others cut
+    // at different places, swept across the cuts) each place their own nodes: each node then
+    // takes its share from the sides', as onto a curved end.
     for (const auto& chain : chains) {
       if (chain.size() < 2 || plan.axis || intervals.of(chain) != layers || !bounds_a_neighbour(chain)) continue;
-      double total = 0;
-      std::vector<double> length;
-      for (const auto& e : chain) total += length.emplace_back(GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)));
-      share = {0.0};
-      double before = 0;
-      for (std::size_t k = 0; k < chain.size(); ++k) {
-        const int n = intervals.of(chain[k]);
-        for (int j = 1; j <= n; ++j) share.push_back((before + length[k] * j / n) / total);
-        before += length[k];
-      }
+      share = chain_shares(chain);
       break;
     }
+    if (!share.empty() && !plan.tapered && even_sides)
+      for (const auto& chain : chains) {
+        if (!bounds_a_neighbour(chain)) continue;
+        const auto at = chain_shares(chain);
+        bool same = true;
+        for (std::size_t k = 0; k < at.size() && same; ++k) same = std::abs(at[k] - share[k]) < 1e-9;
+        if (!same) {
+          share_by_side();
+          break;
+        }
+      }
   }
   if (share.empty())
     for (int k = 0; k <= layers; ++k) share.push_back(double(k) / layers);
@@ -1468,7 +1478,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const double t = share[k];
     for (std::size_t i = 0; i < n; ++i) {
       const auto& p = source.nodes[i];
-      MeshPoint q{p[0] + t * (top[i][0] - p[0]), p[1] + t * (top[i][1] - p[1]), p[2] + t * (top[i][2] - p[2])};
+      const double u = node_share.empty() || plan.curved_target ? t : node_share[i][k];
+      MeshPoint q{p[0] + u * (top[i][0] - p[0]), p[1] + u * (top[i][1] - p[1]), p[2] + u * (top[i][2] - p[2])};
       if (plan.curved_target) {
         const double s = k == layers ? ways[i] : node_share.empty() ? along_sweep(ways[i], t) : node_share[i][k] * ways[i];
         q = {p[0] + s * d.X(), p[1] + s * d.Y(), p[2] + s * d.Z()};

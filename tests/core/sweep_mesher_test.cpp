@@ -63,13 +63,25 @@ Model imported_and_cut(const Model& model, const std::string& webcut) {
   return s.model();
 }
 
-// A shared part imported, cut with each of `webcuts`, imprinted and merged, as a journal would.
+// Each of `webcuts` run in `s`, then imprint and merge, as a journal would.
+void cut_and_merge(Session& s, const std::vector<std::string>& webcuts) {
+  for (const auto& c : webcuts) s.execute(c);
+  for (const char* c : {"imprint volume all", "merge volume all"}) s.execute(c);
+}
+
+// A shared part imported, cut with each of `webcuts`, imprinted and merged.
 Model shared_part_cut(const std::string& path, const std::vector<std::string>& webcuts) {
   Session s;
   s.execute("import \"" + path + "\"");
-  for (const auto& c : webcuts) s.execute(c);
-  for (const char* c : {"imprint volume all", "merge volume all"}) s.execute(c);
+  cut_and_merge(s, webcuts);
   return s.model();
+}
+
+// The ID of a volume of `model` whose centroid's z is beyond `z` (below it when `below`), or 0.
+int volume_past(const Model& model, double z, bool below) {
+  for (const auto& v : model.volumes())
+    if (below ? v.centroid[2] < z : v.centroid[2] > z) return v.id;
+  return 0;
 }
 
 // The demo's decomposition: the two-hole block cut between its holes, imprinted and merged.
@@ -95,6 +107,18 @@ void expect_conformal_and_closed(const MeshResult& r) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   EXPECT_EQ(r.open_edges, 0);
   for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
+}
+
+// `model` meshed at `size`: `volumes` volumes, each swept or mapped, meeting conformally in a
+// closed mesh.
+MeshResult all_swept(const Model& model, double size, std::size_t volumes) {
+  MeshOptions o;
+  o.size = size;
+  auto r = mesh_model(model, o);
+  EXPECT_EQ(r.volumes.size(), volumes);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  expect_conformal_and_closed(r);
+  return r;
 }
 
 fs::path temp_file(const std::string& name) {
@@ -905,13 +929,9 @@ TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem)
   s.execute("import \"" + step.string() + "\"");
   fs::remove(step);
   s.execute("webcut volume all with plane zplane offset 6");
-  int lower = 0;
-  for (const auto& v : s.model().volumes())
-    if (v.centroid[2] < 6) lower = v.id;
+  const int lower = volume_past(s.model(), 6, true);
   ASSERT_NE(lower, 0);
-  for (const std::string& c : {"webcut volume " + std::to_string(lower) + " with plane xplane offset 20",
-                               std::string("imprint volume all"), std::string("merge volume all")})
-    s.execute(c);
+  cut_and_merge(s, {"webcut volume " + std::to_string(lower) + " with plane xplane offset 20"});
   MeshOptions o;
   o.size = 1;
   const auto r = mesh_model(s.model(), o);
@@ -1038,12 +1058,7 @@ TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
                                std::string("merge volume all")})
     s.execute(c);
   fs::remove(step);
-  MeshOptions o;
-  o.size = 1.5;
-  const auto r = mesh_model(s.model(), o);
-  ASSERT_EQ(r.volumes.size(), 6u);
-  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  expect_conformal_and_closed(r);
+  const auto r = all_swept(s.model(), 1.5, 6);
   double volume = 0;
   for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
   const double exact = 40 * 30 * 8 - M_PI * 4 * 30 + 10 * 6 * 6 + 6 * 30 * 6;
@@ -1124,6 +1139,24 @@ TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
   expect_two_swept_along_their_bores(r);
   for (const auto& v : r.volumes) EXPECT_NEAR(v.verdict.direction[2], -1, 1e-9);  // down the bores
   expect_conformal_and_closed(r);
+}
+
+TEST(SweepMesher, ASlabBetweenTwoOthersCutAtDifferentPlacesMeetsBothAlongItsSides) {
+  // A 2 x 1 x 3 brick cut into three slabs; the bottom one cut again at x = 0.3, the top one at
+  // x = -0.3. The middle slab, swept along x, has its sides split by both cuts: the sides on the
+  // bottom place their nodes by the bottom pieces' intervals, the sides on the top by the top
+  // pieces', so each node takes its share of the way from the sides (uneven: the interval
+  // assignment gives the pieces 14 and 6, not 13 and 7). Before, one side placed the layers and
+  // the other face cracked.
+  Session s;
+  s.execute("brick x 2 y 1 z 3");
+  s.execute("webcut volume all with plane zplane offset -0.5");
+  s.execute("webcut volume all with plane zplane offset 0.5");
+  const int below = volume_past(s.model(), -0.5, true), above = volume_past(s.model(), 0.5, false);
+  ASSERT_TRUE(below && above);
+  cut_and_merge(s, {"webcut volume " + std::to_string(below) + " with plane xplane offset 0.3",
+                    "webcut volume " + std::to_string(above) + " with plane xplane offset -0.3"});
+  EXPECT_GT(all_swept(s.model(), 0.1, 5).quality.min, 0.9);
 }
 
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
