@@ -1175,6 +1175,35 @@ std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
   return DropOntoPlane{{plan.direction.X(), plan.direction.Y(), plan.direction.Z()}, {n.X(), n.Y(), n.Z()}, n.XYZ().Dot(plane->Location().XYZ())};
 }
 
+// The shares of the way (0 to 1, `layers` steps) of the nodes of `mesh`, a face's mesh, up the
+// column of its edges that rises from `from` along `d` over `height`; nothing when no node of it
+// is at `from`, or its edges there do not rise `layers` steps to the far end.
+std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const MeshPoint& from, const gp_Dir& d, int layers,
+                                                 double height, double tolerance) {
+  auto distance = [](const MeshPoint& a, const MeshPoint& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); };
+  int at = -1;
+  for (int i = 0; i < int(mesh.nodes.size()); ++i)
+    if (distance(mesh.nodes[i], from) <= tolerance) at = i;
+  if (at < 0) return std::nullopt;
+  const auto next_to = edge_neighbours(mesh.nodes.size(), mesh.quads);
+  auto rise = [&](int a, int b) {
+    const auto &p = mesh.nodes[a], &q = mesh.nodes[b];
+    return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
+  };
+  std::vector<double> shares{0.0};
+  for (int k = 0; k < layers; ++k) {
+    int up = -1;
+    for (int j : next_to[at])
+      if (rise(at, j) > 0.7 && (up < 0 || rise(at, j) > rise(at, up))) up = j;
+    if (up < 0) return std::nullopt;
+    at = up;
+    const auto& q = mesh.nodes[at];
+    shares.push_back(((q[0] - from[0]) * d.X() + (q[1] - from[1]) * d.Y() + (q[2] - from[2]) * d.Z()) / height);
+  }
+  if (std::abs(shares.back() - 1) * std::abs(height) > tolerance) return std::nullopt;
+  return shares;
+}
+
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
   const auto next_to = edge_neighbours(n, mesh.quads);
@@ -1387,6 +1416,50 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       std::vector<std::pair<double, const std::vector<double>*>> weighted;
       for (const auto& [v, at] : side_shares) weighted.push_back({1 / std::max(p.SquareDistance(v), 1e-300), &at});
       blend(node_share[i], weighted);
+    }
+  }
+  // A linking face that a volume meshed before as its end (a neighbour swept across this one)
+  // has its nodes where that mesh put them: a boundary node on it follows the column of that
+  // mesh rising from it, where that differs from the share it has, and then the inner nodes
+  // follow the boundary nodes' shares by the inverse square of distance (a brick's two halves'
+  // tops, one swept onto the face between them, the other across it along its own split side:
+  // cracked before along that face).
+  if (!plan.curved_target && !plan.tapered && !plan.axis) {
+    std::vector<std::vector<double>> walked(n);
+    bool differs = false;
+    for (const auto& seg : source.boundary) {
+      const TopoDS_Face face = linking_face(seg.edge);
+      const auto it = face.IsNull() ? meshed.end() : meshed.find(face.TShape().get());
+      if (it == meshed.end()) continue;
+      for (int node : {seg.a, seg.b}) {
+        if (!walked[node].empty()) continue;
+        auto column = rising_column(it->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
+        if (!column) continue;
+        const auto& now = node_share.empty() ? share : node_share[node];
+        for (int k = 0; k <= layers; ++k) differs |= std::abs((*column)[k] - now[k]) * std::abs(h) > merger.tolerance();
+        walked[node] = std::move(*column);
+      }
+    }
+    if (differs) {
+      if (node_share.empty()) node_share.assign(n, share);
+      for (std::size_t i = 0; i < n; ++i)
+        if (!walked[i].empty()) node_share[i] = walked[i];
+      std::vector<int> edge_nodes;
+      for (std::size_t i = 0; i < n; ++i)
+        if (fixed[i]) edge_nodes.push_back(int(i));
+      for (std::size_t i = 0; i < n; ++i) {
+        if (fixed[i]) continue;
+        std::vector<double> blended(layers + 1, 0.0);
+        double total = 0;
+        for (int b : edge_nodes) {
+          const auto &p = source.nodes[i], &q = source.nodes[b];
+          const double w = 1 / std::max((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]), 1e-300);
+          total += w;
+          for (int k = 0; k <= layers; ++k) blended[k] += w * node_share[b][k];
+        }
+        for (auto& x : blended) x /= total;
+        node_share[i] = std::move(blended);
+      }
     }
   }
   // How far along the sweep a node whose whole way is `way` is at layer share t.

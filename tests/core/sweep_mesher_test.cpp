@@ -1159,6 +1159,20 @@ TEST(SweepMesher, ASlabBetweenTwoOthersCutAtDifferentPlacesMeetsBothAlongItsSide
   EXPECT_GT(all_swept(s.model(), 0.1, 5).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASweepAcrossAFaceItsNeighbourMeshedAsItsEndFollowsThatFacesNodes) {
+  // A 4 x 3 x 2 brick cut in two at x = -0.06, both halves at z = -0.14, one quarter again at
+  // y = -0.37. A half's top sweeps along x onto the face between the halves; the other half's top,
+  // whose bottom the cut quarter splits, sweeps along y with that face as its side: its nodes
+  // there are where the first's end put them (rows placed by its split side), and the second
+  // follows them up that face. Before, it took its layers from its own split side: cracked there
+  // (1 nonconformal surface).
+  Session s;
+  s.execute("brick x 4 y 3 z 2");
+  cut_and_merge(s, {"webcut volume 1 with plane xplane offset -0.06", "webcut volume all with plane zplane offset -0.14",
+                    "webcut volume 3 with plane yplane offset -0.37"});
+  EXPECT_GT(all_swept(s.model(), 0.25, 5).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
