@@ -1225,8 +1225,8 @@ void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::v
 
 VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
                         const std::unordered_set<const TopoDS_TShape*>& shared_edges,
-                        NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, double& surface_seconds,
-                        bool rings) {
+                        NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, EndMeshes& side_meshes,
+                        double& surface_seconds, bool rings) {
   const auto start = std::chrono::steady_clock::now();
   const bool ends_fresh = std::none_of(plan.sources.begin(), plan.sources.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); }) &&
                           std::none_of(plan.targets.begin(), plan.targets.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
@@ -1418,9 +1418,9 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       blend(node_share[i], weighted);
     }
   }
-  // A linking face that a volume meshed before as its end (a neighbour swept across this one)
-  // has its nodes where that mesh put them: a boundary node on it follows the column of that
-  // mesh rising from it, where that differs from the share it has, and then the inner nodes
+  // A linking face that a volume meshed before (as its end: a neighbour swept across this one;
+  // or as its side too) has its nodes where that mesh put them: a boundary node on it follows
+  // the column of that mesh rising from it, where that differs from the share it has, and then the inner nodes
   // follow the boundary nodes' shares by the inverse square of distance (a brick's two halves'
   // tops, one swept onto the face between them, the other across it along its own split side:
   // cracked before along that face).
@@ -1429,11 +1429,14 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     bool differs = false;
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
-      const auto it = face.IsNull() ? meshed.end() : meshed.find(face.TShape().get());
-      if (it == meshed.end()) continue;
+      if (face.IsNull()) continue;
+      const QuadMesh* there = nullptr;
+      for (const EndMeshes* meshes : {&meshed, &side_meshes})
+        if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
+      if (!there) continue;
       for (int node : {seg.a, seg.b}) {
         if (!walked[node].empty()) continue;
-        auto column = rising_column(it->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
+        auto column = rising_column(*there, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
         if (!column) continue;
         const auto& now = node_share.empty() ? share : node_share[node];
         for (int k = 0; k <= layers; ++k) differs |= std::abs((*column)[k] - now[k]) * std::abs(h) > merger.tolerance();
@@ -1695,6 +1698,24 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       if (side >= 0 && surface != 0) vm.sides[surface].push_back({hex, side});
     }
   }
+  // Each linking face's quads, for the volumes after that have it as a side too (their layers
+  // then follow its nodes up it).
+  for (const auto& f : linking) {
+    const auto sides = vm.sides.find(ids.id(EntityKind::Surface, f));
+    if (sides == vm.sides.end() || side_meshes.count(f.TShape().get())) continue;
+    QuadMesh m;
+    std::map<int, int> renumber;
+    for (const auto& side : sides->second) {
+      std::array<int, 4> q = hex_side_nodes(vm.hexes[side.hex], side.side);
+      for (int& k : q) {
+        const auto [at, fresh] = renumber.try_emplace(k, int(m.nodes.size()));
+        if (fresh) m.nodes.push_back(nodes[k]);
+        k = at->second;
+      }
+      m.quads.push_back(q);
+    }
+    side_meshes[f.TShape().get()] = std::move(m);
+  }
   return vm;
 }
 
@@ -1800,7 +1821,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   NodeMerger merger(std::max(1e-9, 1e-7 * diagonal));
   std::map<int, std::vector<HexSide>> sides;
   std::map<int, int> surface_volumes;  // surface id -> volumes meshed that bound it
-  EndMeshes meshed;
+  EndMeshes meshed, side_meshes;  // the end faces' meshes, and the linking faces'
   // Volumes are meshed outward from the first: next, the one with most end faces already meshed
   // (then the first in the model), so that a face between two volumes is meshed once and carried
   // through (a slab between two others, meshed after both, would have two meshes to match).
@@ -1853,7 +1874,8 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       // left out; the others are still meshed.
       VolumeMesh vm;
       try {
-        vm = sweep_volume(plan, v.solid, impl.ids, intervals, shared_edges, merger, r.mesh.nodes, meshed, r.seconds_surfaces, options.rings);
+        vm = sweep_volume(plan, v.solid, impl.ids, intervals, shared_edges, merger, r.mesh.nodes, meshed, side_meshes,
+                          r.seconds_surfaces, options.rings);
       } catch (const ModelError& e) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: " + e.what();

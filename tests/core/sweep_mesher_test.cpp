@@ -77,6 +77,14 @@ Model shared_part_cut(const std::string& path, const std::vector<std::string>& w
   return s.model();
 }
 
+// A brick (`brick`: its command's arguments) cut with each of `webcuts`, imprinted and merged.
+Model brick_cut(const std::string& brick, const std::vector<std::string>& webcuts) {
+  Session s;
+  s.execute("brick " + brick);
+  cut_and_merge(s, webcuts);
+  return s.model();
+}
+
 // The ID of a volume of `model` whose centroid's z is beyond `z` (below it when `below`), or 0.
 int volume_past(const Model& model, double z, bool below) {
   for (const auto& v : model.volumes())
@@ -1166,11 +1174,20 @@ TEST(SweepMesher, ASweepAcrossAFaceItsNeighbourMeshedAsItsEndFollowsThatFacesNod
   // there are where the first's end put them (rows placed by its split side), and the second
   // follows them up that face. Before, it took its layers from its own split side: cracked there
   // (1 nonconformal surface).
-  Session s;
-  s.execute("brick x 4 y 3 z 2");
-  cut_and_merge(s, {"webcut volume 1 with plane xplane offset -0.06", "webcut volume all with plane zplane offset -0.14",
-                    "webcut volume 3 with plane yplane offset -0.37"});
-  EXPECT_GT(all_swept(s.model(), 0.25, 5).quality.min, 0.9);
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane xplane offset -0.06", "webcut volume all with plane zplane offset -0.14",
+                                              "webcut volume 3 with plane yplane offset -0.37"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.9);
+}
+
+TEST(SweepMesher, ASweepAlongAFaceItsNeighbourHasAsASideFollowsThatFacesNodes) {
+  // A 4 x 3 x 2 brick cut at y = 0.37, one part again at x = -1.06 and its end block at z = 0.65.
+  // The part left whole sweeps along x, its layers placed where the cut at x = -1.06 splits its
+  // side; the block beside it beyond that cut sweeps along z, the face between them a side of
+  // both: its nodes up that face follow the whole part's mesh of it. Before, they followed its
+  // own sides' intervals there: cracked (1 nonconformal surface).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane yplane offset 0.37", "webcut volume 1 with plane xplane offset -1.06",
+                                              "webcut volume 1 with plane zplane offset 0.65"});
+  EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.75);
 }
 
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
