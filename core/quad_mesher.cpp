@@ -23,14 +23,15 @@
 #include "core/model.hpp"
 
 namespace hexpen::core {
-namespace {
-
-constexpr double kMaxTurnPerInterval = M_PI / 6;  // 30 degrees: 12 intervals round a hole
 
 gp_Pnt edge_midpoint(const TopoDS_Edge& e) {
   BRepAdaptor_Curve c(e);
   return c.Value((c.FirstParameter() + c.LastParameter()) / 2);
 }
+
+namespace {
+
+constexpr double kMaxTurnPerInterval = M_PI / 6;  // 30 degrees: 12 intervals round a hole
 
 // The point halfway along `edge` (by arc length) between two points on it; on a closed edge, along
 // the shorter way round.

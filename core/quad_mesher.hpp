@@ -43,6 +43,9 @@ int edge_intervals(const TopoDS_Edge& edge, double size);
 // vertices) to the other end; empty if OpenCASCADE cannot space them.
 std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from);
 
+// The point of the edge halfway through its parameter range.
+gp_Pnt edge_midpoint(const TopoDS_Edge& e);
+
 // A wire's boundary nodes in the face's order round it, each edge split by its intervals: each
 // node once (the first of each edge's), and the edge of the segment from each node to the next.
 struct WireNodes {

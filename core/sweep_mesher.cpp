@@ -857,12 +857,41 @@ QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int 
   return part;
 }
 
-SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Intervals& intervals, double tolerance, EndMeshes& meshed,
-                       bool rings) {
+// Curves of `solid` across a straight sweep part of the way along it whose shadow on the source
+// lies on its outline (a neighbour's edge imprinted on a side: the row of nodes along it starts
+// at the source), each carried onto the source's plane.
+std::vector<TopoDS_Edge> rows_on_sides(const SweepPlan& plan, const TopoDS_Shape& solid, double tolerance) {
+  std::vector<TopoDS_Edge> rows;
+  if (plan.tapered || plan.axis || plan.curved_target || plan.sources.size() != 1) return rows;
+  const double base = level(plan.sources[0], plan.direction), h = plan.verdict.height;
+  TopTools_IndexedMapOfShape on_ends;
+  for (const auto* ends : {&plan.sources, &plan.targets})
+    for (const auto& f : *ends) TopExp::MapShapes(f, TopAbs_EDGE, on_ends);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(solid, TopAbs_EDGE, edges);
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+    if (on_ends.Contains(e) || BRep_Tool::Degenerated(e)) continue;
+    const double a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ().Dot(plan.direction.XYZ()) - base;
+    const double b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ().Dot(plan.direction.XYZ()) - base;
+    const double mid = edge_midpoint(e).XYZ().Dot(plan.direction.XYZ()) - base;
+    if (std::abs(a - b) > tolerance || std::abs(a - mid) > tolerance || std::min(std::abs(a), std::abs(a - h)) <= tolerance) continue;
+    gp_Trsf down;
+    down.SetTranslation(-gp_Vec(plan.direction) * a);
+    const TopoDS_Edge flat = TopoDS::Edge(BRepBuilderAPI_Transform(e, down, true).Shape());
+    if (BRepClass_FaceClassifier(plan.sources[0], edge_midpoint(flat), tolerance).State() == TopAbs_ON) rows.push_back(flat);
+  }
+  return rows;
+}
+
+SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
+                       double tolerance, EndMeshes& meshed, bool rings) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
   const std::string name = surface_name(ids, plan.sources[0]);
   const gp_Vec up = gp_Vec(plan.direction) * plan.verdict.height;
   SourceMesh out;
+  // A source not meshed before is split where rows of nodes along its sides start.
+  const auto rows = meshed.count(plan.sources[0].TShape().get()) ? std::vector<TopoDS_Edge>{} : rows_on_sides(plan, solid, tolerance);
   // Remembers the mesh on each end face for the volumes still to come.
   auto remember = [&] {
     for (const auto& f : plan.sources)
@@ -870,7 +899,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     for (const auto& f : plan.targets)
       meshed[f.TShape().get()] = quads_on(out.mesh, out.target_surface, ids.id(EntityKind::Surface, f), up);
   };
-  if (plan.sources.size() == 1 && plan.targets.size() == 1) {
+  if (plan.sources.size() == 1 && plan.targets.size() == 1 && rows.empty()) {
     const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
     if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
       out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));
@@ -920,6 +949,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const EntityIds& ids, const Interv
     } else {
       for (const auto& f : plan.targets) tools.Append(moved.emplace_back(f, down, true).Shape());
     }
+    for (const auto& row : rows) tools.Append(row);
     BRepAlgoAPI_Splitter splitter;
     splitter.SetArguments(objects);
     splitter.SetTools(tools);
@@ -1230,7 +1260,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   const auto start = std::chrono::steady_clock::now();
   const bool ends_fresh = std::none_of(plan.sources.begin(), plan.sources.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); }) &&
                           std::none_of(plan.targets.begin(), plan.targets.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
-  SourceMesh end = source_mesh(plan, ids, intervals, merger.tolerance(), meshed, rings);
+  SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
   for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;

@@ -1190,6 +1190,18 @@ TEST(SweepMesher, ASweepAlongAFaceItsNeighbourHasAsASideFollowsThatFacesNodes) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.75);
 }
 
+TEST(SweepMesher, ARowOfNodesAlongPartOfASideStartsAtTheSource) {
+  // A 4 x 3 x 2 brick cut at y = 0.08, one part again at x = 0.66 and its end block at z = -0.2.
+  // The part left whole sweeps along x; the end blocks' common edge, imprinted on its side from
+  // x = 0.66 on, needs a row of its nodes along it, and that row starts at the source: the
+  // source's edge is split where the row meets it, as the many-to-one sweep beside it splits
+  // its own. Before, the source's nodes were even along that edge: cracked (3 nonconformal
+  // surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane yplane offset 0.08", "webcut volume 1 with plane xplane offset 0.66",
+                                              "webcut volume 3 with plane zplane offset -0.2"});
+  EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
