@@ -890,8 +890,22 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   const std::string name = surface_name(ids, plan.sources[0]);
   const gp_Vec up = gp_Vec(plan.direction) * plan.verdict.height;
   SourceMesh out;
-  // A source not meshed before is split where rows of nodes along its sides start.
-  const auto rows = meshed.count(plan.sources[0].TShape().get()) ? std::vector<TopoDS_Edge>{} : rows_on_sides(plan, solid, tolerance);
+  // A source not meshed before is split where rows of nodes along its sides start: along a
+  // neighbour's edge part of the way up a side, or from a vertex of the target's outline that
+  // the source's lacks (the target moved down splits it then, as in a many-to-one sweep).
+  const bool fresh = !meshed.count(plan.sources[0].TShape().get());
+  const auto rows = fresh ? rows_on_sides(plan, solid, tolerance) : std::vector<TopoDS_Edge>{};
+  bool target_has_more = false;
+  if (fresh && plan.sources.size() == 1 && plan.targets.size() == 1 && !plan.tapered && !plan.axis && !plan.curved_target) {
+    TopTools_IndexedMapOfShape below;
+    TopExp::MapShapes(plan.sources[0], TopAbs_VERTEX, below);
+    for (TopExp_Explorer ex(plan.targets[0], TopAbs_VERTEX); ex.More() && !target_has_more; ex.Next()) {
+      const gp_Pnt p = BRep_Tool::Pnt(TopoDS::Vertex(ex.Current())).Translated(-up);
+      bool matched = false;
+      for (int i = 1; i <= below.Extent() && !matched; ++i) matched = BRep_Tool::Pnt(TopoDS::Vertex(below(i))).Distance(p) <= tolerance;
+      target_has_more = !matched;
+    }
+  }
   // Remembers the mesh on each end face for the volumes still to come.
   auto remember = [&] {
     for (const auto& f : plan.sources)
@@ -899,7 +913,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     for (const auto& f : plan.targets)
       meshed[f.TShape().get()] = quads_on(out.mesh, out.target_surface, ids.id(EntityKind::Surface, f), up);
   };
-  if (plan.sources.size() == 1 && plan.targets.size() == 1 && rows.empty()) {
+  if (plan.sources.size() == 1 && plan.targets.size() == 1 && rows.empty() && !target_has_more) {
     const TopoDS_Face &source = plan.sources[0], &target = plan.targets[0];
     if (const auto it = meshed.find(source.TShape().get()); it != meshed.end())
       out.mesh = reused_mesh(it->second, source, gp_Vec(0, 0, 0));

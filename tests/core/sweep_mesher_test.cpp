@@ -1202,6 +1202,17 @@ TEST(SweepMesher, ARowOfNodesAlongPartOfASideStartsAtTheSource) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASweepWhoseTargetsOutlineHasAVertexMoreSplitsItsSourceThere) {
+  // A 4 x 3 x 2 brick cut in four at x = 0 and y = -0.78, one quarter again at z = 0.61. The two
+  // quarters at x < 0 sweep along x: one onto the cut quarter's two faces (many-to-one, its
+  // source split at z = 0.61), the other onto a face whose outline has the cut's vertex on the
+  // side the two share. That one's source is split there too, as by a target of several faces.
+  // Before, its nodes along that side were even: cracked (3 nonconformal surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane xplane offset 0", "webcut volume all with plane yplane offset -0.78",
+                                              "webcut volume 2 with plane zplane offset 0.61"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
