@@ -1272,6 +1272,12 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
                         NodeMerger& merger, std::vector<MeshPoint>& nodes, EndMeshes& meshed, EndMeshes& side_meshes,
                         double& surface_seconds, bool rings) {
   const auto start = std::chrono::steady_clock::now();
+  // An end that a volume meshed before has as its side carries that volume's quads: a straight
+  // sweep takes them as it takes a neighbour's end.
+  if (!plan.tapered && !plan.axis)
+    for (const auto* ends : {&plan.sources, &plan.targets})
+      for (const auto& f : *ends)
+        if (const auto it = side_meshes.find(f.TShape().get()); it != side_meshes.end()) meshed.try_emplace(f.TShape().get(), it->second);
   const bool ends_fresh = std::none_of(plan.sources.begin(), plan.sources.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); }) &&
                           std::none_of(plan.targets.begin(), plan.targets.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
   SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.tolerance(), meshed, rings);

@@ -1213,6 +1213,16 @@ TEST(SweepMesher, ASweepWhoseTargetsOutlineHasAVertexMoreSplitsItsSourceThere) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASweepOntoAFaceItsNeighbourHasAsASideTakesThatFacesMesh) {
+  // A 4 x 3 x 2 brick's end slab cut off at x = -1.48, the slab cut at y = -0.96 and one part at
+  // z = -0.52. The rest of the brick sweeps along y, the slab's faces against it its sides; the
+  // blocks of the slab sweep along x onto those faces and take the quads there. Before, one
+  // meshed its source afresh: cracked (1 nonconformal surface).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane xplane offset -1.48", "webcut volume 1 with plane yplane offset -0.96",
+                                              "webcut volume 1 with plane zplane offset -0.52"});
+  EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
