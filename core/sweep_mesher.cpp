@@ -1894,19 +1894,35 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // faces: a many-to-one sweep lays its ends' meshes from its own pieces, which its one-to-one
   // neighbours then take (the other way, a neighbour's mesh on a face cut into pieces cannot be
   // taken).
-  auto priority = [&](const SweepPlan& p) {
-    int ready = 0;
-    for (const auto* ends : {&p.sources, &p.targets})
-      for (const auto& f : *ends) ready += int(meshed.count(f.TShape().get()));
-    return std::make_tuple(ready, p.curved_target && p.targets.size() > 1, p.sources.size() + p.targets.size());
-  };
+  // And a volume waits while an end of it is a side of another still to come: that one's
+  // layers will put rows of nodes across the face, which this one can take but not make.
+  std::vector<std::unordered_set<const TopoDS_TShape*>> sides_of(plans.size());
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    if (!plans[i].verdict.sweepable) continue;
+    std::unordered_set<const TopoDS_TShape*> ends;
+    for (const auto* list : {&plans[i].sources, &plans[i].targets})
+      for (const auto& f : *list) ends.insert(f.TShape().get());
+    for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
+      if (!ends.count(ex.Current().TShape().get())) sides_of[i].insert(ex.Current().TShape().get());
+  }
   std::vector<bool> done(plans.size(), false);
+  auto priority = [&](std::size_t i) {
+    const SweepPlan& p = plans[i];
+    int ready = 0, waits = 0;
+    for (const auto* ends : {&p.sources, &p.targets})
+      for (const auto& f : *ends) {
+        ready += int(meshed.count(f.TShape().get()));
+        for (std::size_t j = 0; j < plans.size(); ++j)
+          waits += int(j != i && !done[j] && sides_of[j].count(f.TShape().get()));
+      }
+    return std::make_tuple(ready, p.curved_target && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
+  };
   r.volumes.resize(plans.size());
   for (std::size_t step = 0; step < plans.size(); ++step) {
     std::size_t next = plans.size();
-    std::tuple<int, bool, std::size_t> best{-1, false, 0};
+    std::tuple<int, bool, int, std::size_t> best{-1, false, 0, 0};
     for (std::size_t i = 0; i < plans.size(); ++i)
-      if (!done[i] && plans[i].verdict.sweepable && priority(plans[i]) > best) next = i, best = priority(plans[i]);
+      if (!done[i] && plans[i].verdict.sweepable && (next == plans.size() || priority(i) > best)) next = i, best = priority(i);
     if (next == plans.size())  // the unsweepable ones, in order
       next = std::size_t(std::find(done.begin(), done.end(), false) - done.begin());
     done[next] = true;

@@ -1223,6 +1223,17 @@ TEST(SweepMesher, ASweepOntoAFaceItsNeighbourHasAsASideTakesThatFacesMesh) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
 }
 
+TEST(SweepMesher, AVolumeWaitsWhileItsEndIsASideOfANeighbourStillToCome) {
+  // A 4 x 3 x 2 brick cut at x = 0.96, both parts at z = 0.73, one upper part at y = 0.81. A block
+  // sweeping along x onto a face that the block beside it will sweep along y across goes after
+  // that one: the face then has the rows of nodes that the sweep across it lays, and the sweep
+  // onto it takes them. Meshed the other way round, the face's free mesh had no rows to follow:
+  // cracked (1 nonconformal surface).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane xplane offset 0.96", "webcut volume all with plane zplane offset 0.73",
+                                              "webcut volume 2 with plane yplane offset 0.81"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
