@@ -1199,8 +1199,6 @@ double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const
   return longest;
 }
 
-// Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
-// `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
 // A sweep's end when it is one plane (one face or several) slanted to the sweep: where the
 // source's nodes are dropped along it.
 std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
@@ -1248,6 +1246,8 @@ std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const Mes
   return shares;
 }
 
+// Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
+// `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
   const auto next_to = edge_neighbours(n, mesh.quads);
@@ -1278,8 +1278,10 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     for (const auto* ends : {&plan.sources, &plan.targets})
       for (const auto& f : *ends)
         if (const auto it = side_meshes.find(f.TShape().get()); it != side_meshes.end()) meshed.try_emplace(f.TShape().get(), it->second);
-  const bool ends_fresh = std::none_of(plan.sources.begin(), plan.sources.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); }) &&
-                          std::none_of(plan.targets.begin(), plan.targets.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
+  auto none_meshed = [&](const std::vector<TopoDS_Face>& faces) {
+    return std::none_of(faces.begin(), faces.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
+  };
+  const bool ends_fresh = none_meshed(plan.sources) && none_meshed(plan.targets);
   SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   std::vector<bool> fixed(source.nodes.size(), false);
@@ -1470,10 +1472,10 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   // A linking face that a volume meshed before (as its end: a neighbour swept across this one;
   // or as its side too) has its nodes where that mesh put them: a boundary node on it follows
-  // the column of that mesh rising from it, where that differs from the share it has, and then the inner nodes
-  // follow the boundary nodes' shares by the inverse square of distance (a brick's two halves'
-  // tops, one swept onto the face between them, the other across it along its own split side:
-  // cracked before along that face).
+  // the column of that mesh rising from it, where that differs from the share it has, and then
+  // the inner nodes follow the boundary nodes' shares by the inverse square of distance (a
+  // brick's two halves' tops, one swept onto the face between them, the other across it along
+  // its own split side: cracked before along that face).
   if (!plan.curved_target && !plan.tapered && !plan.axis) {
     std::vector<std::vector<double>> walked(n);
     bool differs = false;
