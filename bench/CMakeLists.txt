@@ -43,3 +43,9 @@ add_test(NAME MeshQuality.EveryCaseMeshesAndReadsBackTheSame
 set_tests_properties(MeshQuality.EveryCaseMeshesAndReadsBackTheSame PROPERTIES
   LABELS "cli" SKIP_REGULAR_EXPRESSION "skipped, no shared data"
   ENVIRONMENT "HEXPEN_SHARED_DATA=${HEXPEN_SHARED_DATA}")
+
+# So do the random cuts: of seed 1's 110 journals hexpen accepts, 105 mesh conformally with no
+# hex under 0.5 (2026-12-18); fewer fails.
+add_test(NAME RandomCuts.MostDecompositionsOfABrickMeshConformally
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 150 105)
+set_tests_properties(RandomCuts.MostDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")
