@@ -92,6 +92,12 @@ std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std:
   return neighbours;
 }
 
+MeshPoint dropped(const DropOntoPlane& drop, const MeshPoint& p) {
+  const auto& [a, m, offset] = drop;
+  const double s = (offset - (m[0] * p[0] + m[1] * p[1] + m[2] * p[2])) / (m[0] * a[0] + m[1] * a[1] + m[2] * a[2]);
+  return MeshPoint{p[0] + s * a[0], p[1] + s * a[1], p[2] + s * a[2]};
+}
+
 int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                         const std::vector<bool>& fixed, const MeshPoint& normal, int passes, const DropOntoPlane* dropped) {
   const MeshPoint n = turning_normal(nodes, quads, normal);
@@ -108,11 +114,7 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   }
   // The best a dropped image can be is the cosine: the thresholds scale with it.
   const double lift_first = kLiftFirst * (dropped ? cosine : 1), square_enough = kSquareEnough * (dropped ? cosine : 1);
-  auto drop = [&](const MeshPoint& p) {
-    const auto& [a, m, offset] = *dropped;
-    const double s = (offset - (m[0] * p[0] + m[1] * p[1] + m[2] * p[2])) / (m[0] * a[0] + m[1] * a[1] + m[2] * a[2]);
-    return MeshPoint{p[0] + s * a[0], p[1] + s * a[1], p[2] + s * a[2]};
-  };
+  auto drop = [&](const MeshPoint& p) { return hexpen::core::dropped(*dropped, p); };
 
   std::vector<std::vector<int>> around(nodes.size());
   for (int qi = 0; qi < int(quads.size()); ++qi)

@@ -41,6 +41,9 @@ struct DropOntoPlane {
   double offset = 0;
 };
 
+// Where `p` lands, dropped so.
+MeshPoint dropped(const DropOntoPlane& drop, const MeshPoint& p);
+
 // `fixed[i]`: node i stays (boundary nodes). With `dropped`, each quad counts as the worse of
 // itself and its dropped image (that cosine times its corners' sines), so that the quads are
 // placed for the hexes at both ends of a sweep onto a slanted plane. Returns the number of

@@ -1217,17 +1217,18 @@ std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
   return DropOntoPlane{{plan.direction.X(), plan.direction.Y(), plan.direction.Z()}, {n.X(), n.Y(), n.Z()}, n.XYZ().Dot(plane->Location().XYZ())};
 }
 
-// The shares of the way (0 to 1, `layers` steps) of the nodes of `mesh`, a face's mesh, up the
-// column of its edges that rises from `from` along `d` over `height`; nothing when no node of it
-// is at `from`, or its edges there do not rise `layers` steps to the far end.
-std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const MeshPoint& from, const gp_Dir& d, int layers,
-                                                 double height, double tolerance) {
+// The shares of the way (0 to 1, `layers` steps) of the nodes of `mesh`, a face's mesh (`next_to`:
+// its edge_neighbours), up the column of its edges that rises from `from` along `d` over
+// `height`; nothing when no node of it is at `from`, or its edges there do not rise `layers`
+// steps to the far end.
+std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const std::vector<std::vector<int>>& next_to,
+                                                 const MeshPoint& from, const gp_Dir& d, int layers, double height,
+                                                 double tolerance) {
   auto distance = [](const MeshPoint& a, const MeshPoint& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); };
   int at = -1;
   for (int i = 0; i < int(mesh.nodes.size()); ++i)
     if (distance(mesh.nodes[i], from) <= tolerance) at = i;
   if (at < 0) return std::nullopt;
-  const auto next_to = edge_neighbours(mesh.nodes.size(), mesh.quads);
   auto rise = [&](int a, int b) {
     const auto &p = mesh.nodes[a], &q = mesh.nodes[b];
     return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
@@ -1294,12 +1295,9 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // 0.943).
   const auto slant = ends_fresh ? slanted_plane_end(plan) : std::nullopt;
   auto dropped_worst = [&] {
-    const auto& [along, n, offset] = *slant;
     std::vector<MeshPoint> image = end.mesh.nodes;
-    for (auto& p : image) {
-      const double t = (offset - (n[0] * p[0] + n[1] * p[1] + n[2] * p[2])) / (n[0] * along[0] + n[1] * along[1] + n[2] * along[2]);
-      for (int c = 0; c < 3; ++c) p[c] += t * along[c];
-    }
+    for (auto& p : image) p = dropped(*slant, p);
+    const auto& [along, n, offset] = *slant;
     return std::abs(n[0] * along[0] + n[1] * along[1] + n[2] * along[2]) * planar_quad_quality(image, end.mesh.quads, n).min;
   };
   if (slant && dropped_worst() < 0.5) {
@@ -1435,15 +1433,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // theirs in proportion to where it lies between them, so that it meets the nodes up that
   // face's sides; any other node, the sides' by the inverse square of its distance to each.
   std::vector<std::vector<double>> node_share;
+  // `out`: the mean of the weighted shares.
+  auto blend = [&](std::vector<double>& out, const std::vector<std::pair<double, const std::vector<double>*>>& weighted) {
+    out.assign(layers + 1, 0.0);
+    double total = 0;
+    for (const auto& [w, at] : weighted) total += w;
+    for (const auto& [w, at] : weighted)
+      for (int k = 0; k <= layers; ++k) out[k] += w / total * (*at)[k];
+  };
   if (!side_shares.empty()) {
     node_share.resize(n);
-    auto blend = [&](std::vector<double>& out, const std::vector<std::pair<double, const std::vector<double>*>>& weighted) {
-      out.assign(layers + 1, 0.0);
-      double total = 0;
-      for (const auto& [w, at] : weighted) total += w;
-      for (const auto& [w, at] : weighted)
-        for (int k = 0; k <= layers; ++k) out[k] += w / total * (*at)[k];
-    };
     auto side_at = [&](const gp_Pnt& p) -> const std::vector<double>* {
       for (const auto& [v, at] : side_shares)
         if (v.Distance(p) <= 10 * merger.tolerance()) return &at;
@@ -1478,6 +1477,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // its own split side: cracked before along that face).
   if (!plan.curved_target && !plan.tapered && !plan.axis) {
     std::vector<std::vector<double>> walked(n);
+    std::map<const QuadMesh*, std::vector<std::vector<int>>> next_to;  // each face mesh's, made once
     bool differs = false;
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
@@ -1486,9 +1486,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       for (const EndMeshes* meshes : {&meshed, &side_meshes})
         if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
       if (!there) continue;
+      auto [neighbours, fresh] = next_to.try_emplace(there);
+      if (fresh) neighbours->second = edge_neighbours(there->nodes.size(), there->quads);
       for (int node : {seg.a, seg.b}) {
         if (!walked[node].empty()) continue;
-        auto column = rising_column(*there, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
+        auto column = rising_column(*there, neighbours->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
         if (!column) continue;
         const auto& now = node_share.empty() ? share : node_share[node];
         for (int k = 0; k <= layers; ++k) differs |= std::abs((*column)[k] - now[k]) * std::abs(h) > merger.tolerance();
@@ -1504,16 +1506,13 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         if (fixed[i]) edge_nodes.push_back(int(i));
       for (std::size_t i = 0; i < n; ++i) {
         if (fixed[i]) continue;
-        std::vector<double> blended(layers + 1, 0.0);
-        double total = 0;
+        const gp_Pnt p(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]);
+        std::vector<std::pair<double, const std::vector<double>*>> weighted;
         for (int b : edge_nodes) {
-          const auto &p = source.nodes[i], &q = source.nodes[b];
-          const double w = 1 / std::max((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]), 1e-300);
-          total += w;
-          for (int k = 0; k <= layers; ++k) blended[k] += w * node_share[b][k];
+          const gp_Pnt q(source.nodes[b][0], source.nodes[b][1], source.nodes[b][2]);
+          weighted.push_back({1 / std::max(p.SquareDistance(q), 1e-300), &node_share[b]});
         }
-        for (auto& x : blended) x /= total;
-        node_share[i] = std::move(blended);
+        blend(node_share[i], weighted);
       }
     }
   }
@@ -1898,14 +1897,14 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // taken).
   // And a volume waits while an end of it is a side of another still to come: that one's
   // layers will put rows of nodes across the face, which this one can take but not make.
-  std::vector<std::unordered_set<const TopoDS_TShape*>> sides_of(plans.size());
+  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> side_of;  // face -> the plans it is a side of
   for (std::size_t i = 0; i < plans.size(); ++i) {
     if (!plans[i].verdict.sweepable) continue;
     std::unordered_set<const TopoDS_TShape*> ends;
     for (const auto* list : {&plans[i].sources, &plans[i].targets})
       for (const auto& f : *list) ends.insert(f.TShape().get());
     for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
-      if (!ends.count(ex.Current().TShape().get())) sides_of[i].insert(ex.Current().TShape().get());
+      if (!ends.count(ex.Current().TShape().get())) side_of[ex.Current().TShape().get()].push_back(i);
   }
   std::vector<bool> done(plans.size(), false);
   auto priority = [&](std::size_t i) {
@@ -1914,8 +1913,8 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     for (const auto* ends : {&p.sources, &p.targets})
       for (const auto& f : *ends) {
         ready += int(meshed.count(f.TShape().get()));
-        for (std::size_t j = 0; j < plans.size(); ++j)
-          waits += int(j != i && !done[j] && sides_of[j].count(f.TShape().get()));
+        if (const auto it = side_of.find(f.TShape().get()); it != side_of.end())
+          for (std::size_t j : it->second) waits += int(j != i && !done[j]);
       }
     return std::make_tuple(ready, p.curved_target && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
   };
