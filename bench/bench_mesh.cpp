@@ -40,6 +40,8 @@ const Model& decomposed_block() {
 void BM_MeshTwoHoleBlock(benchmark::State& state) {
   MeshOptions o;
   o.size = state.range(0) / 10.0;
+  // Built, and Gmsh loaded (about 0.2 s, once a process), before the clock starts.
+  mesh_model(decomposed_block(), MeshOptions{});
   double hexes = 0, seconds = 0, sweep_seconds = 0;
   for (auto _ : state) {
     const auto r = mesh_model(decomposed_block(), o);
@@ -68,7 +70,7 @@ const Model& sliced_plate() {
 void BM_MeshSlicedPlate(benchmark::State& state) {
   MeshOptions o;
   o.size = state.range(0) / 10.0;
-  sliced_plate();  // built before the clock starts
+  mesh_model(sliced_plate(), MeshOptions{});  // built, and Gmsh loaded, before the clock starts
   double hexes = 0, seconds = 0, surface_seconds = 0;
   int volumes = 0, unmet = 0, nonconformal = 0;
   for (auto _ : state) {
