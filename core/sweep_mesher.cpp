@@ -51,6 +51,7 @@
 #include "core/disk_mesh.hpp"
 #include "core/face_normal.hpp"
 #include "core/model_impl.hpp"
+#include "core/on_threads.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
 #include "core/ring_mesh.hpp"
@@ -714,7 +715,19 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   };
   QuadMesh split = first();
   const bool subdivided = split.subdivided;
-  candidates.push_back(rated(std::move(split)));
+  // The split mesh is smoothed on a thread of its own while the ring and the disk are made and
+  // smoothed on this one (no Gmsh in either): on the demo's block halves these two smoothings
+  // were half the meshing time.
+  std::optional<Candidate> ring, disk;
+  on_threads(2, [&](unsigned part) {
+    if (part == 1) {
+      candidates.push_back(rated(std::move(split)));
+      return;
+    }
+    if (rings)
+      if (auto m = ring_face_mesh(face, intervals)) ring = rated(std::move(*m));
+    if (auto m = disk_face_mesh(face, intervals)) disk = rated(std::move(*m));
+  });
   if (subdivided && candidates[0].second.min < 0.5) {
     try {
       candidates.push_back(rated(quad_mesh_face(face, intervals, name)));
@@ -738,9 +751,8 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
     }
   }
   if (submap) candidates.push_back(std::move(*submap));
-  if (rings)
-    if (auto ring = ring_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*ring)));
-  if (auto disk = disk_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*disk)));
+  for (auto* c : {&ring, &disk})
+    if (*c) candidates.push_back(std::move(**c));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
@@ -1788,28 +1800,40 @@ std::array<int, 4> sorted_key(std::array<int, 4> q) {
   return q;
 }
 
-// Edges of boundary hex faces (faces of one hex) that are not on exactly two of them. Sorted
-// vectors, not maps: this runs on every mesh (maps took 0.26 s of the 148k-hex demo's 0.70 s).
+// Positions 0..keys.size() - 1 ordered so that equal keys are next to each other: bucketed by
+// their first (least) node, a counting sort, then sorted within each bucket, which holds a few.
+template <class Key>
+std::vector<int> grouped_keys(const std::vector<Key>& keys, std::size_t node_count) {
+  std::vector<int> start(node_count + 1, 0), order(keys.size());
+  for (const auto& k : keys) ++start[k[0] + 1];
+  for (std::size_t n = 0; n < node_count; ++n) start[n + 1] += start[n];
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int i = 0; i < int(keys.size()); ++i) order[next[keys[i][0]]++] = i;
+  for (std::size_t n = 0; n < node_count; ++n)
+    std::sort(order.begin() + start[n], order.begin() + start[n + 1], [&](int a, int b) { return keys[a] < keys[b]; });
+  return order;
+}
+
+// Edges of boundary hex faces (faces of one hex) that are not on exactly two of them. Bucketed by
+// node, not a map nor one sort of all faces: this runs on every mesh (maps took 0.26 s of the
+// 148k-hex demo's 0.70 s, a sort of its 890k faces 0.14 s of 0.75 s).
 int open_boundary_edges(const HexMesh& mesh) {
-  std::vector<std::pair<std::array<int, 4>, std::array<int, 4>>> faces;  // (sorted key, nodes in order)
-  faces.reserve(6 * mesh.hexes.size());
+  std::vector<std::array<int, 4>> keys;
+  keys.reserve(6 * mesh.hexes.size());
   for (const auto& h : mesh.hexes)
-    for (int s = 0; s < 6; ++s) {
-      const auto q = hex_side_nodes(h, s);
-      faces.push_back({sorted_key(q), q});
-    }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::pair<int, int>> rim;
+    for (int s = 0; s < 6; ++s) keys.push_back(sorted_key(hex_side_nodes(h, s)));
+  const auto faces = grouped_keys(keys, mesh.nodes.size());
+  std::vector<std::array<int, 2>> rim;
   for (std::size_t i = 0, j = 0; i < faces.size(); i = j) {
-    while (j < faces.size() && faces[j].first == faces[i].first) ++j;
+    while (j < faces.size() && keys[faces[j]] == keys[faces[i]]) ++j;
     if (j - i != 1) continue;  // inside, or used three times (the conformity check's concern)
-    const auto& q = faces[i].second;
-    for (int k = 0; k < 4; ++k) rim.push_back(std::minmax(q[k], q[(k + 1) % 4]));
+    const auto q = hex_side_nodes(mesh.hexes[faces[i] / 6], faces[i] % 6);
+    for (int k = 0; k < 4; ++k) rim.push_back({std::min(q[k], q[(k + 1) % 4]), std::max(q[k], q[(k + 1) % 4])});
   }
-  std::sort(rim.begin(), rim.end());
+  const auto edges = grouped_keys(rim, mesh.nodes.size());
   int open = 0;
-  for (std::size_t i = 0, j = 0; i < rim.size(); i = j) {
-    while (j < rim.size() && rim[j] == rim[i]) ++j;
+  for (std::size_t i = 0, j = 0; i < edges.size(); i = j) {
+    while (j < edges.size() && rim[edges[j]] == rim[edges[i]]) ++j;
     open += j - i != 2;
   }
   return open;
