@@ -26,6 +26,13 @@ int Intervals::of(const std::vector<TopoDS_Edge>& edges) const {
 
 void Intervals::set(const TopoDS_Edge& edge, int intervals) { assigned_[edge.TShape().get()] = intervals; }
 
+const std::vector<gp_Pnt>* Intervals::nodes(const TopoDS_Edge& edge) const {
+  const auto it = placed_.find(edge.TShape().get());
+  return it != placed_.end() ? &it->second : nullptr;
+}
+
+void Intervals::place(const TopoDS_Edge& edge, std::vector<gp_Pnt> nodes) { placed_[edge.TShape().get()] = std::move(nodes); }
+
 namespace {
 
 // The constraints over numbered curves, each curve's length, own rule and fewest counts worked

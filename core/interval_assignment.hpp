@@ -6,6 +6,7 @@
 // core/quad_mesher.hpp: its length over the size, even, and enough for its turning).
 #include <TopoDS_Edge.hxx>
 #include <TopoDS_TShape.hxx>
+#include <gp_Pnt.hxx>
 
 #include <unordered_map>
 #include <vector>
@@ -21,10 +22,17 @@ class Intervals {
   int of(const TopoDS_Edge& edge) const;
   int of(const std::vector<TopoDS_Edge>& edges) const;  // summed
   void set(const TopoDS_Edge& edge, int intervals);
+  // Where the curve's nodes lie, its count + 1 of them from its first vertex (TopExp::FirstVertex)
+  // to its last, when they are not evenly spaced (a sweep carries a neighbour's nodes onto it,
+  // see place_carried_nodes in core/sweep_mesher.cpp); null when they are. Sweeps' layers follow
+  // them along their sides; the face meshers still space every curve's nodes evenly.
+  const std::vector<gp_Pnt>* nodes(const TopoDS_Edge& edge) const;
+  void place(const TopoDS_Edge& edge, std::vector<gp_Pnt> nodes);
 
  private:
   double size_;
   std::unordered_map<const TopoDS_TShape*, int> assigned_;
+  std::unordered_map<const TopoDS_TShape*, std::vector<gp_Pnt>> placed_;
 };
 
 // The curves of `a` together get as many segments as those of `b` (both sides non-empty: a

@@ -1368,7 +1368,9 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   auto bounds_a_neighbour = [&](const EdgeChain& chain) {
     return std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return shared_edges.count(e.TShape().get()); });
   };
-  // How far along a side chain its nodes are, 0 to 1, as its edges' intervals put them.
+  // How far along a side chain its nodes are, 0 to 1, as its edges' intervals put them (evenly,
+  // or where another sweep placed them: by their levels along this one).
+  const double base = level(plan.sources[0], plan.direction);
   auto chain_shares = [&](const EdgeChain& chain) {
     double total = 0;
     std::vector<double> length;
@@ -1377,14 +1379,22 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     double before = 0;
     for (std::size_t k = 0; k < chain.size(); ++k) {
       const int m = intervals.of(chain[k]);
-      for (int j = 1; j <= m; ++j) at.push_back((before + length[k] * j / m) / total);
+      std::vector<double> part;  // 0 to 1 along the edge, from its end nearer the source
+      if (const auto* placed = intervals.nodes(chain[k])) {
+        for (const auto& p : *placed) part.push_back(std::abs(p.XYZ().Dot(plan.direction.XYZ()) - base));
+        std::sort(part.begin(), part.end());
+        const double from = part.front(), span = std::max(part.back() - part.front(), 1e-300);
+        for (auto& x : part) x = (x - from) / span;
+      } else {
+        for (int j = 0; j <= m; ++j) part.push_back(double(j) / m);
+      }
+      for (std::size_t j = 1; j < part.size(); ++j) at.push_back((before + length[k] * part[j]) / total);
       before += length[k];
     }
     return at;
   };
   // Each side's shares by the vertex it leaves the source from (its first edge's vertex that
   // lies on the source), for the nodes' own shares below.
-  const double base = level(plan.sources[0], plan.direction);
   std::vector<std::pair<gp_Pnt, std::vector<double>>> side_shares;
   auto share_by_side = [&] {
     for (const auto& chain : chains) {
@@ -1460,15 +1470,40 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         if (v.Distance(p) <= 10 * merger.tolerance()) return &at;
       return nullptr;
     };
+    // From a vertex of an outline edge, away from that edge along the outline, to the first
+    // vertex a side leaves from (past vertices where none does: a neighbour's edge that ends on
+    // a linking face before the target), and the length walked past the first.
+    std::map<const TopoDS_TShape*, std::vector<TopoDS_Edge>> outline_at;  // vertex -> outline edges
+    for (const auto& seg : source.boundary) {
+      for (const TopoDS_Vertex& v : {TopExp::FirstVertex(seg.edge), TopExp::LastVertex(seg.edge)}) {
+        auto& list = outline_at[v.TShape().get()];
+        if (std::none_of(list.begin(), list.end(), [&](const TopoDS_Edge& x) { return x.IsSame(seg.edge); })) list.push_back(seg.edge);
+      }
+    }
+    auto side_from = [&](TopoDS_Vertex v, TopoDS_Edge e) -> std::pair<const std::vector<double>*, double> {
+      double walked = 0;
+      for (std::size_t step = 0; step <= source.boundary.size(); ++step) {
+        if (const auto* at = side_at(BRep_Tool::Pnt(v))) return {at, walked};
+        const auto& list = outline_at[v.TShape().get()];
+        if (list.size() != 2) break;
+        e = list[0].IsSame(e) ? list[1] : list[0];
+        walked += GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e));
+        const TopoDS_Vertex first = TopExp::FirstVertex(e);
+        v = first.IsSame(v) ? TopExp::LastVertex(e) : first;
+      }
+      return {nullptr, 0};
+    };
     std::vector<bool> done(n, false);
     for (const auto& seg : source.boundary) {
-      const gp_Pnt a = BRep_Tool::Pnt(TopExp::FirstVertex(seg.edge)), b = BRep_Tool::Pnt(TopExp::LastVertex(seg.edge));
-      const auto *sa = side_at(a), *sb = side_at(b);
+      const TopoDS_Vertex va = TopExp::FirstVertex(seg.edge), vb = TopExp::LastVertex(seg.edge);
+      const auto [sa, beyond_a] = side_from(va, seg.edge);
+      const auto [sb, beyond_b] = side_from(vb, seg.edge);
       if (!sa || !sb) continue;
+      const gp_Pnt a = BRep_Tool::Pnt(va), b = BRep_Tool::Pnt(vb);
       for (int node : {seg.a, seg.b}) {
         if (done[node]) continue;
         const gp_Pnt p(source.nodes[node][0], source.nodes[node][1], source.nodes[node][2]);
-        const double da = p.Distance(a), db = p.Distance(b);
+        const double da = p.Distance(a) + beyond_a, db = p.Distance(b) + beyond_b;
         blend(node_share[node], {{db / std::max(da + db, 1e-300), sa}, {da / std::max(da + db, 1e-300), sb}});
         done[node] = true;
       }
@@ -1847,6 +1882,22 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
   return plan_sweep(v->solid, model.impl().ids, volume_id).verdict;
 }
 
+// A straight sweep's linking face's edges square to the sweep along `d` (both ends and the middle
+// at one level), by level: what the sweep carries from one level to the next.
+std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const TopoDS_Face& face, const gp_Dir& d, double tolerance) {
+  std::vector<std::pair<double, std::vector<TopoDS_Edge>>> levels;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e)) continue;
+    const double a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ().Dot(d.XYZ()), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ().Dot(d.XYZ());
+    if (std::abs(a - b) > tolerance || std::abs(a - edge_midpoint(e).XYZ().Dot(d.XYZ())) > tolerance) continue;
+    auto at = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return std::abs(l.first - a) <= tolerance; });
+    if (at == levels.end()) at = levels.insert(levels.end(), {a, {}});
+    if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
+  }
+  return levels;
+}
+
 // The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
 // sides as many intervals as one another; for a sweep from one face to one, each linking face
 // as many along its target edges as along its source edges (a tapered sweep's smaller end, a
@@ -1861,6 +1912,18 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     const TopoDS_Shape& solid = impl.volumes[i].solid;
     const auto chains = side_chains(solid, plan.sources, plan.targets);
     for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
+    // A straight sweep carries each linking face's edges square to it from level to level: as
+    // many at each (a face between two slabs, its far end split by a cut that stops there).
+    if (!plan.axis && !plan.tapered && !plan.curved_target) {
+      std::unordered_set<const TopoDS_TShape*> ends;
+      for (const auto* list : {&plan.sources, &plan.targets})
+        for (const auto& f : *list) ends.insert(f.TShape().get());
+      for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
+        if (ends.count(ex.Current().TShape().get())) continue;
+        const auto levels = edges_by_level(TopoDS::Face(ex.Current()), plan.direction, 10 * level_tolerance(solid));
+        for (std::size_t k = 1; k < levels.size(); ++k) constraints.push_back({levels[0].second, levels[k].second});
+      }
+    }
     if (plan.sources.size() != 1 || plan.targets.size() != 1 || plan.curved_target) continue;
     // A source face that submaps (its corners quarter turns: a rectangle, an L, a sector of a
     // ring) balances its opposite directions, and submaps instead of being paved.
@@ -1883,6 +1946,79 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   return intervals;
 }
 
+// Where straight sweeps put the nodes of curves square to them. Across a linking face a
+// straight sweep carries the nodes of the face's edges at one level (square to the sweep) to the
+// same places at every other level; so an edge at one level that spans a vertex of the edges at
+// another (a neighbour's cut reaching one side of the face only) has their nodes, unevenly
+// spaced, not its own even ones (a slab swept along y over a block swept along x, the slab's
+// front edge split by a cut below it: the block's far edge under the slab takes the cut's
+// nodes, and so do its layers). Repeated while it places more: a placed edge carries its nodes
+// across the next sweep's faces. An edge keeps the first nodes carried onto it.
+void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
+  auto nodes_of = [&](const TopoDS_Edge& e) {
+    if (const auto* placed = intervals.nodes(e)) return *placed;
+    return edge_points(e, intervals.of(e), TopExp::FirstVertex(e));
+  };
+  for (int pass = 0; pass < 4; ++pass) {
+    bool placed_any = false;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      const SweepPlan& plan = plans[i];
+      if (!plan.verdict.sweepable || plan.axis || plan.tapered || plan.curved_target) continue;
+      const gp_XYZ d = plan.direction.XYZ();
+      std::unordered_set<const TopoDS_TShape*> ends;
+      for (const auto* list : {&plan.sources, &plan.targets})
+        for (const auto& f : *list) ends.insert(f.TShape().get());
+      for (TopExp_Explorer fx(impl.volumes[i].solid, TopAbs_FACE); fx.More(); fx.Next()) {
+        if (ends.count(fx.Current().TShape().get())) continue;
+        const auto levels = edges_by_level(TopoDS::Face(fx.Current()), plan.direction, tolerance);
+        for (std::size_t from = 0; from < levels.size(); ++from) {
+          std::vector<gp_Pnt> carried;
+          for (std::size_t to = 0; to < levels.size(); ++to) {
+            if (to == from) continue;
+            const gp_Vec move(d * (levels[to].first - levels[from].first));
+            carried.clear();
+            for (const auto& e : levels[from].second)
+              for (const auto& p : nodes_of(e)) {
+                const gp_Pnt q = p.Translated(move);
+                if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
+              }
+            for (const auto& e : levels[to].second) {
+              if (intervals.nodes(e)) continue;
+              Bnd_Box box;
+              BRepBndLib::Add(e, box);
+              box.Enlarge(tolerance);
+              const BRepAdaptor_Curve curve(e);
+              std::vector<std::pair<double, gp_Pnt>> on;  // by parameter along e
+              for (const auto& q : carried) {
+                if (box.IsOut(q)) continue;
+                gp_Pnt foot;
+                double u = 0;
+                if (ShapeAnalysis_Curve().Project(curve, q, tolerance, foot, u, false) <= tolerance) on.emplace_back(u, q);
+              }
+              const int n = intervals.of(e);
+              if (int(on.size()) != n + 1) continue;
+              std::sort(on.begin(), on.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+              // From end to end: the carried nodes start and end at its vertices.
+              const gp_Pnt first = BRep_Tool::Pnt(TopExp::FirstVertex(e)), last = BRep_Tool::Pnt(TopExp::LastVertex(e));
+              if (on.front().second.Distance(first) > tolerance) std::reverse(on.begin(), on.end());
+              if (on.front().second.Distance(first) > tolerance || on.back().second.Distance(last) > tolerance) continue;
+              const auto even = edge_points(e, n, TopExp::FirstVertex(e));
+              bool uneven = even.size() != on.size();
+              for (std::size_t k = 0; k < on.size() && !uneven; ++k) uneven = on[k].second.Distance(even[k]) > tolerance;
+              if (!uneven) continue;
+              std::vector<gp_Pnt> nodes;
+              for (const auto& [u, q] : on) nodes.push_back(q);
+              intervals.place(e, std::move(nodes));
+              placed_any = true;
+            }
+          }
+        }
+      }
+    }
+    if (!placed_any) break;
+  }
+}
+
 MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (model.empty()) throw ModelError("mesh: the model has no volumes");
   const auto start = std::chrono::steady_clock::now();
@@ -1903,6 +2039,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   std::vector<SweepPlan> plans;
   for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
   Intervals intervals = model_intervals(impl, plans, r.size, r.unmet_interval_constraints);
+  place_carried_nodes(impl, plans, intervals, 10 * merger.tolerance());
   // Curves of more than one volume: where a neighbour's mesh meets this one's.
   std::unordered_set<const TopoDS_TShape*> shared_edges;
   {
@@ -1919,8 +2056,10 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // faces: a many-to-one sweep lays its ends' meshes from its own pieces, which its one-to-one
   // neighbours then take (the other way, a neighbour's mesh on a face cut into pieces cannot be
   // taken).
-  // And a volume waits while an end of it is a side of another still to come: that one's
-  // layers will put rows of nodes across the face, which this one can take but not make.
+  // But first, a volume waits while an end of it is a side of another still to come, however
+  // many of its ends are ready: that one's layers will put rows of nodes across the face, which
+  // this one can take but not make (a block swept onto two blocks' faces, one of them the side of
+  // a block swept across it: cracked where it went first, its other end being ready).
   std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> side_of;  // face -> the plans it is a side of
   for (std::size_t i = 0; i < plans.size(); ++i) {
     if (!plans[i].verdict.sweepable) continue;
@@ -1940,12 +2079,12 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         if (const auto it = side_of.find(f.TShape().get()); it != side_of.end())
           for (std::size_t j : it->second) waits += int(j != i && !done[j]);
       }
-    return std::make_tuple(ready, p.curved_target && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
+    return std::make_tuple(waits == 0, ready, p.curved_target && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
   };
   r.volumes.resize(plans.size());
   for (std::size_t step = 0; step < plans.size(); ++step) {
     std::size_t next = plans.size();
-    std::tuple<int, bool, int, std::size_t> best{-1, false, 0, 0};
+    std::tuple<bool, int, bool, int, std::size_t> best{false, -1, false, 0, 0};
     for (std::size_t i = 0; i < plans.size(); ++i)
       if (!done[i] && plans[i].verdict.sweepable && (next == plans.size() || priority(i) > best)) next = i, best = priority(i);
     if (next == plans.size())  // the unsweepable ones, in order

@@ -1234,6 +1234,34 @@ TEST(SweepMesher, AVolumeWaitsWhileItsEndIsASideOfANeighbourStillToCome) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
 }
 
+TEST(SweepMesher, ASweepCarriesACutThatReachesOneSideOfItsFaceToTheOtherSide) {
+  // A 4 x 3 x 2 brick cut at z = 0.62; the lower part at y = -1.11, its front strip at x = 0.23;
+  // the upper part at x = -0.51. The lower block sweeps along x; the upper slab beyond x = -0.51
+  // sweeps along y across the lower block's top, from above the strip's two parts: it carries
+  // the strip's cut at x = 0.23 from the top's front edge to its back edge, which has no vertex
+  // there. The block's layers along that back edge must be the slab's nodes, not even ones, and
+  // its nodes on the strip's side must follow the sides at the strip's ends, not the bottom's
+  // too. Before, both were even or blended: cracked (3 nonconformal surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.62", "webcut volume 1 with plane yplane offset -1.11",
+                                              "webcut volume 2 with plane xplane offset -0.51", "webcut volume 1 with plane xplane offset 0.23"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
+}
+
+TEST(SweepMesher, AFaceASweepCrossesHasAsManyNodesAtEachLevel) {
+  // A 4 x 3 x 2 brick cut at y = -0.64; the front part at x = 0.76, its end block at z = -0.59;
+  // the back part at z = -0.68. The back slab sweeps along x; the face between it and the front
+  // part is cut at x = 0.76 into its end blocks', whose edges there (0.09 and 1.59 long) must
+  // have as many intervals together as the face's edge at x = -2 (1.68 long) has, as the sweep
+  // carries that edge's nodes there; and the front part, swept along x onto the end blocks, goes
+  // after the upper one that sweeps along z across its end. Before, 6 against 2 + 6, and the
+  // front part went first: cracked (2 nonconformal surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane yplane offset -0.64", "webcut volume 1 with plane xplane offset 0.76",
+                                              "webcut volume 2 with plane zplane offset -0.68", "webcut volume 3 with plane zplane offset -0.59"});
+  const auto r = all_swept(cut, 0.25, 5);
+  EXPECT_EQ(r.unmet_interval_constraints, 0);
+  EXPECT_GT(r.quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
