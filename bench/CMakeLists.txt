@@ -44,8 +44,8 @@ set_tests_properties(MeshQuality.EveryCaseMeshesAndReadsBackTheSame PROPERTIES
   LABELS "cli" SKIP_REGULAR_EXPRESSION "skipped, no shared data"
   ENVIRONMENT "HEXPEN_SHARED_DATA=${HEXPEN_SHARED_DATA}")
 
-# So do the random cuts: of seed 1's 110 journals hexpen accepts, 107 mesh conformally with no
-# hex under 0.5 (105 on 2026-12-18 before carried nodes); fewer fails.
+# So do the random cuts: of seed 1's 110 journals hexpen accepts, all mesh conformally with no
+# hex under 0.5 (105 on 2026-12-18 before carried nodes); fewer than 109 fails.
 add_test(NAME RandomCuts.MostDecompositionsOfABrickMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 150 107)
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 150 109)
 set_tests_properties(RandomCuts.MostDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")

@@ -163,10 +163,18 @@ std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoD
   return pts;
 }
 
+std::vector<gp_Pnt> edge_nodes(const TopoDS_Edge& e, const Intervals& intervals, const TopoDS_Vertex& from) {
+  const auto* placed = intervals.nodes(e);
+  if (!placed) return edge_points(e, intervals.of(e), from);
+  std::vector<gp_Pnt> nodes = *placed;
+  if (BRep_Tool::Pnt(from).Distance(nodes.front()) > BRep_Tool::Pnt(from).Distance(nodes.back())) std::reverse(nodes.begin(), nodes.end());
+  return nodes;
+}
+
 std::optional<WireNodes> wire_nodes(const TopoDS_Wire& wire, const TopoDS_Face& face, const Intervals& intervals) {
   WireNodes nodes;
   for (BRepTools_WireExplorer w(wire, face); w.More(); w.Next()) {
-    const auto points = edge_points(w.Current(), intervals.of(w.Current()), w.CurrentVertex());
+    const auto points = edge_nodes(w.Current(), intervals, w.CurrentVertex());
     if (points.size() < 2) return std::nullopt;
     nodes.points.insert(nodes.points.end(), points.begin(), points.end() - 1);
     nodes.edges.insert(nodes.edges.end(), points.size() - 1, w.Current());

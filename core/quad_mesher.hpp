@@ -43,6 +43,10 @@ int edge_intervals(const TopoDS_Edge& edge, double size);
 // vertices) to the other end; empty if OpenCASCADE cannot space them.
 std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoDS_Vertex& from);
 
+// The edge's nodes, from `from` (one of its vertices) to the other end: where the intervals place
+// them (Intervals::nodes: carried there by a sweep), else every equal arc length (edge_points).
+std::vector<gp_Pnt> edge_nodes(const TopoDS_Edge& e, const Intervals& intervals, const TopoDS_Vertex& from);
+
 // The point of the edge halfway through its parameter range.
 gp_Pnt edge_midpoint(const TopoDS_Edge& e);
 

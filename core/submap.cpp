@@ -101,7 +101,7 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
   };
   for (int k = 0; k < m; ++k) {
     const int n = intervals.of(edges[k]), dir = sides->direction[k];
-    const auto points = edge_points(edges[k], n, starts[k]);
+    const auto points = edge_nodes(edges[k], intervals, starts[k]);
     if (points.empty()) return std::nullopt;
     if (k == 0) node_at[{0, 0}] = add_node(points[0]), polygon.push_back({0, 0});
     int previous = node_at.at({i, j});

@@ -583,7 +583,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
   std::array<std::vector<gp_Pnt>, 4> side;
   for (int i = 0; i < 4; ++i) {
     n[i] = intervals.of(edges[i]);
-    side[i] = edge_points(edges[i], n[i], starts[i]);
+    side[i] = edge_nodes(edges[i], intervals, starts[i]);
     if (side[i].empty()) return std::nullopt;
   }
   if (n[0] != n[2] || n[1] != n[3]) return std::nullopt;
@@ -896,6 +896,30 @@ std::vector<TopoDS_Edge> rows_on_sides(const SweepPlan& plan, const TopoDS_Shape
   return rows;
 }
 
+// Those of `points` that lie on `e`, in order from its first vertex to its last, when the first
+// and the last are its vertices; else none.
+std::vector<gp_Pnt> points_along(const TopoDS_Edge& e, const std::vector<gp_Pnt>& points, double tolerance) {
+  Bnd_Box box;
+  BRepBndLib::Add(e, box);
+  box.Enlarge(tolerance);
+  const BRepAdaptor_Curve curve(e);
+  std::vector<std::pair<double, gp_Pnt>> on;  // by parameter along e
+  for (const auto& q : points) {
+    if (box.IsOut(q)) continue;
+    gp_Pnt foot;
+    double u = 0;
+    if (ShapeAnalysis_Curve().Project(curve, q, tolerance, foot, u, false) <= tolerance) on.emplace_back(u, q);
+  }
+  if (on.size() < 2) return {};
+  std::sort(on.begin(), on.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  const gp_Pnt first = BRep_Tool::Pnt(TopExp::FirstVertex(e)), last = BRep_Tool::Pnt(TopExp::LastVertex(e));
+  if (on.front().second.Distance(first) > tolerance) std::reverse(on.begin(), on.end());
+  if (on.front().second.Distance(first) > tolerance || on.back().second.Distance(last) > tolerance) return {};
+  std::vector<gp_Pnt> along;
+  for (const auto& [u, q] : on) along.push_back(q);
+  return along;
+}
+
 SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
                        double tolerance, EndMeshes& meshed, bool rings) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
@@ -999,6 +1023,14 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     for (const auto& [flat, edge] : projected) keep_counts(flat, intervals.of(edge));
     for (const auto& f : plan.sources)
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) keep_counts(ex.Current(), intervals.of(TopoDS::Edge(ex.Current())));
+    // And a source edge's placed nodes: each part has those on it.
+    for (const auto& f : plan.sources)
+      for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
+        if (const auto* placed = intervals.nodes(TopoDS::Edge(ex.Current())))
+          for (const auto& part : splitter.Modified(ex.Current())) {
+            auto nodes = points_along(TopoDS::Edge(part), *placed, tolerance);
+            if (int(nodes.size()) == piece_intervals.of(TopoDS::Edge(part)) + 1) piece_intervals.place(TopoDS::Edge(part), std::move(nodes));
+          }
   }
   NodeMerger merger(tolerance);
   auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {
@@ -1423,7 +1455,8 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // at different places, swept across the cuts) each place their own nodes: each node then
     // takes its share from the sides', as onto a curved end.
     for (const auto& chain : chains) {
-      if (chain.size() < 2 || plan.axis || intervals.of(chain) != layers || !bounds_a_neighbour(chain)) continue;
+      const bool split = chain.size() > 1 || std::any_of(chain.begin(), chain.end(), [&](const TopoDS_Edge& e) { return intervals.nodes(e); });
+      if (!split || plan.axis || intervals.of(chain) != layers || !bounds_a_neighbour(chain)) continue;
       share = chain_shares(chain);
       break;
     }
@@ -1952,12 +1985,37 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
 // another (a neighbour's cut reaching one side of the face only) has their nodes, unevenly
 // spaced, not its own even ones (a slab swept along y over a block swept along x, the slab's
 // front edge split by a cut below it: the block's far edge under the slab takes the cut's
-// nodes, and so do its layers). Repeated while it places more: a placed edge carries its nodes
-// across the next sweep's faces. An edge keeps the first nodes carried onto it.
+// nodes, and so do its layers). Along a linking face narrower than the size, its two sides
+// (its edges along the sweep) have their nodes at the same places too: a slab thinner than the
+// size, one face split by a neighbour's cut, the other not, would shear its hexes from the
+// split side's nodes to the other's evenly spaced ones (seed 3 trial 48 of bench/random_cuts, a
+// slab 0.03 thick at size 0.25: 0.225); the other side takes them, and the volume beyond it
+// spreads the difference over its own height. Repeated while it places more: a placed edge
+// carries its nodes across the next sweep's faces. An edge keeps the first nodes carried onto it.
 void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
-  auto nodes_of = [&](const TopoDS_Edge& e) {
-    if (const auto* placed = intervals.nodes(e)) return *placed;
-    return edge_points(e, intervals.of(e), TopExp::FirstVertex(e));
+  // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
+  // where they are as many as its nodes and not evenly spaced. Returns whether it placed any.
+  auto carry = [&](const std::vector<TopoDS_Edge>& from, const gp_Vec& move, const std::vector<TopoDS_Edge>& onto) {
+    std::vector<gp_Pnt> carried;
+    for (const auto& e : from)
+      for (const auto& p : edge_nodes(e, intervals, TopExp::FirstVertex(e))) {
+        const gp_Pnt q = p.Translated(move);
+        if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
+      }
+    bool placed_any = false;
+    for (const auto& e : onto) {
+      if (intervals.nodes(e)) continue;
+      auto nodes = points_along(e, carried, tolerance);
+      const int n = intervals.of(e);
+      if (int(nodes.size()) != n + 1) continue;
+      const auto even = edge_points(e, n, TopExp::FirstVertex(e));
+      bool uneven = even.size() != nodes.size();
+      for (std::size_t k = 0; k < nodes.size() && !uneven; ++k) uneven = nodes[k].Distance(even[k]) > tolerance;
+      if (!uneven) continue;
+      intervals.place(e, std::move(nodes));
+      placed_any = true;
+    }
+    return placed_any;
   };
   for (int pass = 0; pass < 4; ++pass) {
     bool placed_any = false;
@@ -1970,49 +2028,26 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         for (const auto& f : *list) ends.insert(f.TShape().get());
       for (TopExp_Explorer fx(impl.volumes[i].solid, TopAbs_FACE); fx.More(); fx.Next()) {
         if (ends.count(fx.Current().TShape().get())) continue;
-        const auto levels = edges_by_level(TopoDS::Face(fx.Current()), plan.direction, tolerance);
-        for (std::size_t from = 0; from < levels.size(); ++from) {
-          std::vector<gp_Pnt> carried;
-          for (std::size_t to = 0; to < levels.size(); ++to) {
-            if (to == from) continue;
-            const gp_Vec move(d * (levels[to].first - levels[from].first));
-            carried.clear();
-            for (const auto& e : levels[from].second)
-              for (const auto& p : nodes_of(e)) {
-                const gp_Pnt q = p.Translated(move);
-                if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
-              }
-            for (const auto& e : levels[to].second) {
-              if (intervals.nodes(e)) continue;
-              Bnd_Box box;
-              BRepBndLib::Add(e, box);
-              box.Enlarge(tolerance);
-              const BRepAdaptor_Curve curve(e);
-              std::vector<std::pair<double, gp_Pnt>> on;  // by parameter along e
-              for (const auto& q : carried) {
-                if (box.IsOut(q)) continue;
-                gp_Pnt foot;
-                double u = 0;
-                if (ShapeAnalysis_Curve().Project(curve, q, tolerance, foot, u, false) <= tolerance) on.emplace_back(u, q);
-              }
-              const int n = intervals.of(e);
-              if (int(on.size()) != n + 1) continue;
-              std::sort(on.begin(), on.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-              // From end to end: the carried nodes start and end at its vertices.
-              const gp_Pnt first = BRep_Tool::Pnt(TopExp::FirstVertex(e)), last = BRep_Tool::Pnt(TopExp::LastVertex(e));
-              if (on.front().second.Distance(first) > tolerance) std::reverse(on.begin(), on.end());
-              if (on.front().second.Distance(first) > tolerance || on.back().second.Distance(last) > tolerance) continue;
-              const auto even = edge_points(e, n, TopExp::FirstVertex(e));
-              bool uneven = even.size() != on.size();
-              for (std::size_t k = 0; k < on.size() && !uneven; ++k) uneven = on[k].second.Distance(even[k]) > tolerance;
-              if (!uneven) continue;
-              std::vector<gp_Pnt> nodes;
-              for (const auto& [u, q] : on) nodes.push_back(q);
-              intervals.place(e, std::move(nodes));
-              placed_any = true;
-            }
-          }
+        const TopoDS_Face face = TopoDS::Face(fx.Current());
+        const auto levels = edges_by_level(face, plan.direction, tolerance);
+        for (std::size_t from = 0; from < levels.size(); ++from)
+          for (std::size_t to = 0; to < levels.size(); ++to)
+            if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
+        // The face's two sides, straight along the sweep, when they lie closer than the size.
+        std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;  // by where they cross a plane square to the sweep
+        for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+          const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+          if (BRep_Tool::Degenerated(e) || BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) continue;
+          const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
+          const gp_XYZ across = a - d * a.Dot(d);
+          if ((b - d * b.Dot(d) - across).Modulus() > tolerance || std::abs((b - a).Dot(d)) <= tolerance) continue;
+          auto at = std::find_if(sides.begin(), sides.end(), [&](const auto& s) { return (s.first - across).Modulus() <= tolerance; });
+          if (at == sides.end()) at = sides.insert(sides.end(), {across, {}});
+          if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
         }
+        if (sides.size() != 2 || (sides[1].first - sides[0].first).Modulus() >= intervals.size()) continue;
+        placed_any |= carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
+        placed_any |= carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
       }
     }
     if (!placed_any) break;

@@ -1262,6 +1262,28 @@ TEST(SweepMesher, AFaceASweepCrossesHasAsManyNodesAtEachLevel) {
   EXPECT_GT(r.quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASlabThinnerThanTheSizeHasItsSplitSidesNodesOnItsOtherSideToo) {
+  // A 4 x 3 x 2 brick cut at z = 0 and z = -0.03, the upper part at x = 0.87. The slab between,
+  // 0.03 thick, sweeps along x: its top is split at x = 0.87, its bottom (the lower block's top)
+  // is not. Its thin sides' bottom edges take their top edges' nodes, and the lower block's
+  // layers follow them. Before, the slab's layers went from the split top's to the bottom's
+  // even ones within 0.03: 0.225.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0", "webcut volume 1 with plane zplane offset -0.03",
+                                              "webcut volume 2 with plane xplane offset 0.87"});
+  EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
+}
+
+TEST(SweepMesher, ASourceFaceTakesTheNodesASweepCarriedOntoItsEdge) {
+  // A 4 x 3 x 2 brick cut at z = -0.57, the upper part at z = -0.52 and y = 0.62, the slab
+  // between at x = -0.06. The slab's part beyond x = -0.06 sweeps along y, its top split at
+  // y = 0.62; its thin ends carry that split onto their bottom edges, the slab's other part and
+  // the lower block (both swept along x) carry it on to their sources' edges, and their sources'
+  // grids put their nodes there. Before, those grids spaced them evenly: 0.199.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset -0.57", "webcut volume 2 with plane zplane offset -0.52",
+                                              "webcut volume 3 with plane yplane offset 0.62", "webcut volume 2 with plane xplane offset -0.06"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
