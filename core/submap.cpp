@@ -124,8 +124,10 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
   int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
   for (const auto& [pi, pj] : polygon) i0 = std::min(i0, pi), i1 = std::max(i1, pi), j0 = std::min(j0, pj), j1 = std::max(j1, pj);
 
-  // An interior grid point: halfway between its interpolations along its row and its column,
-  // each between the boundary points met first either way.
+  // An interior grid point: between its interpolations along its row and its column, each
+  // between the boundary points met first either way, weighted by the inverse square of their
+  // span: the shorter holds more (across a strip, a row's points evenly spaced along its length
+  // would shear the cells from the nodes its long sides have).
   auto interior = [&](int pi, int pj) -> std::optional<MeshPoint> {
     auto meet = [&](int di, int dj) -> std::optional<std::pair<int, int>> {  // (boundary node, steps)
       for (int s = 1, a = pi + di, b = pj + dj; a >= i0 && a <= i1 && b >= j0 && b <= j1; ++s, a += di, b += dj)
@@ -135,12 +137,14 @@ std::optional<QuadMesh> submap_face_mesh(const TopoDS_Face& face, const Interval
     const auto left = meet(-1, 0), right = meet(1, 0), down = meet(0, -1), up = meet(0, 1);
     if (!left || !right || !down || !up) return std::nullopt;
     MeshPoint p{0, 0, 0};
-    auto blend = [&](const std::pair<int, int>& a, const std::pair<int, int>& b) {
+    const double row = left->second + right->second, column = down->second + up->second;
+    const double along_row = column * column / (row * row + column * column);
+    auto blend = [&](const std::pair<int, int>& a, const std::pair<int, int>& b, double weight) {
       const double t = double(a.second) / (a.second + b.second);
-      for (int c = 0; c < 3; ++c) p[c] += 0.5 * ((1 - t) * mesh.nodes[a.first][c] + t * mesh.nodes[b.first][c]);
+      for (int c = 0; c < 3; ++c) p[c] += weight * ((1 - t) * mesh.nodes[a.first][c] + t * mesh.nodes[b.first][c]);
     };
-    blend(*left, *right);
-    blend(*down, *up);
+    blend(*left, *right, along_row);
+    blend(*down, *up, 1 - along_row);
     return p;
   };
   for (int a = i0; a < i1; ++a)

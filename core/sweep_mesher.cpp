@@ -1979,18 +1979,44 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   return intervals;
 }
 
+// A face's straight edges along its longest one, by the line they lie on (each line's foot on
+// the plane square to them through the origin): a strip's two long sides, each perhaps split.
+std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance) {
+  std::vector<TopoDS_Edge> lines;
+  TopoDS_Edge longest;
+  double most = 0;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e) || BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) continue;
+    lines.push_back(e);
+    if (const double l = BRep_Tool::Pnt(TopExp::FirstVertex(e)).Distance(BRep_Tool::Pnt(TopExp::LastVertex(e))); l > most) most = l, longest = e;
+  }
+  std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;
+  if (lines.empty()) return sides;
+  const gp_XYZ d = gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(longest)), BRep_Tool::Pnt(TopExp::LastVertex(longest))).Normalized().XYZ();
+  for (const auto& e : lines) {
+    const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
+    const gp_XYZ foot = a - d * a.Dot(d);
+    if ((b - d * b.Dot(d) - foot).Modulus() > tolerance) continue;  // not along the longest
+    auto at = std::find_if(sides.begin(), sides.end(), [&](const auto& s) { return (s.first - foot).Modulus() <= tolerance; });
+    if (at == sides.end()) at = sides.insert(sides.end(), {foot, {}});
+    if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
+  }
+  return sides;
+}
+
 // Where straight sweeps put the nodes of curves square to them. Across a linking face a
 // straight sweep carries the nodes of the face's edges at one level (square to the sweep) to the
 // same places at every other level; so an edge at one level that spans a vertex of the edges at
 // another (a neighbour's cut reaching one side of the face only) has their nodes, unevenly
 // spaced, not its own even ones (a slab swept along y over a block swept along x, the slab's
 // front edge split by a cut below it: the block's far edge under the slab takes the cut's
-// nodes, and so do its layers). Along a linking face narrower than the size, its two sides
-// (its edges along the sweep) have their nodes at the same places too: a slab thinner than the
-// size, one face split by a neighbour's cut, the other not, would shear its hexes from the
-// split side's nodes to the other's evenly spaced ones (seed 3 trial 48 of bench/random_cuts, a
-// slab 0.03 thick at size 0.25: 0.225); the other side takes them, and the volume beyond it
-// spreads the difference over its own height. Repeated while it places more: a placed edge
+// nodes, and so do its layers). Along any face narrower than the size, its two long sides have
+// their nodes at the same places too: a slab thinner than the size, one face split by a
+// neighbour's cut, the other not, would shear its hexes from the split side's nodes to the
+// other's evenly spaced ones (seed 3 trial 48 of bench/random_cuts, a slab 0.03 thick at size
+// 0.25: 0.225); the other side takes them, and the volume beyond it spreads the difference over
+// its own height. Repeated while it places more: a placed edge
 // carries its nodes across the next sweep's faces. An edge keeps the first nodes carried onto it.
 void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
   // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
@@ -2033,23 +2059,18 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         for (std::size_t from = 0; from < levels.size(); ++from)
           for (std::size_t to = 0; to < levels.size(); ++to)
             if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
-        // The face's two sides, straight along the sweep, when they lie closer than the size.
-        std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;  // by where they cross a plane square to the sweep
-        for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
-          const TopoDS_Edge e = TopoDS::Edge(ex.Current());
-          if (BRep_Tool::Degenerated(e) || BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) continue;
-          const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
-          const gp_XYZ across = a - d * a.Dot(d);
-          if ((b - d * b.Dot(d) - across).Modulus() > tolerance || std::abs((b - a).Dot(d)) <= tolerance) continue;
-          auto at = std::find_if(sides.begin(), sides.end(), [&](const auto& s) { return (s.first - across).Modulus() <= tolerance; });
-          if (at == sides.end()) at = sides.insert(sides.end(), {across, {}});
-          if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
-        }
+      }
+    }
+    // Any face narrower than the size, its two long sides' nodes at the same places.
+    std::unordered_set<const TopoDS_TShape*> seen;
+    for (const auto& v : impl.volumes)
+      for (TopExp_Explorer fx(v.solid, TopAbs_FACE); fx.More(); fx.Next()) {
+        if (!seen.insert(fx.Current().TShape().get()).second) continue;
+        const auto sides = long_sides(TopoDS::Face(fx.Current()), tolerance);
         if (sides.size() != 2 || (sides[1].first - sides[0].first).Modulus() >= intervals.size()) continue;
         placed_any |= carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
         placed_any |= carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
       }
-    }
     if (!placed_any) break;
   }
 }

@@ -1284,6 +1284,18 @@ TEST(SweepMesher, ASourceFaceTakesTheNodesASweepCarriedOntoItsEdge) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.9);
 }
 
+TEST(SweepMesher, AStripThinnerThanTheSizeHasItsSplitSidesNodesOnItsOtherSide) {
+  // A 4 x 3 x 2 brick cut at z = 0.76 and z = 0.77, the upper part at y = -0.39. The slab between,
+  // 0.01 thick, sweeps along x from a strip whose top is split at y = -0.39 and whose bottom is
+  // not: the bottom takes the top's nodes (any face narrower than the size, not only a sweep's
+  // side), the lower block's grid below follows, and the strip submaps, its inner row following
+  // its sides' nodes rather than spaced evenly along its length. Before, Gmsh paved the strip,
+  // its bottom's nodes even: 0.022.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.76", "webcut volume 2 with plane zplane offset 0.77",
+                                              "webcut volume 3 with plane yplane offset -0.39"});
+  EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
