@@ -1506,8 +1506,12 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // From a vertex of an outline edge, away from that edge along the outline, to the first
     // vertex a side leaves from (past vertices where none does: a neighbour's edge that ends on
     // a linking face before the target), and the length walked past the first.
+    // (A segment between two pieces of a split source is on no outline: it is there twice.)
+    std::map<std::pair<int, int>, int> segment_uses;
+    for (const auto& seg : source.boundary) ++segment_uses[std::minmax(seg.a, seg.b)];
     std::map<const TopoDS_TShape*, std::vector<TopoDS_Edge>> outline_at;  // vertex -> outline edges
     for (const auto& seg : source.boundary) {
+      if (segment_uses[std::minmax(seg.a, seg.b)] > 1) continue;
       for (const TopoDS_Vertex& v : {TopExp::FirstVertex(seg.edge), TopExp::LastVertex(seg.edge)}) {
         auto& list = outline_at[v.TShape().get()];
         if (std::none_of(list.begin(), list.end(), [&](const TopoDS_Edge& x) { return x.IsSame(seg.edge); })) list.push_back(seg.edge);
@@ -1528,6 +1532,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     };
     std::vector<bool> done(n, false);
     for (const auto& seg : source.boundary) {
+      if (segment_uses[std::minmax(seg.a, seg.b)] > 1) continue;
       const TopoDS_Vertex va = TopExp::FirstVertex(seg.edge), vb = TopExp::LastVertex(seg.edge);
       const auto [sa, beyond_a] = side_from(va, seg.edge);
       const auto [sb, beyond_b] = side_from(vb, seg.edge);

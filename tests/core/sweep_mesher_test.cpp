@@ -1296,6 +1296,20 @@ TEST(SweepMesher, AStripThinnerThanTheSizeHasItsSplitSidesNodesOnItsOtherSide) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASplitSourcesOutlineNodesTakeTheirOwnSidesShares) {
+  // A 4 x 3 x 2 brick cut at y = 0.25, x = 0.47 and 0.28 (front and back), z = -0.37 throughout,
+  // one back block at z = -0.23 and another at z = -0.42. The lower back block beyond x = 0.28
+  // sweeps along x from the two blocks' faces (its source split at z = -0.42): the node where
+  // that split meets its front side takes the front side's shares (its layers split at
+  // x = 0.47, where the blocks in front meet), walking the outline past the split, not across
+  // it to the back side's. Before, it blended the back side's even layers in: cracked (2
+  // nonconformal surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane yplane offset 0.25", "webcut volume 1 with plane xplane offset 0.47",
+                                              "webcut volume 2 with plane xplane offset 0.28", "webcut volume all with plane zplane offset -0.37",
+                                              "webcut volume 4 with plane zplane offset -0.23", "webcut volume 6 with plane zplane offset -0.42"});
+  EXPECT_GT(all_swept(cut, 0.25, 10).quality.min, 0.6);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
