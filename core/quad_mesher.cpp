@@ -165,7 +165,7 @@ std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoD
 
 std::vector<gp_Pnt> edge_nodes(const TopoDS_Edge& e, const Intervals& intervals, const TopoDS_Vertex& from) {
   const auto* placed = intervals.nodes(e);
-  if (!placed) return edge_points(e, intervals.of(e), from);
+  if (!placed || int(placed->size()) != intervals.of(e) + 1) return edge_points(e, intervals.of(e), from);
   std::vector<gp_Pnt> nodes = *placed;
   if (BRep_Tool::Pnt(from).Distance(nodes.front()) > BRep_Tool::Pnt(from).Distance(nodes.back())) std::reverse(nodes.begin(), nodes.end());
   return nodes;

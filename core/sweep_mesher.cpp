@@ -1920,6 +1920,14 @@ SweepVerdict sweep_verdict(const Model& model, int volume_id) {
   return plan_sweep(v->solid, model.impl().ids, volume_id).verdict;
 }
 
+// The plan's end faces, sources and targets, by shape: its other faces are its sides.
+std::unordered_set<const TopoDS_TShape*> end_shapes(const SweepPlan& plan) {
+  std::unordered_set<const TopoDS_TShape*> ends;
+  for (const auto* list : {&plan.sources, &plan.targets})
+    for (const auto& f : *list) ends.insert(f.TShape().get());
+  return ends;
+}
+
 // A straight sweep's linking face's edges square to the sweep along `d` (both ends and the middle
 // at one level), by level: what the sweep carries from one level to the next.
 std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const TopoDS_Face& face, const gp_Dir& d, double tolerance) {
@@ -1953,9 +1961,7 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     // A straight sweep carries each linking face's edges square to it from level to level: as
     // many at each (a face between two slabs, its far end split by a cut that stops there).
     if (!plan.axis && !plan.tapered && !plan.curved_target) {
-      std::unordered_set<const TopoDS_TShape*> ends;
-      for (const auto* list : {&plan.sources, &plan.targets})
-        for (const auto& f : *list) ends.insert(f.TShape().get());
+      const auto ends = end_shapes(plan);
       for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
         if (ends.count(ex.Current().TShape().get())) continue;
         const auto levels = edges_by_level(TopoDS::Face(ex.Current()), plan.direction, 10 * level_tolerance(solid));
@@ -1984,9 +1990,10 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   return intervals;
 }
 
-// A face's straight edges along its longest one, by the line they lie on (each line's foot on
-// the plane square to them through the origin): a strip's two long sides, each perhaps split.
-std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance) {
+// A face's straight edges along its longest one (or along `along`), by the line they lie on
+// (each line's foot on the plane square to them through the origin): a strip's two long sides,
+// each perhaps split.
+std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance, const gp_XYZ* along = nullptr) {
   std::vector<TopoDS_Edge> lines;
   TopoDS_Edge longest;
   double most = 0;
@@ -1998,7 +2005,7 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
   }
   std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;
   if (lines.empty()) return sides;
-  const gp_XYZ d = gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(longest)), BRep_Tool::Pnt(TopExp::LastVertex(longest))).Normalized().XYZ();
+  const gp_XYZ d = along ? *along : gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(longest)), BRep_Tool::Pnt(TopExp::LastVertex(longest))).Normalized().XYZ();
   for (const auto& e : lines) {
     const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
     const gp_XYZ foot = a - d * a.Dot(d);
@@ -2016,12 +2023,15 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
 // another (a neighbour's cut reaching one side of the face only) has their nodes, unevenly
 // spaced, not its own even ones (a slab swept along y over a block swept along x, the slab's
 // front edge split by a cut below it: the block's far edge under the slab takes the cut's
-// nodes, and so do its layers). Along any face narrower than the size, its two long sides have
-// their nodes at the same places too: a slab thinner than the size, one face split by a
-// neighbour's cut, the other not, would shear its hexes from the split side's nodes to the
-// other's evenly spaced ones (seed 3 trial 48 of bench/random_cuts, a slab 0.03 thick at size
-// 0.25: 0.225); the other side takes them, and the volume beyond it spreads the difference over
-// its own height. Repeated while it places more: a placed edge
+// nodes, and so do its layers). Along the sweep, a linking face's two sides have their nodes
+// at the same places too: a side split by a neighbour's vertex gives the other side its nodes,
+// rather than the layers between blending from one to the other, which a sweep across the face
+// could not meet (bench/random_cuts with up to seven cuts, seed 1 trial 119: 5 nonconformal
+// surfaces). So do any face's two long sides where it is narrower than the size: a slab thinner
+// than the size, one face split by a neighbour's cut, the other not, would shear its hexes from
+// the split side's nodes to the other's evenly spaced ones (seed 3 trial 48, a slab 0.03 thick
+// at size 0.25: 0.225); the other side takes them, and the volume beyond it spreads the
+// difference over its own height. Repeated while it places more: a placed edge
 // carries its nodes across the next sweep's faces. An edge keeps the first nodes carried onto it.
 void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
   // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
@@ -2054,9 +2064,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
       const SweepPlan& plan = plans[i];
       if (!plan.verdict.sweepable || plan.axis || plan.tapered || plan.curved_target) continue;
       const gp_XYZ d = plan.direction.XYZ();
-      std::unordered_set<const TopoDS_TShape*> ends;
-      for (const auto* list : {&plan.sources, &plan.targets})
-        for (const auto& f : *list) ends.insert(f.TShape().get());
+      const auto ends = end_shapes(plan);
       for (TopExp_Explorer fx(impl.volumes[i].solid, TopAbs_FACE); fx.More(); fx.Next()) {
         if (ends.count(fx.Current().TShape().get())) continue;
         const TopoDS_Face face = TopoDS::Face(fx.Current());
@@ -2064,6 +2072,11 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         for (std::size_t from = 0; from < levels.size(); ++from)
           for (std::size_t to = 0; to < levels.size(); ++to)
             if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
+        const auto sides = long_sides(face, tolerance, &d);  // its sides along the sweep
+        if (sides.size() == 2) {
+          placed_any |= carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
+          placed_any |= carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
+        }
       }
     }
     // Any face narrower than the size, its two long sides' nodes at the same places.
@@ -2124,9 +2137,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> side_of;  // face -> the plans it is a side of
   for (std::size_t i = 0; i < plans.size(); ++i) {
     if (!plans[i].verdict.sweepable) continue;
-    std::unordered_set<const TopoDS_TShape*> ends;
-    for (const auto* list : {&plans[i].sources, &plans[i].targets})
-      for (const auto& f : *list) ends.insert(f.TShape().get());
+    const auto ends = end_shapes(plans[i]);
     for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
       if (!ends.count(ex.Current().TShape().get())) side_of[ex.Current().TShape().get()].push_back(i);
   }

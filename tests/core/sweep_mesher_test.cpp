@@ -1310,6 +1310,19 @@ TEST(SweepMesher, ASplitSourcesOutlineNodesTakeTheirOwnSidesShares) {
   EXPECT_GT(all_swept(cut, 0.25, 10).quality.min, 0.6);
 }
 
+TEST(SweepMesher, ASweepsSidesAlongItHaveTheirNodesAtTheSamePlaces) {
+  // A 4 x 3 x 2 brick cut at z = 0.64; the top at y = 0.19, its front part at x = 0.84; the bottom
+  // at x = -0.21 and -1.08, the middle block at y = -1.0. The bottom's block beyond x = -0.21
+  // sweeps along y; its top's edge at x = -0.21 is split at y = -1.0 (where the middle block
+  // meets it), the opposite edge at x = 2 is not, and takes the split's nodes: the layers do not
+  // blend from one to the other across the top, which the top's blocks (swept along x) and the
+  // middle block (along z) meet. Before, they did: cracked (5 nonconformal surfaces).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.64", "webcut volume 2 with plane yplane offset 0.19",
+                                              "webcut volume 1 with plane xplane offset -0.21", "webcut volume 2 with plane xplane offset 0.84",
+                                              "webcut volume 1 with plane xplane offset -1.08", "webcut volume 6 with plane yplane offset -1.0"});
+  EXPECT_GT(all_swept(cut, 0.25, 7).quality.min, 0.9);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
