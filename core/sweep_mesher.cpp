@@ -1023,14 +1023,27 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     for (const auto& [flat, edge] : projected) keep_counts(flat, intervals.of(edge));
     for (const auto& f : plan.sources)
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) keep_counts(ex.Current(), intervals.of(TopoDS::Edge(ex.Current())));
-    // And a source edge's placed nodes: each part has those on it.
+    // And placed nodes (Intervals::nodes): each part of a source edge, or of a target's edge
+    // moved down, has those on it.
+    auto keep_nodes = [&](const TopoDS_Shape& edge, const std::vector<gp_Pnt>& placed) {
+      std::vector<TopoDS_Edge> parts;
+      for (const auto& part : splitter.Modified(edge)) parts.push_back(TopoDS::Edge(part));
+      if (parts.empty()) parts.push_back(TopoDS::Edge(edge));
+      for (const auto& part : parts) {
+        auto nodes = points_along(part, placed, tolerance);
+        if (int(nodes.size()) == piece_intervals.of(part) + 1) piece_intervals.place(part, std::move(nodes));
+      }
+    };
     for (const auto& f : plan.sources)
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next())
-        if (const auto* placed = intervals.nodes(TopoDS::Edge(ex.Current())))
-          for (const auto& part : splitter.Modified(ex.Current())) {
-            auto nodes = points_along(TopoDS::Edge(part), *placed, tolerance);
-            if (int(nodes.size()) == piece_intervals.of(TopoDS::Edge(part)) + 1) piece_intervals.place(TopoDS::Edge(part), std::move(nodes));
-          }
+        if (const auto* placed = intervals.nodes(TopoDS::Edge(ex.Current()))) keep_nodes(ex.Current(), *placed);
+    for (std::size_t t = 0; t < moved.size(); ++t)
+      for (TopExp_Explorer ex(plan.targets[t], TopAbs_EDGE); ex.More(); ex.Next())
+        if (const auto* placed = intervals.nodes(TopoDS::Edge(ex.Current()))) {
+          std::vector<gp_Pnt> below;
+          for (const auto& p : *placed) below.push_back(p.Translated(-up));
+          keep_nodes(moved[t].ModifiedShape(ex.Current()), below);
+        }
   }
   NodeMerger merger(tolerance);
   auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {

@@ -1323,6 +1323,19 @@ TEST(SweepMesher, ASweepsSidesAlongItHaveTheirNodesAtTheSamePlaces) {
   EXPECT_GT(all_swept(cut, 0.25, 7).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ASourcePieceUnderATargetTakesTheTargetEdgesPlacedNodes) {
+  // A 4 x 3 x 2 brick cut at y = -1.0, the front part at x = -0.57, the back at z = -0.14, the
+  // front's far block at y = -1.15, then all at z = -0.13 (a slab 0.01 thick behind). The front
+  // block nearest x = -2 sweeps along x onto two faces; the narrower (0.15 wide, under the
+  // size) has its long sides' nodes alike, one side split where the thin slab meets it. The
+  // source's piece under that face takes its edge's placed nodes, moved down. Before, the piece's
+  // edge had even nodes: 0.333.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane yplane offset -1.0", "webcut volume 1 with plane xplane offset -0.57",
+                                              "webcut volume 2 with plane zplane offset -0.14", "webcut volume 3 with plane yplane offset -1.15",
+                                              "webcut volume all with plane zplane offset -0.13"});
+  EXPECT_GT(all_swept(cut, 0.25, 9).quality.min, 0.6);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
