@@ -2071,6 +2071,12 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     }
     return placed_any;
   };
+  // Two parallel sides (long_sides): each one's nodes onto the other, moved across.
+  auto carry_between = [&](const std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>>& sides) {
+    const bool one = carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
+    const bool other = carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
+    return one || other;
+  };
   for (int pass = 0; pass < 4; ++pass) {
     bool placed_any = false;
     for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -2086,10 +2092,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
           for (std::size_t to = 0; to < levels.size(); ++to)
             if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
         const auto sides = long_sides(face, tolerance, &d);  // its sides along the sweep
-        if (sides.size() == 2) {
-          placed_any |= carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
-          placed_any |= carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
-        }
+        if (sides.size() == 2) placed_any |= carry_between(sides);
       }
     }
     // Any face narrower than the size, its two long sides' nodes at the same places.
@@ -2099,8 +2102,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         if (!seen.insert(fx.Current().TShape().get()).second) continue;
         const auto sides = long_sides(TopoDS::Face(fx.Current()), tolerance);
         if (sides.size() != 2 || (sides[1].first - sides[0].first).Modulus() >= intervals.size()) continue;
-        placed_any |= carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
-        placed_any |= carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
+        placed_any |= carry_between(sides);
       }
     if (!placed_any) break;
   }
