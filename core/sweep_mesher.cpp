@@ -869,6 +869,62 @@ QuadMesh quads_on(const QuadMesh& mesh, const std::vector<int>& surface_of, int 
   return part;
 }
 
+// `mesh`, laid on a face before it was cut into `pieces`, parted among them: each quad goes to
+// the piece none of its corners lies outside of (not the one its centre lies in: a thin quad at
+// a sharp tip of a piece bounded by an arc has its centre across the arc's chord), or where
+// several are left (its corners all on a curve two pieces share), the one its centre lies in.
+// Empty unless every part's outline lies on its piece's edges within `tolerance`, as where the
+// volume that laid the mesh split the face along the same curves (the two halves of a nut
+// chamfered alike at both ends); a cut across quads fails that.
+std::vector<QuadMesh> parted_mesh(const QuadMesh& mesh, const std::vector<TopoDS_Face>& pieces, double tolerance) {
+  std::vector<Bnd_Box> boxes(pieces.size());
+  for (std::size_t i = 0; i < pieces.size(); ++i) BRepBndLib::Add(pieces[i], boxes[i]), boxes[i].Enlarge(tolerance);
+  auto inside = [&](std::size_t i, const gp_Pnt& p) {
+    return !boxes[i].IsOut(p) && BRepClass_FaceClassifier(pieces[i], p, tolerance).State() != TopAbs_OUT;
+  };
+  std::vector<std::vector<bool>> on(mesh.nodes.size());  // node -> in or on each piece
+  for (std::size_t n = 0; n < mesh.nodes.size(); ++n)
+    for (std::size_t i = 0; i < pieces.size(); ++i) on[n].push_back(inside(i, gp_Pnt(mesh.nodes[n][0], mesh.nodes[n][1], mesh.nodes[n][2])));
+  std::vector<int> piece_of(mesh.quads.size(), -1);
+  for (std::size_t qi = 0; qi < mesh.quads.size(); ++qi) {
+    std::vector<std::size_t> left;
+    for (std::size_t i = 0; i < pieces.size(); ++i)
+      if (std::all_of(mesh.quads[qi].begin(), mesh.quads[qi].end(), [&](int k) { return bool(on[k][i]); })) left.push_back(i);
+    gp_XYZ centre(0, 0, 0);
+    for (int k : mesh.quads[qi]) centre += gp_XYZ(mesh.nodes[k][0], mesh.nodes[k][1], mesh.nodes[k][2]) / 4;
+    for (std::size_t i : left)
+      if (left.size() == 1 || BRepClass_FaceClassifier(pieces[i], gp_Pnt(centre), tolerance).State() == TopAbs_IN) {
+        piece_of[qi] = int(i);
+        break;
+      }
+    if (piece_of[qi] < 0) return {};
+  }
+  std::vector<QuadMesh> parts;
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    QuadMesh part = quads_on(mesh, piece_of, int(i), gp_Vec(0, 0, 0));
+    if (part.quads.empty()) return {};
+    std::vector<BRepAdaptor_Curve> edges;
+    for (TopExp_Explorer ex(pieces[i], TopAbs_EDGE); ex.More(); ex.Next())
+      if (!BRep_Tool::Degenerated(TopoDS::Edge(ex.Current()))) edges.emplace_back(TopoDS::Edge(ex.Current()));
+    std::map<std::pair<int, int>, int> uses;
+    for (const auto& q : part.quads)
+      for (int c = 0; c < 4; ++c) ++uses[std::minmax(q[c], q[(c + 1) % 4])];
+    for (const auto& [ends, count] : uses)
+      for (int n : {ends.first, ends.second}) {
+        if (count != 1) continue;
+        const gp_Pnt p(part.nodes[n][0], part.nodes[n][1], part.nodes[n][2]);
+        gp_Pnt foot;
+        double u = 0;
+        if (std::none_of(edges.begin(), edges.end(), [&](const BRepAdaptor_Curve& c) {
+              return ShapeAnalysis_Curve().Project(c, p, tolerance, foot, u, false) <= tolerance;
+            }))
+          return {};
+      }
+    parts.push_back(std::move(part));
+  }
+  return parts;
+}
+
 // Curves of `solid` across a straight sweep part of the way along it whose shadow on the source
 // lies on its outline (a neighbour's edge imprinted on a side: the row of nodes along it starts
 // at the source), each carried onto the source's plane.
@@ -1060,7 +1116,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   // An end face a volume meshed before keeps its mesh where it is one piece, not cut by the
   // other ends' outlines (a neighbour's mesh across a cut lies on it whole): that piece takes
   // it, moved onto the source's plane, and the pieces beside it must meet its nodes (checked
-  // below). A face cut into several pieces cannot: its mesh knows nothing of the cut.
+  // below). A face cut into several pieces can only where its mesh follows the cuts.
   std::map<std::size_t, QuadMesh> premeshed;  // by piece
   {
     std::vector<int> piece_source(pieces.size(), 0), piece_target(pieces.size(), 0);
@@ -1073,13 +1129,22 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
       const auto it = meshed.find(f.TShape().get());
       if (it == meshed.end()) return;
       const int id = ids.id(EntityKind::Surface, f);
-      const auto n = std::count(piece_of.begin(), piece_of.end(), id);
-      if (n != 1)
+      std::vector<std::size_t> cut;  // the pieces of f
+      for (std::size_t i = 0; i < pieces.size(); ++i)
+        if (piece_of[i] == id) cut.push_back(i);
+      if (cut.size() == 1) {
+        if (!premeshed.count(cut[0])) premeshed[cut[0]] = reused_mesh(moved(it->second), pieces[cut[0]], gp_Vec(0, 0, 0));
+        return;
+      }
+      std::vector<TopoDS_Face> faces;
+      for (std::size_t i : cut) faces.push_back(pieces[i]);
+      const auto parts = cut.empty() ? std::vector<QuadMesh>{} : parted_mesh(moved(it->second), faces, 10 * tolerance);
+      if (parts.empty())
         throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a sweep from several faces or to several cannot take " +
                          surface_name(ids, f) + "'s mesh from a volume meshed before: the other ends' outlines cut it in " +
-                         std::to_string(n) + " pieces");
-      const auto piece = std::size_t(std::find(piece_of.begin(), piece_of.end(), id) - piece_of.begin());
-      if (!premeshed.count(piece)) premeshed[piece] = reused_mesh(moved(it->second), pieces[piece], gp_Vec(0, 0, 0));
+                         std::to_string(cut.size()) + " pieces, across its quads");
+      for (std::size_t k = 0; k < cut.size(); ++k)
+        if (!premeshed.count(cut[k])) premeshed[cut[k]] = reused_mesh(parts[k], pieces[cut[k]], gp_Vec(0, 0, 0));
     };
     const double base = level(plan.sources[0], plan.direction);
     for (const auto& f : plan.sources) take(f, piece_source, [](const QuadMesh& m) { return m; });

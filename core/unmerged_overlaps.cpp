@@ -5,11 +5,14 @@
 #include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <Geom2d_Curve.hxx>
 #include <Geom_Surface.hxx>
+#include <TopExp_Explorer.hxx>
 #include <TopExp.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopoDS.hxx>
 
+#include <cmath>
 #include <set>
 
 #include "core/model_impl.hpp"
@@ -34,6 +37,27 @@ bool point_inside_face(const TopoDS_Shape& shape, gp_Pnt& point) {
           return true;
         }
       }
+  // A thin face the grid misses (a fillet's shadow, a ring a millimetre wide): step off the
+  // middle of each edge, square to it in the face's parameters, less far each time.
+  const double span = std::hypot(u1 - u0, v1 - v0);
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    double first = 0, last = 0;
+    const Handle(Geom2d_Curve) pcurve = BRep_Tool::CurveOnSurface(TopoDS::Edge(ex.Current()), face, first, last);
+    if (pcurve.IsNull()) continue;
+    gp_Pnt2d mid;
+    gp_Vec2d along;
+    pcurve->D1((first + last) / 2, mid, along);
+    if (along.Magnitude() < 1e-12) continue;
+    const gp_Vec2d across = gp_Vec2d(-along.Y(), along.X()).Normalized();
+    for (double step = 1e-2 * span; step > 1e-6 * span; step /= 4)
+      for (double side : {1.0, -1.0}) {
+        const gp_Pnt2d uv = mid.Translated(across * (side * step));
+        if (BRepClass_FaceClassifier(face, uv, tol).State() == TopAbs_IN) {
+          point = surface->Value(uv.X(), uv.Y());
+          return true;
+        }
+      }
+  }
   return false;
 }
 

@@ -1336,6 +1336,27 @@ TEST(SweepMesher, ASourcePieceUnderATargetTakesTheTargetEdgesPlacedNodes) {
   EXPECT_GT(all_swept(cut, 0.25, 9).quality.min, 0.6);
 }
 
+TEST(SweepMesher, TwoHalvesChamferedAlikeShareTheirCutsMeshSplitAlongTheChamfersShadow) {
+  // A rod of radius 5 and length 20, its ends chamfered 1 x 1, cut through its middle: each
+  // half sweeps from the cut onto its end, the disc and the cone round it, so the cut is split
+  // along the circle of radius 4 between them. The half meshed second takes the first's mesh of
+  // the cut, parted along that circle, which its own split shares. Before, it could not: "the
+  // other ends' outlines cut it in 2 pieces".
+  BRepBuilderAPI_MakePolygon profile;
+  for (const auto& [x, z] : std::vector<std::pair<double, double>>{{0, 0}, {4, 0}, {5, 1}, {5, 19}, {4, 20}, {0, 20}})
+    profile.Add(gp_Pnt(x, 0, z));
+  profile.Close();
+  const TopoDS_Shape rod = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp::OZ()).Shape();
+  const auto r = two_swept_along_z(imported_and_cut(model_from_shape(rod), "webcut volume all with plane zplane offset 10"), 1);
+  for (const auto& v : r.volumes) EXPECT_EQ(v.verdict.target_surfaces.size(), 2u) << v.verdict.volume_id;
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.5);
+  // The cut's nodes on the chamfer's shadow, once each.
+  int on_circle = 0;
+  for (const auto& p : r.mesh.nodes) on_circle += std::abs(p[2] - 10) < 1e-9 && std::abs(std::hypot(p[0], p[1]) - 4) < 1e-6;
+  EXPECT_GE(on_circle, 16);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));
