@@ -40,6 +40,7 @@ hexpen_library(hexpen_core
   ring_mesh.cpp
   disk_mesh.cpp
   face_normal.cpp
+  distance_to_surface.cpp
   sweep_mesher.cpp
   affine_fit.cpp
   mesh_export.cpp

@@ -7,6 +7,7 @@
 #include <Precision.hxx>
 #include <Standard_Failure.hxx>
 #include <ShapeAnalysis_Curve.hxx>
+#include <GeomAPI_ExtremaCurveCurve.hxx>
 #include <GeomAPI_IntCS.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Line.hxx>
@@ -43,12 +44,14 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 
 #include "core/affine_fit.hpp"
 #include "core/disk_mesh.hpp"
+#include "core/distance_to_surface.hpp"
 #include "core/face_normal.hpp"
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
@@ -1296,17 +1299,48 @@ gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_F
 double drop_onto(const std::vector<TopoDS_Face>& targets, const gp_Dir& d, const std::vector<MeshPoint>& from,
                  std::vector<MeshPoint>& onto, std::vector<double>& ways, double tolerance, int volume_id) {
   FirstHits first_hit(targets, tolerance);
+  std::vector<std::pair<TopoDS_Edge, Bnd_Box>> target_edges;
+  for (const auto& f : targets)
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+      if (BRep_Tool::Degenerated(TopoDS::Edge(ex.Current()))) continue;
+      Bnd_Box box;
+      BRepBndLib::Add(ex.Current(), box);
+      box.Enlarge(10 * tolerance);
+      target_edges.emplace_back(TopoDS::Edge(ex.Current()), box);
+    }
   double longest = 0;
   onto.resize(from.size());
   ways.resize(from.size());
   for (std::size_t i = 0; i < from.size(); ++i) {
     const gp_Pnt p(from[i][0], from[i][1], from[i][2]);
     double way = first_hit(p, d).second;
-    for (std::size_t t = 0; t < targets.size() && way < 0; ++t) {
-      GeomAPI_IntCS on_surface(new Geom_Line(p, d), BRep_Tool::Surface(targets[t]));
-      for (int k = 1; on_surface.IsDone() && k <= on_surface.NbPoints(); ++k) {
-        const double w = gp_Vec(p, on_surface.Point(k)).Dot(gp_Vec(d));
-        if (w > -tolerance && (way < 0 || w < way)) way = w;
+    if (way < 0) {
+      // A line that runs into a target's edge and only touches its face there (a bore's edge
+      // along the bore into the fillet round its mouth) meets it at the edge; failing that, the
+      // nearest point on any target's surface, past its outline.
+      const Handle(Geom_Line) line = new Geom_Line(p, d);
+      for (const auto& [edge, box] : target_edges) {
+        if (box.IsOut(gp_Lin(p, d))) continue;
+        double first = 0, last = 0;
+        const Handle(Geom_Curve) curve = BRep_Tool::Curve(edge, first, last);
+        if (curve.IsNull()) continue;
+        GeomAPI_ExtremaCurveCurve closest(line, curve, -Precision::Infinite(), Precision::Infinite(), first, last);
+        for (int k = 1; k <= closest.NbExtrema(); ++k) {
+          if (closest.Distance(k) > 10 * tolerance) continue;
+          gp_Pnt on_line, on_edge;
+          closest.Points(k, on_line, on_edge);
+          const double w = gp_Vec(p, on_line).Dot(gp_Vec(d));
+          if (w > -tolerance && (way < 0 || w < way)) way = w;
+        }
+      }
+    }
+    if (way < 0) {
+      for (std::size_t t = 0; t < targets.size(); ++t) {
+        GeomAPI_IntCS on_surface(new Geom_Line(p, d), BRep_Tool::Surface(targets[t]));
+        for (int k = 1; on_surface.IsDone() && k <= on_surface.NbPoints(); ++k) {
+          const double w = gp_Vec(p, on_surface.Point(k)).Dot(gp_Vec(d));
+          if (w > -tolerance && (way < 0 || w < way)) way = w;
+        }
       }
     }
     if (way <= 10 * tolerance)
@@ -2184,6 +2218,10 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   const double diagonal = std::hypot(summary.bbox[3] - summary.bbox[0], summary.bbox[4] - summary.bbox[1],
                                      summary.bbox[5] - summary.bbox[2]);
   NodeMerger merger(std::max(1e-9, 1e-7 * diagonal));
+  // How far a node may lie off the surface it meshes: a hundredth of the size (the pump cover's
+  // B-spline fillets, turned as surfaces of revolution, are 0.0004 of it off; a fillet meshed as
+  // the sharp edge it rounds, 0.4).
+  const double off_surface_tolerance = 0.01 * r.size;
   std::map<int, std::vector<HexSide>> sides;
   std::map<int, int> surface_volumes;  // surface id -> volumes meshed that bound it
   EndMeshes meshed, side_meshes;  // the end faces' meshes, and the linking faces'
@@ -2265,6 +2303,29 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         report.verdict.sweepable = false;
         report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: OpenCASCADE failed (" +
                                 (e.GetMessageString() ? e.GetMessageString() : "no message") + ")";
+      }
+      // Every node on a surface of the volume lies on it: a block laid beside its geometry (an
+      // end mesh moved onto a face it does not fit) is conformal and closed all the same.
+      if (report.verdict.sweepable) {
+        std::map<int, TopoDS_Face> faces;  // by surface ID
+        for (TopExp_Explorer ex(v.solid, TopAbs_FACE); ex.More(); ex.Next())
+          faces[impl.ids.id(EntityKind::Surface, ex.Current())] = TopoDS::Face(ex.Current());
+        for (const auto& [surface, list] : vm.sides) {
+          std::set<int> on;
+          for (const auto& s : list)
+            for (int node : hex_side_nodes(vm.hexes[s.hex], s.side)) on.insert(node);
+          std::vector<gp_Pnt> points;
+          for (int node : on) points.emplace_back(r.mesh.nodes[node][0], r.mesh.nodes[node][1], r.mesh.nodes[node][2]);
+          const auto face = faces.find(surface);
+          const double off = face == faces.end() ? 0 : farthest_from_surface(face->second, points);
+          if (off > off_surface_tolerance) {
+            report.verdict.sweepable = false;
+            report.verdict.reason = "volume " + std::to_string(v.id) + " not meshed: its nodes on " + surface_name(impl.ids, face->second) +
+                                    " lie up to " + std::to_string(off) + " off it";
+            vm = {};
+            break;
+          }
+        }
       }
       std::vector<double> sj;
       for (const auto& h : vm.hexes) {

@@ -1357,6 +1357,29 @@ TEST(SweepMesher, TwoHalvesChamferedAlikeShareTheirCutsMeshSplitAlongTheChamfers
   EXPECT_GE(on_circle, 16);
 }
 
+TEST(SweepMesher, MeshesTheSharedPumpNutsHalvesOntoTheirChamfersAndTheFilletsInTheirBore) {
+  // The pump nut (OCCT Pump_Nut) cut through the middle of its thickness: each half sweeps from
+  // the cut onto its end, the flat ring, the six cones at its corners and the fillet round the
+  // bore's mouth (radius 1 on a bore of 15). The second half takes the first's mesh of the cut,
+  // parted along the chamfer's shadow. The line down the bore's edge only touches the fillet:
+  // it ends where the fillet starts, 1 from the end. (It missed it, and went on to the end's
+  // plane, to the sharp corner the fillet rounds, sqrt 2 - 1 = 0.414 off it: both halves were
+  // refused for their nodes off the fillet.)
+  const auto path = test::shared_data("cad/occt/Pump_Nut.brep");
+  HEXPEN_REQUIRE_SHARED(path);
+  const auto r = all_swept(shared_part_cut(path, {"webcut volume all with plane yplane offset 270.523"}), 2, 2);
+  std::printf("pump nut halves: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  // Nodes on the bore (radius 15 about x = 81.301, z = 0) stop 1 short of either end.
+  int at_fillets = 0;
+  for (const auto& p : r.mesh.nodes) {
+    if (std::abs(std::hypot(p[0] - 81.301, p[2]) - 15) > 1e-3) continue;
+    EXPECT_GT(p[1], 263.023 + 1 - 1e-3);
+    EXPECT_LT(p[1], 278.023 - 1 + 1e-3);
+    at_fillets += std::abs(p[1] - 264.023) < 1e-3 || std::abs(p[1] - 277.023) < 1e-3;
+  }
+  EXPECT_GE(at_fillets, 2 * 40);
+}
+
 TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
   // A ring of radii 3 and 5 about (20, 0, 0): the pipe's walls are two tori.
   const gp_Ax2 plane(gp_Pnt(20, 0, 0), gp_Dir(0, 1, 0));

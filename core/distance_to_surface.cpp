@@ -1,0 +1,73 @@
+#include "core/distance_to_surface.hpp"
+
+#include <BRepAdaptor_Surface.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomAPI_ProjectPointOnSurf.hxx>
+#include <Geom_Surface.hxx>
+#include <gp_Cone.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Pln.hxx>
+#include <gp_Sphere.hxx>
+#include <gp_Torus.hxx>
+
+#include <algorithm>
+#include <cmath>
+
+namespace hexpen::core {
+namespace {
+
+// A point's distance along an axis and from it: (axial, radial).
+std::pair<double, double> axial_radial(const gp_Ax1& axis, const gp_Pnt& p) {
+  const gp_Vec v(axis.Location(), p);
+  const double along = v.Dot(gp_Vec(axis.Direction()));
+  return {along, std::sqrt(std::max(0.0, v.SquareMagnitude() - along * along))};
+}
+
+}  // namespace
+
+double farthest_from_surface(const TopoDS_Face& face, const std::vector<gp_Pnt>& points) {
+  const BRepAdaptor_Surface s(face, false);
+  double farthest = 0;
+  switch (s.GetType()) {
+    case GeomAbs_Plane:
+      for (const auto& p : points) farthest = std::max(farthest, s.Plane().Distance(p));
+      return farthest;
+    case GeomAbs_Cylinder:
+      for (const auto& p : points) farthest = std::max(farthest, std::abs(axial_radial(s.Cylinder().Axis(), p).second - s.Cylinder().Radius()));
+      return farthest;
+    case GeomAbs_Sphere:
+      for (const auto& p : points) farthest = std::max(farthest, std::abs(p.Distance(s.Sphere().Location()) - s.Sphere().Radius()));
+      return farthest;
+    case GeomAbs_Torus: {
+      const gp_Torus t = s.Torus();
+      for (const auto& p : points) {
+        const auto [z, rho] = axial_radial(t.Axis(), p);
+        farthest = std::max(farthest, std::abs(std::hypot(rho - t.MajorRadius(), z) - t.MinorRadius()));
+      }
+      return farthest;
+    }
+    case GeomAbs_Cone: {
+      // In the half-plane through the axis, the cone is the line through (0, RefRadius) at the
+      // semi-angle, and past the apex its mirror image.
+      const gp_Cone c = s.Cone();
+      const double a = c.SemiAngle();
+      for (const auto& p : points) {
+        const auto [z, rho] = axial_radial(c.Axis(), p);
+        farthest = std::max(farthest, std::min(std::abs((rho - c.RefRadius()) * std::cos(a) - z * std::sin(a)),
+                                               std::abs((rho + c.RefRadius()) * std::cos(a) + z * std::sin(a))));
+      }
+      return farthest;
+    }
+    default: {
+      const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+      GeomAPI_ProjectPointOnSurf project;
+      for (const auto& p : points) {
+        project.Init(p, surface);
+        if (project.NbPoints() > 0) farthest = std::max(farthest, project.LowerDistance());
+      }
+      return farthest;
+    }
+  }
+}
+
+}  // namespace hexpen::core
