@@ -116,7 +116,7 @@ std::optional<std::pair<int, gp_Pnt>> on_hole(const std::vector<TopoDS_Edge>& ed
 
 }  // namespace
 
-std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
+std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const WireNodes* given) {
   const double size = intervals.size();
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
@@ -135,7 +135,7 @@ std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals&
   if (hole_edges.empty()) return std::nullopt;
 
   // The outline's nodes, edge by edge, and the edge of each segment.
-  const auto wire = wire_nodes(outer, face, intervals);
+  const auto wire = given ? std::optional<WireNodes>(*given) : wire_nodes(outer, face, intervals);
   if (!wire) return std::nullopt;
   const std::vector<gp_Pnt>& outline = wire->points;
   const std::vector<TopoDS_Edge>& outline_edge = wire->edges;

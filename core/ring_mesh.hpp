@@ -13,7 +13,8 @@
 namespace hexpen::core {
 
 // Nothing when the face has no hole, more than one, a hole of several curves, or a ring whose
-// rows would cross the hole.
-std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals);
+// rows would cross the hole. `outline`: the outline's nodes when they are given (another ring's
+// hole nodes, the ring round it), else spaced by `intervals`.
+std::optional<QuadMesh> ring_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const WireNodes* outline = nullptr);
 
 }  // namespace hexpen::core

@@ -1185,7 +1185,22 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   };
   // Unless the piece inside the ring takes the ring's hole nodes: a piece bounded by one wire,
   // all of it the ring's hole, gets the circle scheme on them (the bolt's head: the shank's end
-  // inside the ring round it), and the two are meshed together.
+  // inside the ring round it), and a piece whose outline is the ring's hole and that has a hole
+  // of its own, a ring on them (the pump nut's end: the fillet's shadow round the bore, inside
+  // the ring under the flat end), and the two are meshed together.
+  // (A ring inside only under an end square to the sweep: dropped onto i02o_m2's pocket floor at
+  // 45 degrees, the two rings' rows gave hexes of 0.119 where Gmsh's quads give 0.377.)
+  auto under_square_end = [&](std::size_t i) {
+    gp_Pnt inside;
+    if (!point_inside_face(pieces[i], inside)) return false;
+    const int id = target_of(inside);
+    for (const auto& f : plan.targets)
+      if (ids.id(EntityKind::Surface, f) == id) {
+        const auto n = planar_outward_normal(f);
+        return n && std::abs(n->Dot(plan.direction)) > 1 - 1e-9;
+      }
+    return false;
+  };
   for (std::size_t i = 0; i < pieces.size() && rings; ++i) {
     if (premeshed.count(i) || !hole_bounds_another_piece(pieces[i])) continue;
     auto ring = ring_face_mesh(pieces[i], piece_intervals);
@@ -1199,9 +1214,18 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
       TopTools_IndexedMapOfShape wires, edges;
       TopExp::MapShapes(pieces[j], TopAbs_WIRE, wires);
       TopExp::MapShapes(pieces[j], TopAbs_EDGE, edges);
+      // Inside: all of j's edges are the ring's hole; a ring inside: the ring's hole is one of
+      // j's two wires (so j's other edges are its own hole's).
       bool inside = wires.Extent() == 1 && edges.Extent() == ring_hole.Extent();
       for (int e = 1; e <= edges.Extent() && inside; ++e) inside = ring_hole.Contains(edges(e));
-      if (!inside) continue;
+      bool ring_inside = false;
+      for (int w = 1; w <= wires.Extent() && wires.Extent() == 2 && !inside && !ring_inside && under_square_end(i); ++w) {
+        TopTools_IndexedMapOfShape wire_edges;
+        TopExp::MapShapes(wires(w), TopAbs_EDGE, wire_edges);
+        ring_inside = wire_edges.Extent() == ring_hole.Extent();
+        for (int e = 1; e <= wire_edges.Extent() && ring_inside; ++e) ring_inside = ring_hole.Contains(wire_edges(e));
+      }
+      if (!inside && !ring_inside) continue;
       WireNodes hole;
       int at = next.begin()->first;
       for (std::size_t k = 0; k < next.size(); ++k) {
@@ -1212,10 +1236,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
         at = it->second.first;
       }
       if (hole.points.size() != next.size() || at != next.begin()->first) break;  // not one loop
-      auto disk = disk_face_mesh(pieces[j], intervals.size(), hole);
-      if (!disk) break;
+      auto within = inside ? disk_face_mesh(pieces[j], intervals.size(), hole) : ring_face_mesh(pieces[j], piece_intervals, &hole);
+      if (!within) break;
       premeshed[i] = smoothed_planar(std::move(*ring), normal);
-      premeshed[j] = std::move(*disk);
+      premeshed[j] = inside ? std::move(*within) : smoothed_planar(std::move(*within), normal);
       break;
     }
   }

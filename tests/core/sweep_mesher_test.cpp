@@ -1357,6 +1357,33 @@ TEST(SweepMesher, TwoHalvesChamferedAlikeShareTheirCutsMeshSplitAlongTheChamfers
   EXPECT_GE(on_circle, 16);
 }
 
+TEST(SweepMesher, ARingInsideARingOnASplitSourceTakesItsHoleNodesAndRingsItsOwnHole) {
+  // A tube of radii 2 and 5, 20 long, its bore's mouths chamfered 0.5 x 0.5, cut through its
+  // middle: each half's source is split along the chamfer's shadow, a circle of radius 2.5,
+  // into a ring under the flat end and a thin ring under the chamfer. The outer ring's scheme
+  // puts as many nodes round its hole as round the tube (rows square to both), and the inner
+  // ring takes those and as many again round the bore. (Before, the outer ring was left to
+  // Gmsh, its hole bounding another piece: 62 nodes round the tube, 32 on the other circles;
+  // mean 0.942, now 0.994.)
+  BRepBuilderAPI_MakePolygon profile;
+  for (const auto& [x, z] : std::vector<std::pair<double, double>>{{2.5, 0}, {5, 0}, {5, 20}, {2.5, 20}, {2, 19.5}, {2, 0.5}})
+    profile.Add(gp_Pnt(x, 0, z));
+  profile.Close();
+  const TopoDS_Shape tube = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp::OZ()).Shape();
+  const auto r = two_swept_along_z(imported_and_cut(model_from_shape(tube), "webcut volume all with plane zplane offset 10"), 0.5);
+  expect_conformal_and_closed(r);
+  std::printf("tube chamfered in its bore, halves: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
+              r.quality.min, r.quality.mean);
+  std::map<int, int> on_circle;  // radius * 10 -> nodes of the cut on that circle
+  for (const auto& p : r.mesh.nodes)
+    if (std::abs(p[2] - 10) < 1e-9)
+      for (int radius : {20, 25, 50}) on_circle[radius] += std::abs(std::hypot(p[0], p[1]) - radius / 10.0) < 1e-6;
+  EXPECT_GT(on_circle[50], 0);
+  EXPECT_EQ(on_circle[25], on_circle[50]);
+  EXPECT_EQ(on_circle[20], on_circle[50]);
+  EXPECT_GT(r.quality.mean, 0.95);
+}
+
 TEST(SweepMesher, MeshesTheSharedPumpNutsHalvesOntoTheirChamfersAndTheFilletsInTheirBore) {
   // The pump nut (OCCT Pump_Nut) cut through the middle of its thickness: each half sweeps from
   // the cut onto its end, the flat ring, the six cones at its corners and the fillet round the
