@@ -1336,17 +1336,21 @@ TEST(SweepMesher, ASourcePieceUnderATargetTakesTheTargetEdgesPlacedNodes) {
   EXPECT_GT(all_swept(cut, 0.25, 9).quality.min, 0.6);
 }
 
+// The solid the closed polygon of (x, z) points sweeps turned a whole turn about the z axis.
+TopoDS_Shape turned_about_z(const std::vector<std::pair<double, double>>& profile) {
+  BRepBuilderAPI_MakePolygon polygon;
+  for (const auto& [x, z] : profile) polygon.Add(gp_Pnt(x, 0, z));
+  polygon.Close();
+  return BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(polygon.Wire()).Face(), gp::OZ()).Shape();
+}
+
 TEST(SweepMesher, TwoHalvesChamferedAlikeShareTheirCutsMeshSplitAlongTheChamfersShadow) {
   // A rod of radius 5 and length 20, its ends chamfered 1 x 1, cut through its middle: each
   // half sweeps from the cut onto its end, the disc and the cone round it, so the cut is split
   // along the circle of radius 4 between them. The half meshed second takes the first's mesh of
   // the cut, parted along that circle, which its own split shares. Before, it could not: "the
   // other ends' outlines cut it in 2 pieces".
-  BRepBuilderAPI_MakePolygon profile;
-  for (const auto& [x, z] : std::vector<std::pair<double, double>>{{0, 0}, {4, 0}, {5, 1}, {5, 19}, {4, 20}, {0, 20}})
-    profile.Add(gp_Pnt(x, 0, z));
-  profile.Close();
-  const TopoDS_Shape rod = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp::OZ()).Shape();
+  const TopoDS_Shape rod = turned_about_z({{0, 0}, {4, 0}, {5, 1}, {5, 19}, {4, 20}, {0, 20}});
   const auto r = two_swept_along_z(imported_and_cut(model_from_shape(rod), "webcut volume all with plane zplane offset 10"), 1);
   for (const auto& v : r.volumes) EXPECT_EQ(v.verdict.target_surfaces.size(), 2u) << v.verdict.volume_id;
   expect_conformal_and_closed(r);
@@ -1365,11 +1369,7 @@ TEST(SweepMesher, ARingInsideARingOnASplitSourceTakesItsHoleNodesAndRingsItsOwnH
   // ring takes those and as many again round the bore. (Before, the outer ring was left to
   // Gmsh, its hole bounding another piece: 62 nodes round the tube, 32 on the other circles;
   // mean 0.942, now 0.994.)
-  BRepBuilderAPI_MakePolygon profile;
-  for (const auto& [x, z] : std::vector<std::pair<double, double>>{{2.5, 0}, {5, 0}, {5, 20}, {2.5, 20}, {2, 19.5}, {2, 0.5}})
-    profile.Add(gp_Pnt(x, 0, z));
-  profile.Close();
-  const TopoDS_Shape tube = BRepPrimAPI_MakeRevol(BRepBuilderAPI_MakeFace(profile.Wire()).Face(), gp::OZ()).Shape();
+  const TopoDS_Shape tube = turned_about_z({{2.5, 0}, {5, 0}, {5, 20}, {2.5, 20}, {2, 19.5}, {2, 0.5}});
   const auto r = two_swept_along_z(imported_and_cut(model_from_shape(tube), "webcut volume all with plane zplane offset 10"), 0.5);
   expect_conformal_and_closed(r);
   std::printf("tube chamfered in its bore, halves: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
