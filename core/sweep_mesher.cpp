@@ -7,6 +7,7 @@
 #include <Precision.hxx>
 #include <Standard_Failure.hxx>
 #include <ShapeAnalysis_Curve.hxx>
+#include <ElCLib.hxx>
 #include <GeomAPI_ExtremaCurveCurve.hxx>
 #include <GeomAPI_IntCS.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
@@ -397,6 +398,77 @@ bool end_is_one_sheet(const std::vector<TopoDS_Face>& end, const std::vector<Top
   return true;
 }
 
+// The level of an edge along `d` when all of it lies at one (its ends and its middle), else none.
+std::optional<double> edge_level(const TopoDS_Edge& e, const gp_Dir& d, double tolerance) {
+  const BRepAdaptor_Curve c(e);
+  const double a = c.Value(c.FirstParameter()).XYZ().Dot(d.XYZ()), b = c.Value(c.LastParameter()).XYZ().Dot(d.XYZ()),
+               m = c.Value((c.FirstParameter() + c.LastParameter()) / 2).XYZ().Dot(d.XYZ());
+  if (std::abs(a - b) > tolerance || std::abs(a - m) > tolerance) return std::nullopt;
+  return a;
+}
+
+// A linking face's lower and upper edges in a tapered sweep along `d` from `source` to `target`:
+// those on an end or at one level on another linking face (a joint), at two levels, the face's
+// other edges each from a vertex of the ones to a vertex of the others (or seams); none when the
+// face's edges are not so. A face between the ends (a boss's cylinder and the fillet flaring
+// from its foot) stands on the one under it, so the faces stack from end to end.
+using LevelEdges = std::pair<std::vector<TopoDS_Edge>, std::vector<TopoDS_Edge>>;
+std::optional<LevelEdges> lower_and_upper(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Face& target,
+                                          const gp_Dir& d, double tolerance) {
+  TopTools_IndexedMapOfShape end_edges;
+  TopExp::MapShapes(source, TopAbs_EDGE, end_edges);
+  TopExp::MapShapes(target, TopAbs_EDGE, end_edges);
+  std::vector<std::pair<double, std::vector<TopoDS_Edge>>> levels;  // at most two
+  std::vector<TopoDS_Edge> others;
+  TopTools_IndexedMapOfShape seen;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e) || seen.Contains(e)) continue;
+    seen.Add(e);
+    if (BRep_Tool::IsClosed(e, face)) continue;  // a seam runs along
+    const auto at = edge_level(e, d, tolerance);
+    if (!at) {
+      others.push_back(e);
+      continue;
+    }
+    auto same = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return std::abs(l.first - *at) <= tolerance; });
+    if (same == levels.end()) levels.push_back({*at, {e}});
+    else same->second.push_back(e);
+  }
+  if (levels.size() != 2) return std::nullopt;
+  TopTools_IndexedMapOfShape low, high;
+  for (const auto& e : levels[0].second) TopExp::MapShapes(e, TopAbs_VERTEX, low);
+  for (const auto& e : levels[1].second) TopExp::MapShapes(e, TopAbs_VERTEX, high);
+  for (const auto& e : others) {
+    const TopoDS_Vertex a = TopExp::FirstVertex(e), b = TopExp::LastVertex(e);
+    if (!((low.Contains(a) && high.Contains(b)) || (low.Contains(b) && high.Contains(a)))) return std::nullopt;
+  }
+  // Lower is the one towards the source (d points from it into the volume).
+  const double source_level = level(source, d);
+  if (std::abs(levels[0].first - source_level) > std::abs(levels[1].first - source_level)) std::swap(levels[0], levels[1]);
+  return LevelEdges{levels[0].second, levels[1].second};
+}
+
+// Do a tapered sweep's linking faces stack from its source to its target: each face's lower edges
+// on the source or the upper edges of the faces under it, its upper edges on the target or the
+// lower edges of the faces over it?
+bool faces_stack(const std::vector<TopoDS_Face>& linking, const TopoDS_Face& source, const TopoDS_Face& target, const gp_Dir& d,
+                 double tolerance) {
+  TopTools_IndexedMapOfShape on_source, on_target;
+  TopExp::MapShapes(source, TopAbs_EDGE, on_source);
+  TopExp::MapShapes(target, TopAbs_EDGE, on_target);
+  std::map<const TopoDS_TShape*, int> lowers, uppers;  // joint edge -> faces it is a lower / upper edge of
+  for (const auto& f : linking) {
+    const auto ends = lower_and_upper(f, source, target, d, tolerance);
+    if (!ends) return false;
+    for (const auto& e : ends->first)
+      if (!on_source.Contains(e)) ++lowers[e.TShape().get()];
+    for (const auto& e : ends->second)
+      if (!on_target.Contains(e)) ++uppers[e.TShape().get()];
+  }
+  return lowers == uppers && std::all_of(lowers.begin(), lowers.end(), [](const auto& l) { return l.second == 1; });
+}
+
 // A rotational plan's verdict: sweepable, from its source to its target.
 void describe_turn(SweepPlan& plan, const EntityIds& ids, int volume_id) {
   SweepVerdict& v = plan.verdict;
@@ -424,6 +496,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   const double tolerance = level_tolerance(solid);
   int best_passing = -1;
   double best_source_area = 0;
+  bool best_stacked = false;  // the best is a tapered sweep whose linking faces stack
   for (int i = 1; i <= faces.Extent(); ++i) {
     const auto n = planar_outward_normal(TopoDS::Face(faces(i)));
     if (!n) continue;
@@ -467,14 +540,18 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
                         std::none_of(end.begin(), end.end(), meets_a_source) && (end.size() == 1 || end_is_one_sheet(end, sources, d, base));
     if (curved) passing += int(end.size() - targets.size()), targets = end;
     if (!curved && broken.empty() && !uneven.empty()) broken = uneven;
-    // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends.
-    bool tapered = false;
+    // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends,
+    // or the faces stack from one end to the other.
+    bool tapered = false, stacked = false;
     if (!slanted.empty() && !curved) {
       tapered = broken.empty() && sources.size() == 1 && targets.size() == 1;
+      std::vector<TopoDS_Face> linking;
       for (int j = 1; j <= faces.Extent() && tapered; ++j) {
         const TopoDS_Face f = TopoDS::Face(faces(j));
-        if (!f.IsSame(sources[0]) && !f.IsSame(targets[0])) tapered = bridges(f, sources[0], targets[0]);
+        if (!f.IsSame(sources[0]) && !f.IsSame(targets[0])) linking.push_back(f);
       }
+      if (tapered && !std::all_of(linking.begin(), linking.end(), [&](const TopoDS_Face& f) { return bridges(f, sources[0], targets[0]); }))
+        tapered = stacked = faces_stack(linking, sources[0], targets[0], d, 1e3 * tolerance);
       if (tapered) passing += int(slanted.size());
       else if (broken.empty()) broken = surface_name(ids, slanted[0]);
     }
@@ -490,8 +567,11 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
                             passing == best_passing && source_area > best_source_area * (1 + 1e-9);
     const bool straight = !tapered && !curved && broken.empty() && (best.tapered || best.curved_target) &&
                           passing == best_passing;
-    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end && !straight) continue;
-    best_passing = passing, best_source_area = source_area;
+    // And any sweep beats a stacked one (a rod chamfered at its end sweeps onto the chamfer and
+    // the disc inside it as one curved end, the same from either half of it cut through).
+    const bool over_stacked = best_stacked && !stacked && broken.empty() && best.verdict.sweepable && passing == best_passing;
+    if (passing <= best_passing && !(broken.empty() && !best.verdict.sweepable) && !larger_end && !straight && !over_stacked) continue;
+    best_passing = passing, best_source_area = source_area, best_stacked = stacked && broken.empty();
     best.sources = sources, best.targets = targets, best.direction = d, best.tapered = tapered;
     best.curved_target = curved;
     const TopoDS_Face& source = TopoDS::Face(faces(i));
@@ -1284,36 +1364,166 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   return out;
 }
 
-// Where a node of the source's boundary goes on the target in a tapered sweep: across its linking
-// face, to the same share of the length along the face's target edge as it lies along its
-// source edge, from the end the face's side edge joins.
-gp_Pnt counterpart(const gp_Pnt& p, const TopoDS_Edge& on_source, const TopoDS_Face& linking, const TopoDS_Face& target) {
-  const TopoDS_Edge on_target = edges_on(linking, target).at(0);
-  BRepAdaptor_Curve from(on_source), to(on_target);
-  double u = 0;
-  gp_Pnt foot;
-  ShapeAnalysis_Curve().Project(from, p, Precision::Confusion(), foot, u, false);
-  const double share = GCPnts_AbscissaPoint::Length(from, from.FirstParameter(), u) / GCPnts_AbscissaPoint::Length(from);
-  auto at = [&](double s) {
-    return to.Value(GCPnts_AbscissaPoint(to, s * GCPnts_AbscissaPoint::Length(to), to.FirstParameter()).Parameter());
-  };
-  bool same_way;
-  const TopoDS_Vertex start = TopExp::FirstVertex(on_source);
-  if (!start.IsSame(TopExp::LastVertex(on_source))) {
-    // The side edge from the source edge's first vertex ends at the target edge's first vertex?
-    same_way = false;
-    for (TopExp_Explorer ex(linking, TopAbs_EDGE); ex.More(); ex.Next()) {
-      const TopoDS_Edge side = TopoDS::Edge(ex.Current());
-      if (side.IsSame(on_source) || side.IsSame(on_target)) continue;
-      const TopoDS_Vertex a = TopExp::FirstVertex(side), b = TopExp::LastVertex(side);
-      if (a.IsSame(start) || b.IsSame(start)) same_way = (a.IsSame(start) ? b : a).IsSame(TopExp::FirstVertex(on_target));
+// A face whose straight lines between points of its edges lie on it, across a sweep: planes,
+// cylinders and cones.
+bool ruled(const TopoDS_Face& face) {
+  const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
+  return type == GeomAbs_Plane || type == GeomAbs_Cylinder || type == GeomAbs_Cone;
+}
+
+// Edges end to end from a vertex, for distances along them: a linking face's lower or upper
+// edges in a tapered sweep (a circle split in two arcs is one loop of them).
+class EdgeRun {
+ public:
+  // Empty unless `edges` join end to end from `start` (one of their vertices; a loop's any).
+  static std::optional<EdgeRun> from(const std::vector<TopoDS_Edge>& edges, const TopoDS_Vertex& start, bool reversed = false) {
+    EdgeRun run;
+    std::vector<bool> used(edges.size(), false);
+    TopoDS_Vertex at = start;
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      std::vector<std::size_t> next;
+      for (std::size_t e = 0; e < edges.size(); ++e)
+        if (!used[e] && (TopExp::FirstVertex(edges[e]).IsSame(at) || TopExp::LastVertex(edges[e]).IsSame(at))) next.push_back(e);
+      if (next.empty()) return std::nullopt;
+      const std::size_t e = reversed && k == 0 && next.size() > 1 ? next[1] : next[0];
+      used[e] = true;
+      const bool forward = TopExp::FirstVertex(edges[e]).IsSame(at);
+      run.legs_.push_back({edges[e], forward, GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(edges[e]))});
+      run.total_ += run.legs_.back().length;
+      at = forward ? TopExp::LastVertex(edges[e]) : TopExp::FirstVertex(edges[e]);
+      if (edges.size() == 1 && reversed) run.legs_.back().forward = !forward;  // a closed edge the other way round
     }
-  } else {
-    // A closed edge (a drafted hole's circle): the way round whose quarter point lies nearer.
-    const gp_Pnt quarter = from.Value(GCPnts_AbscissaPoint(from, 0.25 * GCPnts_AbscissaPoint::Length(from), from.FirstParameter()).Parameter());
-    same_way = quarter.Distance(at(0.25)) <= quarter.Distance(at(0.75));
+    return run;
   }
-  return at(same_way ? share : 1 - share);
+  // How far along the run p's foot on it lies, 0 to 1.
+  double share_of(const gp_Pnt& p) const {
+    double best = 1e300, share = 0, before = 0;
+    for (const auto& leg : legs_) {
+      const BRepAdaptor_Curve c(leg.edge);
+      double u = 0;
+      gp_Pnt foot;
+      ShapeAnalysis_Curve().Project(c, p, Precision::Confusion(), foot, u, false);
+      // On the edge itself, not on its circle past its ends (an arc's projection may also come
+      // a period away from its range).
+      if (c.IsPeriodic()) u = ElCLib::InPeriod(u, c.FirstParameter(), c.FirstParameter() + c.Period());
+      u = std::clamp(u, c.FirstParameter(), c.LastParameter());
+      if (const double gap = p.Distance(c.Value(u)); gap < best) {
+        const double along = GCPnts_AbscissaPoint::Length(c, c.FirstParameter(), u);
+        best = gap, share = (before + (leg.forward ? along : leg.length - along)) / total_;
+      }
+      before += leg.length;
+    }
+    return share;
+  }
+  gp_Pnt at(double share) const {
+    double left = std::clamp(share, 0.0, 1.0) * total_;
+    for (std::size_t k = 0; k < legs_.size(); ++k) {
+      const auto& leg = legs_[k];
+      if (left > leg.length && k + 1 < legs_.size()) {
+        left -= leg.length;
+        continue;
+      }
+      const BRepAdaptor_Curve c(leg.edge);
+      const double along = leg.forward ? left : leg.length - left;
+      return c.Value(GCPnts_AbscissaPoint(c, along, c.FirstParameter()).Parameter());
+    }
+    return gp_Pnt();
+  }
+  bool closed() const { return !legs_.empty() && start_vertex().IsSame(end_vertex()); }
+  TopoDS_Vertex start_vertex() const {
+    return legs_.front().forward ? TopExp::FirstVertex(legs_.front().edge) : TopExp::LastVertex(legs_.front().edge);
+  }
+  TopoDS_Vertex end_vertex() const {
+    return legs_.back().forward ? TopExp::LastVertex(legs_.back().edge) : TopExp::FirstVertex(legs_.back().edge);
+  }
+
+ private:
+  struct Leg {
+    TopoDS_Edge edge;
+    bool forward;
+    double length;
+  };
+  std::vector<Leg> legs_;
+  double total_ = 0;
+};
+
+// Where a node of the source's boundary goes in a tapered sweep: across its linking face from
+// its lower edges (on the source, or atop the face under it) to the same share of the length
+// along the face's upper edges as it lies along the lower, from the end the face's side edge
+// joins (round a loop, from where one joins it, the way round whose quarter point lies nearer).
+gp_Pnt counterpart(const gp_Pnt& p, const std::vector<TopoDS_Edge>& lower, const TopoDS_Face& linking, const std::vector<TopoDS_Edge>& upper) {
+  TopTools_IndexedMapOfShape low, high, ends;
+  for (const auto& e : lower) TopExp::MapShapes(e, TopAbs_VERTEX, low), ends.Add(e);
+  for (const auto& e : upper) TopExp::MapShapes(e, TopAbs_VERTEX, high), ends.Add(e);
+  // The vertex each side edge (or seam) joins on the lower edges, and on the upper.
+  std::vector<std::pair<TopoDS_Vertex, TopoDS_Vertex>> joined;
+  for (TopExp_Explorer ex(linking, TopAbs_EDGE); ex.More(); ex.Next()) {
+    if (ends.Contains(ex.Current())) continue;
+    const TopoDS_Vertex a = TopExp::FirstVertex(TopoDS::Edge(ex.Current())), b = TopExp::LastVertex(TopoDS::Edge(ex.Current()));
+    if (low.Contains(a) && high.Contains(b)) joined.emplace_back(a, b);
+    if (low.Contains(b) && high.Contains(a)) joined.emplace_back(b, a);
+  }
+  // The lower run from an end of it (a loop: from a joined vertex), the upper from its partner.
+  TopoDS_Vertex from = TopoDS::Vertex(low(1)), to;
+  for (int v = 1; v <= low.Extent(); ++v) {
+    int uses = 0;
+    for (const auto& e : lower) uses += int(TopExp::FirstVertex(e).IsSame(low(v))) + int(TopExp::LastVertex(e).IsSame(low(v)));
+    const bool joins = std::any_of(joined.begin(), joined.end(), [&](const auto& j) { return j.first.IsSame(low(v)); });
+    if (uses == 1 && joins) {
+      from = TopoDS::Vertex(low(v));
+      break;
+    }
+    if (joins) from = TopoDS::Vertex(low(v));
+  }
+  for (const auto& [a, b] : joined)
+    if (a.IsSame(from)) to = b;
+  if (to.IsNull()) {  // nothing joins them: the upper vertex nearest
+    double best = 1e300;
+    for (int v = 1; v <= high.Extent(); ++v)
+      if (const double gap = BRep_Tool::Pnt(TopoDS::Vertex(high(v))).Distance(BRep_Tool::Pnt(from)); gap < best)
+        best = gap, to = TopoDS::Vertex(high(v));
+  }
+  const auto below = EdgeRun::from(lower, from);
+  auto above = EdgeRun::from(upper, to);
+  if (!below || !above) throw ModelError("a tapered sweep's linking face has edges at one level that do not join end to end");
+  const double share = below->share_of(p);
+  if (below->closed()) {
+    const auto other = EdgeRun::from(upper, to, true);
+    if (other && below->at(0.25).Distance(other->at(0.25)) < below->at(0.25).Distance(above->at(0.25))) above = other;
+  }
+  return above->at(share);
+}
+
+// Where a sweep's inner nodes (`nodes` not `placed`) go, into `moved`, when its boundary nodes go
+// from `from` to `to`: by the boundary's least-squares affine map (Knupp), plus what the map
+// misses at the boundary (a tube whose inner wall stands while its outer one draws in) spread
+// inwards by the inverse fourth power of distance (after Roca and Sarrate's correction; the
+// drawn-in tube: mean 0.866, 0.864 by the square; none: inverted). `weights`: each inner node's
+// summed weights.
+void carry_inwards(const std::vector<MeshPoint>& nodes, const std::vector<bool>& placed, const std::vector<MeshPoint>& from,
+                   const std::vector<MeshPoint>& to, std::vector<MeshPoint>& moved, std::vector<double>& weights, int volume_id) {
+  const auto map = AffineMap::fit(from, to);
+  if (!map) throw ModelError("volume " + std::to_string(volume_id) + ": the source's boundary is on one line");
+  std::vector<MeshPoint> missed(from.size());
+  for (std::size_t b = 0; b < from.size(); ++b) {
+    const MeshPoint fit = (*map)(from[b]);
+    for (int c = 0; c < 3; ++c) missed[b][c] = to[b][c] - fit[c];
+  }
+  weights.assign(nodes.size(), 0);
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    if (placed[i]) continue;
+    const auto& x = nodes[i];
+    MeshPoint correction{0, 0, 0};
+    for (std::size_t b = 0; b < from.size(); ++b) {
+      const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
+                        (x[2] - from[b][2]) * (x[2] - from[b][2]);
+      const double w = 1 / std::max(d2 * d2, 1e-300);
+      weights[i] += w;
+      for (int c = 0; c < 3; ++c) correction[c] += w * missed[b][c];
+    }
+    moved[i] = (*map)(x);
+    for (int c = 0; c < 3; ++c) moved[i][c] += correction[c] / weights[i];
+  }
 }
 
 // Each source node carried along `d` onto the curved target (the first point where its line
@@ -1610,6 +1820,66 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   if (share.empty())
     for (int k = 0; k <= layers; ++k) share.push_back(double(k) / layers);
+  // A tapered sweep's boundary nodes, each up its stack of linking faces: where it crosses each
+  // joint between them and where it reaches the target, with the face it crossed to get there.
+  // A joint is a layer's level, so the nodes up the stack lie on it.
+  std::vector<std::vector<std::pair<gp_Pnt, TopoDS_Face>>> climbs(n);
+  bool stacked = false;
+  if (plan.tapered) {
+    const double tolerance = 1e3 * level_tolerance(solid);
+    TopTools_IndexedMapOfShape on_target;
+    TopExp::MapShapes(plan.targets[0], TopAbs_EDGE, on_target);
+    std::vector<double> joints;  // shares of the way, 0 to 1
+    for (const auto& seg : source.boundary) {
+      const TopoDS_Face face = linking_face(seg.edge);
+      if (face.IsNull()) continue;
+      for (int node : {seg.a, seg.b}) {
+        if (!climbs[node].empty()) continue;
+        gp_Pnt q(source.nodes[node][0], source.nodes[node][1], source.nodes[node][2]);
+        TopoDS_Face f = face;
+        for (std::size_t step = 0; step <= linking.size(); ++step) {
+          const auto ends = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, tolerance);
+          if (!ends)
+            throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": " + surface_name(ids, f) +
+                             " does not stand between the ends of the sweep");
+          q = counterpart(q, ends->first, f, ends->second);
+          climbs[node].emplace_back(q, f);
+          if (on_target.Contains(ends->second.front())) break;
+          joints.push_back((q.XYZ().Dot(plan.direction.XYZ()) - base) / h);
+          // The face over the upper edge q lies on.
+          TopoDS_Face above;
+          double nearest = 1e300;
+          for (const auto& e : ends->second) {
+            const BRepAdaptor_Curve c(e);
+            gp_Pnt foot;
+            double u = 0;
+            const double gap = ShapeAnalysis_Curve().Project(c, q, Precision::Confusion(), foot, u, false);
+            if (gap >= nearest) continue;
+            for (const auto& g : edge_faces.FindFromKey(e))
+              if (!g.IsSame(f) && !is_end(g)) above = TopoDS::Face(g), nearest = gap;
+          }
+          if (above.IsNull())
+            throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": no linking face stands on " + surface_name(ids, f));
+          f = above;
+        }
+        stacked |= climbs[node].size() > 1;
+      }
+    }
+    if (stacked) {
+      // The layers between joints as many as their share of the height holds, one at least.
+      std::sort(joints.begin(), joints.end());
+      std::vector<double> levels{0.0};
+      for (double j : joints)
+        if (j > levels.back() + 1e-9 && j < 1 - 1e-9) levels.push_back(j);
+      levels.push_back(1.0);
+      share.assign(1, 0.0);
+      for (std::size_t k = 1; k < levels.size(); ++k) {
+        const int m = std::max(1, int(std::lround(layers * (levels[k] - levels[k - 1]))));
+        for (int j = 1; j <= m; ++j) share.push_back(levels[k - 1] + (levels[k] - levels[k - 1]) * j / m);
+      }
+      layers = int(share.size()) - 1;
+    }
+  }
   // Onto a curved target the layers stay square to the sweep as far as `flat`, then bend to the
   // target's shape over three times its depth's spread, so that the layers on the short side keep
   // two thirds of their thickness or more (a rod cut at 26.6 degrees: mean 0.915 -> 0.947, each
@@ -1751,44 +2021,17 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
       if (face.IsNull()) continue;
-      const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
-      const bool ruled = type == GeomAbs_Plane || type == GeomAbs_Cylinder || type == GeomAbs_Cone;
       for (int node : {seg.a, seg.b}) {
-        if (placed[node]) continue;
+        if (placed[node] || climbs[node].empty()) continue;
         const auto& p = source.nodes[node];
-        const gp_Pnt q = counterpart(gp_Pnt(p[0], p[1], p[2]), seg.edge, face, plan.targets[0]);
+        const gp_Pnt q = climbs[node].back().first;
         top[node] = {q.X(), q.Y(), q.Z()};
-        if (!ruled) curved_side[node] = BRep_Tool::Surface(face);
+        if (climbs[node].size() == 1 && !ruled(face)) curved_side[node] = BRep_Tool::Surface(face);
         placed[node] = true;
         from.push_back(p), to.push_back(top[node]), from_node.push_back(int(node));
       }
     }
-    const auto map = AffineMap::fit(from, to);
-    if (!map) throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": the source's boundary is on one line");
-    // What the map misses at the boundary (a tube whose inner wall stands while its outer one
-    // draws in), spread inwards by the inverse fourth power of distance (after Roca and
-    // Sarrate's correction; the drawn-in tube: mean 0.866, 0.864 by the square; none: inverted).
-    std::vector<MeshPoint> missed(from.size());
-    for (std::size_t b = 0; b < from.size(); ++b) {
-      const MeshPoint fit = (*map)(from[b]);
-      for (int c = 0; c < 3; ++c) missed[b][c] = to[b][c] - fit[c];
-    }
-    for (std::size_t i = 0; i < n; ++i) {
-      if (placed[i]) continue;
-      const auto& x = source.nodes[i];
-      MeshPoint correction{0, 0, 0};
-      double weights = 0;
-      for (std::size_t b = 0; b < from.size(); ++b) {
-        const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
-                          (x[2] - from[b][2]) * (x[2] - from[b][2]);
-        const double w = 1 / std::max(d2 * d2, 1e-300);
-        weights += w;
-        for (int c = 0; c < 3; ++c) correction[c] += w * missed[b][c];
-      }
-      total_weight[i] = weights;
-      top[i] = (*map)(x);
-      for (int c = 0; c < 3; ++c) top[i][c] += correction[c] / weights;
-    }
+    carry_inwards(source.nodes, placed, from, to, top, total_weight, plan.verdict.volume_id);
     // Where the ends differ much (a hole that widens to twice its radius through a slab, as
     // i02o_m2's countersink does), the inner nodes' share of the boundary's move can tangle the
     // target's quads. Tangled (a quad under 0.2), the moves are first evened out over the
@@ -1844,18 +2087,17 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // A boundary node on a linking face that is not ruled leaves the straight line between its
     // ends for the face; the layer's inner nodes follow what those did, spread as the target's
     // correction is (a ring whose outer wall bulges 0.3: mean 0.863 -> 0.868).
-    if (k > 0 && k < layers && !on_curved_side.empty()) {
-      std::vector<std::pair<int, MeshPoint>> moved;  // (index in `from`, how far)
-      for (int b : on_curved_side) {
-        const int i = from_node[b];
-        // Onto the face within the layer (the nearest point on the face would leave it: nodes
-        // near a shallow end of a bulge rise towards the next layer): Newton steps in the
-        // layer's plane to the face's tangent plane at the foot of the point on it.
+    // A node up a stack of linking faces goes straight across each from joint to joint, and
+    // onto it too where it is not ruled (a fillet).
+    if (k > 0 && k < layers && (!on_curved_side.empty() || stacked)) {
+      // Onto the face within the layer (the nearest point on the face would leave it: nodes
+      // near a shallow end of a bulge rise towards the next layer): Newton steps in the
+      // layer's plane to the face's tangent plane at the foot of the point on it.
+      auto onto_in_layer = [&](gp_Pnt f, const Handle(Geom_Surface)& surface) -> std::optional<gp_Pnt> {
         const gp_Dir along(d);
-        gp_Pnt f(layer[i][0], layer[i][1], layer[i][2]);
         bool found = false;
         for (int iteration = 0; iteration < 8; ++iteration) {
-          GeomAPI_ProjectPointOnSurf onto(f, curved_side[i]);
+          GeomAPI_ProjectPointOnSurf onto(f, surface);
           if (onto.NbPoints() == 0) break;
           found = true;
           const gp_Vec to_foot(f, onto.NearestPoint());
@@ -1866,18 +2108,54 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
           if (in_layer.Magnitude() < 1e-6) break;  // the face is square to the sweep there
           f.Translate(in_layer.Normalized() * (gap / in_layer.Magnitude()));
         }
-        if (!found) continue;
-        moved.push_back({b, {f.X() - layer[i][0], f.Y() - layer[i][1], f.Z() - layer[i][2]}});
-        layer[i] = {f.X(), f.Y(), f.Z()};
+        if (!found) return std::nullopt;
+        return f;
+      };
+      std::vector<std::pair<int, MeshPoint>> moved;  // (index in `from`, how far)
+      for (std::size_t b = 0; b < from.size(); ++b) {
+        const int i = from_node[b];
+        std::optional<gp_Pnt> f;
+        if (climbs[i].size() > 1) {
+          // The joint below the layer and the one above (or the target), and its share between.
+          gp_Pnt below(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]);
+          double at = 0;
+          for (const auto& [above, face] : climbs[i]) {
+            const double next = (above.XYZ().Dot(plan.direction.XYZ()) - base) / h;
+            if (t <= next + 1e-12 || &above == &climbs[i].back().first) {
+              const double u = std::clamp((t - at) / std::max(next - at, 1e-300), 0.0, 1.0);
+              f = gp_Pnt((1 - u) * below.XYZ() + u * above.XYZ());
+              if (!ruled(face)) f = onto_in_layer(*f, BRep_Tool::Surface(face));
+              break;
+            }
+            below = above, at = next;
+          }
+        } else if (!curved_side[i].IsNull()) {
+          f = onto_in_layer(gp_Pnt(layer[i][0], layer[i][1], layer[i][2]), curved_side[i]);
+        }
+        if (!f) continue;
+        moved.push_back({int(b), {f->X() - layer[i][0], f->Y() - layer[i][1], f->Z() - layer[i][2]}});
+        layer[i] = {f->X(), f->Y(), f->Z()};
       }
-      for (std::size_t i = 0; i < n; ++i) {
-        if (placed[i] || !(total_weight[i] > 0)) continue;
-        const auto& x = source.nodes[i];
-        for (const auto& [b, by] : moved) {
-          const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
-                            (x[2] - from[b][2]) * (x[2] - from[b][2]);
-          const double w = 1 / std::max(d2 * d2, 1e-300) / total_weight[i];
-          for (int c = 0; c < 3; ++c) layer[i][c] += w * by[c];
+      if (stacked) {
+        // Up a stack the boundary leaves the straight way for good (a flared foot: the wall
+        // draws in over the cone's height, then stands): each layer's inner nodes by that
+        // layer's own least-squares affine map of the boundary (Knupp), and what it misses
+        // spread as at the target. (Spreading only the boundary's moves off the straight way
+        // tangled the flared tube.)
+        std::vector<MeshPoint> there(from.size());
+        for (std::size_t b = 0; b < from.size(); ++b) there[b] = layer[from_node[b]];
+        std::vector<double> weights;
+        carry_inwards(source.nodes, placed, from, there, layer, weights, plan.verdict.volume_id);
+      } else {
+        for (std::size_t i = 0; i < n; ++i) {
+          if (placed[i] || !(total_weight[i] > 0)) continue;
+          const auto& x = source.nodes[i];
+          for (const auto& [b, by] : moved) {
+            const double d2 = (x[0] - from[b][0]) * (x[0] - from[b][0]) + (x[1] - from[b][1]) * (x[1] - from[b][1]) +
+                              (x[2] - from[b][2]) * (x[2] - from[b][2]);
+            const double w = 1 / std::max(d2 * d2, 1e-300) / total_weight[i];
+            for (int c = 0; c < 3; ++c) layer[i][c] += w * by[c];
+          }
         }
       }
     }

@@ -32,6 +32,9 @@
 #include <BRepGProp.hxx>
 #include <GProp_GProps.hxx>
 #include <BRepOffsetAPI_ThruSections.hxx>
+#include <BRepFilletAPI_MakeFillet.hxx>
+#include <BRepAdaptor_Curve.hxx>
+#include <TopExp_Explorer.hxx>
 
 #include "core/cad_io.hpp"
 #include "core/mesh_export.hpp"
@@ -1382,6 +1385,96 @@ TEST(SweepMesher, ARingInsideARingOnASplitSourceTakesItsHoleNodesAndRingsItsOwnH
   EXPECT_EQ(on_circle[25], on_circle[50]);
   EXPECT_EQ(on_circle[20], on_circle[50]);
   EXPECT_GT(r.quality.mean, 0.95);
+}
+
+TEST(SweepMesher, SweepsATubeWhoseWallFlaresAtItsFootAlongTheStackOfItsFaces) {
+  // A tube of radii 2 and 4 from z = 10 down to z = 2, where its outer wall flares at 45 degrees
+  // to radius 6 at z = 0: the cone stands under the cylinder, the circle between them at z = 2.
+  // Tapered from the wider end, each node of the outer wall goes up the cone to that circle,
+  // then up the cylinder: a layer lies at z = 2. (Before, it could not be swept: the cone does
+  // not reach the top.)
+  const TopoDS_Shape tube = turned_about_z({{2, 0}, {6, 0}, {4, 2}, {4, 10}, {2, 10}});
+  const auto r = all_swept(model_from_shape(tube), 0.5, 1);
+  EXPECT_NEAR(std::abs(r.volumes[0].verdict.direction[2]), 1, 1e-9);
+  std::printf("tube flared at its foot: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.5);
+  // No node outside the wall; nodes on the cone between the layers, and on the circle.
+  int on_cone = 0, on_joint = 0;
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0], p[1]), wall = p[2] < 2 ? 6 - p[2] : 4;
+    EXPECT_LE(radius, wall + 1e-6) << "z " << p[2];
+    on_cone += p[2] > 1e-9 && p[2] < 2 - 1e-9 && std::abs(radius - wall) < 1e-6;
+    on_joint += std::abs(p[2] - 2) < 1e-9 && std::abs(radius - 4) < 1e-6;
+  }
+  EXPECT_GE(on_cone, 16);
+  EXPECT_GE(on_joint, 16);
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(tube, exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+}
+
+TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothParts) {
+  // A boss (radii 2 and 4, up to z = 10) on a flange (radius 8, 2 thick), bored through, the
+  // boss's foot filleted with radius 1, cut where the fillet is at 45 degrees (z = 2.293): the
+  // flange sweeps up onto its top and the fillet's lower half, the boss down from its top along
+  // its cylinder and then the fillet's upper half, a stack. (Cut where the fillet meets the
+  // flange, the fillet's foot would be a wedge of no angle; where it meets the boss, the flange's
+  // end would turn square to the sweep. Before, the boss could not be swept: "surface 9 is not
+  // parallel to the sweep", the fillet.)
+  TopoDS_Shape part = turned_about_z({{2, 0}, {8, 0}, {8, 2}, {4, 2}, {4, 10}, {2, 10}});
+  BRepFilletAPI_MakeFillet fillet(part);
+  for (TopExp_Explorer ex(part, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const BRepAdaptor_Curve c(TopoDS::Edge(ex.Current()));
+    if (c.GetType() == GeomAbs_Circle && std::abs(c.Circle().Radius() - 4) < 1e-9 && std::abs(c.Circle().Location().Z() - 2) < 1e-9)
+      fillet.Add(1, TopoDS::Edge(ex.Current()));
+  }
+  part = fillet.Shape();
+  const auto r = two_swept_along_z(imported_and_cut(model_from_shape(part), "webcut volume all with plane zplane offset 2.2929"), 0.4);
+  expect_conformal_and_closed(r);
+  std::printf("boss filleted to its flange, cut up the fillet: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
+              r.quality.min, r.quality.mean);
+  // The boss's worst 0.694, at its foot, where the fillet leaves the cut at 45 degrees; the
+  // flange's 0.450, under the fillet's lower half, where the layers bend to the end's slope.
+  for (const auto& v : r.volumes) EXPECT_GT(v.sj_min, v.verdict.target_surfaces.size() == 1 ? 0.65 : 0.4) << v.verdict.volume_id;
+  double volume = 0;
+  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(part, exact);
+  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+}
+
+TEST(SweepMesher, MeshesTheSharedElbowsBendAndBothBossesDownTheirFilletsButNotYetItsFlanges) {
+  // HexMe's i09o_m9, a pipe elbow between two flanges: cut at the bend's ends and halfway down
+  // each boss's fillet (radius 4, where it slopes at 45 degrees). The bend turns about its axis;
+  // each boss sweeps from the bend along its cylinder, then its fillet's upper half, a stack;
+  // the joint between them, a circle split in two arcs, is a layer. The flanges, with their
+  // countersunk holes (a cylinder under a cone) and the fillet's lower half, would be a tapered
+  // sweep onto a curved end, which hexpen does not make: they are refused, naming a face.
+  const auto path = test::shared_data("cad/hexme/i09o_m9.step");
+  HEXPEN_REQUIRE_SHARED(path);
+  MeshOptions o;
+  o.size = 3;
+  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
+                                                   "webcut volume all with plane zplane offset 9.1716",
+                                                   "webcut volume all with plane yplane offset -95.8284"}),
+                            o);
+  ASSERT_EQ(r.volumes.size(), 5u);
+  int swept = 0;
+  for (const auto& v : r.volumes) {
+    if (v.verdict.sweepable) {
+      ++swept;
+      EXPECT_GT(v.sj_min, 0.9) << v.verdict.volume_id;
+    } else {
+      EXPECT_NE(v.verdict.reason.find("is not parallel to the sweep"), std::string::npos) << v.verdict.reason;
+    }
+  }
+  EXPECT_EQ(swept, 3);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+  std::printf("elbow's bend and bosses: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
 }
 
 TEST(SweepMesher, MeshesTheSharedPumpNutsHalvesOntoTheirChamfersAndTheFilletsInTheirBore) {
