@@ -595,6 +595,20 @@ double hex_volume(const HexMesh& mesh, const Hex& h) {
   return v;
 }
 
+// The hexes' volumes summed.
+double mesh_volume(const HexMesh& mesh) {
+  double volume = 0;
+  for (const auto& h : mesh.hexes) volume += hex_volume(mesh, h);
+  return volume;
+}
+
+// The hexes fill `shape` to within `share` of its volume.
+void expect_volume_of(const HexMesh& mesh, const TopoDS_Shape& shape, double share) {
+  GProp_GProps exact;
+  BRepGProp::VolumeProperties(shape, exact);
+  EXPECT_NEAR(mesh_volume(mesh), exact.Mass(), share * exact.Mass());
+}
+
 // A frustum of a square pyramid: 40 x 40 at z = 0 to 20 x 20 at z = 20, about (20, 20).
 // A square frustum about x = y = 20, from half-width `half0` at `z0` to `half1` at `z1`.
 TopoDS_Shape square_frustum(double half0 = 20, double z0 = 0, double half1 = 10, double z1 = 20) {
@@ -632,8 +646,7 @@ TEST(SweepMesher, SweepsAFrustumTaperedLayerByLayer) {
     EXPECT_LT(nearest, 1e-6) << "bottom node " << p[0] << " " << p[1];
   }
   // The hexes fill the frustum: (h / 3)(A + sqrt(A a) + a).
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   EXPECT_NEAR(volume, 20.0 / 3 * (1600 + 800 + 400), 1e-6 * 18667);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
@@ -692,8 +705,7 @@ TEST(SweepMesher, SweepsADraftedRoundBossAlongItsCone) {
     on_cone += std::abs(radius - cone) < 1e-6;
   }
   EXPECT_GT(on_cone, 0);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   const double exact = M_PI * 10 / 3 * (100 + 50 + 25);
   EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
@@ -765,11 +777,7 @@ TEST(SweepMesher, SweepsATubeWhoseOuterWallBulgesAlongItsArc) {
     on_wall += std::abs(off) < 1e-6 && p[2] > 0.5 && p[2] < 3.5;
   }
   EXPECT_GT(on_wall, 100);  // the middle layers' wall nodes, not only the ends'
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(ring, exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+  expect_volume_of(r.mesh, ring, 0.01);
 }
 
 TEST(SweepMesher, SweepsARodOntoItsDomedEnd) {
@@ -797,11 +805,7 @@ TEST(SweepMesher, SweepsARodOntoItsDomedEnd) {
     });
     EXPECT_LT(nearest, 1e-6) << "flat-end node " << p[0] << " " << p[1];
   }
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(rod, exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+  expect_volume_of(r.mesh, rod, 0.01);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
 
@@ -920,11 +924,7 @@ TEST(SweepMesher, ABlockSweepsUpOntoTheDrillPointBelowABlindHole) {
   }
   EXPECT_GT(on_cone, 10);
   EXPECT_GE(on_circle, 8);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(block_with_blind_hole(), exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.005 * exact.Mass());
+  expect_volume_of(r.mesh, block_with_blind_hole(), 0.005);
 }
 
 TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem) {
@@ -958,11 +958,7 @@ TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem)
               r.quality.min, r.quality.mean);
   expect_conformal_and_closed(r);
   EXPECT_GT(r.quality.min, 0.5);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(block_with_blind_hole(30), exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.005 * exact.Mass());
+  expect_volume_of(r.mesh, block_with_blind_hole(30), 0.005);
 }
 
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
@@ -1008,8 +1004,7 @@ TEST(SweepMesher, TurnsABentBarRoundItsAxis) {
     EXPECT_GE(radius, 15 - 1e-6);
     EXPECT_LE(radius, 25 + 1e-6);
   }
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   const double exact = 60 * 20 * M_PI / 2;  // the section's area along its centre's path
   EXPECT_NEAR(volume, exact, 0.005 * exact);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
@@ -1044,8 +1039,7 @@ TEST(SweepMesher, ARingTurnedRoundACoreMatchesTheCoresMeshOnTheirCommonFaces) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   EXPECT_EQ(r.open_edges, 0);
   for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   EXPECT_NEAR(volume, M_PI * 400 * 10, 0.01 * M_PI * 400 * 10);
 }
 
@@ -1070,8 +1064,7 @@ TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
     s.execute(c);
   fs::remove(step);
   const auto r = all_swept(s.model(), 1.5, 6);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   const double exact = 40 * 30 * 8 - M_PI * 4 * 30 + 10 * 6 * 6 + 6 * 30 * 6;
   EXPECT_NEAR(volume, exact, 0.01 * exact);
 }
@@ -1409,11 +1402,7 @@ TEST(SweepMesher, SweepsATubeWhoseWallFlaresAtItsFootAlongTheStackOfItsFaces) {
   }
   EXPECT_GE(on_cone, 16);
   EXPECT_GE(on_joint, 16);
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(tube, exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+  expect_volume_of(r.mesh, tube, 0.01);
 }
 
 TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothParts) {
@@ -1439,11 +1428,7 @@ TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothPart
   // The boss's worst 0.694, at its foot, where the fillet leaves the cut at 45 degrees; the
   // flange's 0.450, under the fillet's lower half, where the layers bend to the end's slope.
   for (const auto& v : r.volumes) EXPECT_GT(v.sj_min, v.verdict.target_surfaces.size() == 1 ? 0.65 : 0.4) << v.verdict.volume_id;
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
-  GProp_GProps exact;
-  BRepGProp::VolumeProperties(part, exact);
-  EXPECT_NEAR(volume, exact.Mass(), 0.01 * exact.Mass());
+  expect_volume_of(r.mesh, part, 0.01);
 }
 
 TEST(SweepMesher, MeshesTheSharedElbowsBendAndBothBossesDownTheirFilletsButNotYetItsFlanges) {
@@ -1518,8 +1503,7 @@ TEST(SweepMesher, TurnsABentPipeAlongItsTori) {
     EXPECT_GE(from_centre, 3 - 1e-6);
     EXPECT_LE(from_centre, 5 + 1e-6);
   }
-  double volume = 0;
-  for (const auto& h : r.mesh.hexes) volume += hex_volume(r.mesh, h);
+  const double volume = mesh_volume(r.mesh);
   const double exact = M_PI * (25 - 9) * 20 * M_PI / 2;
   EXPECT_NEAR(volume, exact, 0.01 * exact);  // the faceted circles lose a little
 }
