@@ -45,7 +45,6 @@
 #include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <tuple>
 #include <unordered_map>
 #include <unordered_set>
@@ -2613,9 +2612,11 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         for (TopExp_Explorer ex(v.solid, TopAbs_FACE); ex.More(); ex.Next())
           faces[impl.ids.id(EntityKind::Surface, ex.Current())] = TopoDS::Face(ex.Current());
         for (const auto& [surface, list] : vm.sides) {
-          std::set<int> on;
+          std::vector<int> on;
           for (const auto& s : list)
-            for (int node : hex_side_nodes(vm.hexes[s.hex], s.side)) on.insert(node);
+            for (int node : hex_side_nodes(vm.hexes[s.hex], s.side)) on.push_back(node);
+          std::sort(on.begin(), on.end());
+          on.erase(std::unique(on.begin(), on.end()), on.end());
           std::vector<gp_Pnt> points;
           for (int node : on) points.emplace_back(r.mesh.nodes[node][0], r.mesh.nodes[node][1], r.mesh.nodes[node][2]);
           const auto face = faces.find(surface);
