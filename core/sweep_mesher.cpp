@@ -886,6 +886,21 @@ struct SourceMesh {
 // volumes (the target of one, the source of the next) gets one mesh, used by both.
 using EndMeshes = std::map<const TopoDS_TShape*, QuadMesh>;
 
+// The parameter of p's foot on the edge `c` itself, not on its line or circle past its ends (an
+// arc's foot may come a period away from its range: then the nearer end), and p's distance to it.
+std::pair<double, double> foot_on_edge(const BRepAdaptor_Curve& c, const gp_Pnt& p) {
+  gp_Pnt foot;
+  double u = 0;
+  ShapeAnalysis_Curve().Project(c, p, Precision::Confusion(), foot, u, false);
+  const double first = c.FirstParameter(), last = c.LastParameter();
+  if (c.IsPeriodic()) {
+    u = ElCLib::InPeriod(u, first, first + c.Period());
+    if (u > last) u = u - last < first + c.Period() - u ? last : first;
+  }
+  u = std::clamp(u, first, last);
+  return {u, p.Distance(c.Value(u))};
+}
+
 // The mesh of an end face from `meshed`, moved by `shift`, with its boundary segments on the
 // face's edges (the edge nearest each segment's midpoint).
 QuadMesh reused_mesh(const QuadMesh& meshed, const TopoDS_Face& face, const gp_Vec& shift) {
@@ -899,22 +914,14 @@ QuadMesh reused_mesh(const QuadMesh& meshed, const TopoDS_Face& face, const gp_V
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next())
     if (!BRep_Tool::Degenerated(TopoDS::Edge(ex.Current())))
       edges.emplace_back(TopoDS::Edge(ex.Current()), BRepAdaptor_Curve(TopoDS::Edge(ex.Current())));
-  ShapeAnalysis_Curve project;
   for (const auto& [ends, count] : uses) {
     if (count != 1) continue;
     const auto &a = m.nodes[ends.first], &b = m.nodes[ends.second];
     const gp_Pnt mid((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2);
     double best = 1e300;
     TopoDS_Edge nearest;
-    for (const auto& [edge, curve] : edges) {
-      // On the edge itself, not on its line or circle beyond its ends (collinear edges: a
-      // slab's bottom imprinted by the feet under it).
-      gp_Pnt on;
-      double u = 0;
-      project.Project(curve, mid, Precision::Confusion(), on, u);
-      u = std::clamp(u, curve.FirstParameter(), curve.LastParameter());
-      if (const double d = mid.Distance(curve.Value(u)); d < best) best = d, nearest = edge;
-    }
+    for (const auto& [edge, curve] : edges)  // (on the edge itself: collinear edges, a slab's bottom imprinted by the feet under it)
+      if (const double d = foot_on_edge(curve, mid).second; d < best) best = d, nearest = edge;
     m.boundary.push_back({ends.first, ends.second, nearest});
   }
   return m;
@@ -995,11 +1002,7 @@ std::vector<QuadMesh> parted_mesh(const QuadMesh& mesh, const std::vector<TopoDS
       for (int n : {ends.first, ends.second}) {
         if (count != 1) continue;
         const gp_Pnt p(part.nodes[n][0], part.nodes[n][1], part.nodes[n][2]);
-        gp_Pnt foot;
-        double u = 0;
-        if (std::none_of(edges.begin(), edges.end(), [&](const BRepAdaptor_Curve& c) {
-              return ShapeAnalysis_Curve().Project(c, p, tolerance, foot, u, false) <= tolerance;
-            }))
+        if (std::none_of(edges.begin(), edges.end(), [&](const BRepAdaptor_Curve& c) { return foot_on_edge(c, p).second <= tolerance; }))
           return {};
       }
     parts.push_back(std::move(part));
@@ -1399,14 +1402,7 @@ class EdgeRun {
     double best = 1e300, share = 0, before = 0;
     for (const auto& leg : legs_) {
       const BRepAdaptor_Curve c(leg.edge);
-      double u = 0;
-      gp_Pnt foot;
-      ShapeAnalysis_Curve().Project(c, p, Precision::Confusion(), foot, u, false);
-      // On the edge itself, not on its circle past its ends (an arc's projection may also come
-      // a period away from its range).
-      if (c.IsPeriodic()) u = ElCLib::InPeriod(u, c.FirstParameter(), c.FirstParameter() + c.Period());
-      u = std::clamp(u, c.FirstParameter(), c.LastParameter());
-      if (const double gap = p.Distance(c.Value(u)); gap < best) {
+      if (const auto [u, gap] = foot_on_edge(c, p); gap < best) {
         const double along = GCPnts_AbscissaPoint::Length(c, c.FirstParameter(), u);
         best = gap, share = (before + (leg.forward ? along : leg.length - along)) / total_;
       }
@@ -1849,10 +1845,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
           TopoDS_Face above;
           double nearest = 1e300;
           for (const auto& e : ends->second) {
-            const BRepAdaptor_Curve c(e);
-            gp_Pnt foot;
-            double u = 0;
-            const double gap = ShapeAnalysis_Curve().Project(c, q, Precision::Confusion(), foot, u, false);
+            const double gap = foot_on_edge(BRepAdaptor_Curve(e), q).second;
             if (gap >= nearest) continue;
             for (const auto& g : edge_faces.FindFromKey(e))
               if (!g.IsSame(f) && !is_end(g)) above = TopoDS::Face(g), nearest = gap;
