@@ -1442,11 +1442,16 @@ class EdgeRun {
   double total_ = 0;
 };
 
-// Where a node of the source's boundary goes in a tapered sweep: across its linking face from
-// its lower edges (on the source, or atop the face under it) to the same share of the length
-// along the face's upper edges as it lies along the lower, from the end the face's side edge
-// joins (round a loop, from where one joins it, the way round whose quarter point lies nearer).
-gp_Pnt counterpart(const gp_Pnt& p, const std::vector<TopoDS_Edge>& lower, const TopoDS_Face& linking, const std::vector<TopoDS_Edge>& upper) {
+// Where a node of the source's boundary goes in a tapered sweep, across a linking face: from its
+// lower edges (on the source, or atop the face under it) to the same share of the length along
+// the face's upper edges as it lies along the lower, from the end the face's side edge joins
+// (round a loop, from where one joins it, the way round whose quarter point lies nearer).
+struct Crossing {
+  EdgeRun below, above;
+  gp_Pnt operator()(const gp_Pnt& p) const { return above.at(below.share_of(p)); }
+};
+
+Crossing crossing(const std::vector<TopoDS_Edge>& lower, const TopoDS_Face& linking, const std::vector<TopoDS_Edge>& upper) {
   TopTools_IndexedMapOfShape low, high, ends;
   for (const auto& e : lower) TopExp::MapShapes(e, TopAbs_VERTEX, low), ends.Add(e);
   for (const auto& e : upper) TopExp::MapShapes(e, TopAbs_VERTEX, high), ends.Add(e);
@@ -1481,12 +1486,11 @@ gp_Pnt counterpart(const gp_Pnt& p, const std::vector<TopoDS_Edge>& lower, const
   const auto below = EdgeRun::from(lower, from);
   auto above = EdgeRun::from(upper, to);
   if (!below || !above) throw ModelError("a tapered sweep's linking face has edges at one level that do not join end to end");
-  const double share = below->share_of(p);
   if (below->closed()) {
     const auto other = EdgeRun::from(upper, to, true);
     if (other && below->at(0.25).Distance(other->at(0.25)) < below->at(0.25).Distance(above->at(0.25))) above = other;
   }
-  return above->at(share);
+  return {*below, *above};
 }
 
 // Where a sweep's inner nodes (`nodes` not `placed`) go, into `moved`, when its boundary nodes go
@@ -1825,6 +1829,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     TopTools_IndexedMapOfShape on_target;
     TopExp::MapShapes(plan.targets[0], TopAbs_EDGE, on_target);
     std::vector<double> joints;  // shares of the way, 0 to 1
+    // Each linking face's edges at its two levels and the crossing between them, once.
+    std::map<const TopoDS_TShape*, std::pair<LevelEdges, Crossing>> across;
+    auto across_face = [&](const TopoDS_Face& f) -> const std::pair<LevelEdges, Crossing>& {
+      if (const auto it = across.find(f.TShape().get()); it != across.end()) return it->second;
+      const auto ends = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, tolerance);
+      if (!ends)
+        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": " + surface_name(ids, f) +
+                         " does not stand between the ends of the sweep");
+      return across.emplace(f.TShape().get(), std::make_pair(*ends, crossing(ends->first, f, ends->second))).first->second;
+    };
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
       if (face.IsNull()) continue;
@@ -1833,18 +1847,15 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         gp_Pnt q(source.nodes[node][0], source.nodes[node][1], source.nodes[node][2]);
         TopoDS_Face f = face;
         for (std::size_t step = 0; step <= linking.size(); ++step) {
-          const auto ends = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, tolerance);
-          if (!ends)
-            throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": " + surface_name(ids, f) +
-                             " does not stand between the ends of the sweep");
-          q = counterpart(q, ends->first, f, ends->second);
+          const auto& [ends, cross] = across_face(f);
+          q = cross(q);
           climbs[node].emplace_back(q, f);
-          if (on_target.Contains(ends->second.front())) break;
+          if (on_target.Contains(ends.second.front())) break;
           joints.push_back((q.XYZ().Dot(plan.direction.XYZ()) - base) / h);
           // The face over the upper edge q lies on.
           TopoDS_Face above;
           double nearest = 1e300;
-          for (const auto& e : ends->second) {
+          for (const auto& e : ends.second) {
             const double gap = foot_on_edge(BRepAdaptor_Curve(e), q).second;
             if (gap >= nearest) continue;
             for (const auto& g : edge_faces.FindFromKey(e))
@@ -2053,9 +2064,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   std::vector<int> id(n * (layers + 1));
   std::vector<MeshPoint> turned = source.nodes;  // a rotational sweep's layer k
-  std::vector<int> on_curved_side;               // of `from`: those whose linking face is not ruled
-  for (std::size_t b = 0; b < from.size(); ++b)
-    if (!curved_side[from_node[b]].IsNull()) on_curved_side.push_back(int(b));
+  const bool curved_sides = std::any_of(from_node.begin(), from_node.end(), [&](int i) { return !curved_side[i].IsNull(); });
   std::vector<MeshPoint> layer(n);
   for (int k = 0; k <= layers; ++k) {
     const double t = share[k];
@@ -2081,7 +2090,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // correction is (a ring whose outer wall bulges 0.3: mean 0.863 -> 0.868).
     // A node up a stack of linking faces goes straight across each from joint to joint, and
     // onto it too where it is not ruled (a fillet).
-    if (k > 0 && k < layers && (!on_curved_side.empty() || stacked)) {
+    if (k > 0 && k < layers && (curved_sides || stacked)) {
       // Onto the face within the layer (the nearest point on the face would leave it: nodes
       // near a shallow end of a bulge rise towards the next layer): Newton steps in the
       // layer's plane to the face's tangent plane at the foot of the point on it.
