@@ -1638,6 +1638,28 @@ std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const std
 
 // Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
 // `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
+// The quads turned to go round `d` anticlockwise, as a hex's bottom face goes round towards its top.
+std::vector<std::array<int, 4>> turned_along(std::vector<std::array<int, 4>> quads, const std::vector<MeshPoint>& nodes, const gp_Vec& d) {
+  for (auto& q : quads) {
+    const auto &a = nodes[q[0]], &b = nodes[q[1]], &c = nodes[q[2]], &e = nodes[q[3]];
+    const gp_Vec ac(c[0] - a[0], c[1] - a[1], c[2] - a[2]), be(e[0] - b[0], e[1] - b[1], e[2] - b[2]);
+    if (ac.Crossed(be).Dot(d) < 0) std::swap(q[1], q[3]);
+  }
+  return quads;
+}
+
+// The worst scaled Jacobian of the hexes from each quad of `source` straight to its image in
+// `top` (one layer: the sweep's layers between are shares of it).
+double worst_column(const QuadMesh& source, const std::vector<MeshPoint>& top, const gp_Vec& d) {
+  double worst = 1;
+  for (const auto& q : turned_along(source.quads, source.nodes, d)) {
+    std::array<MeshPoint, 8> corners;
+    for (int k = 0; k < 4; ++k) corners[k] = source.nodes[q[k]], corners[k + 4] = top[q[k]];
+    worst = std::min(worst, hex_scaled_jacobian(corners));
+  }
+  return worst;
+}
+
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
   const auto next_to = edge_neighbours(n, mesh.quads);
@@ -2042,9 +2064,14 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     // 0.510), then the target is smoothed in its plane, the boundary fixed, as a source face is
     // (the slab built in the test: 31 hexes inverted, then 0.585 / 0.831 smoothed, 0.635 /
     // 0.842 evened out first; no other tapered target here changes).
+    // Kept only where it leaves the hexes from source to target no worse: a source's sliver (a
+    // fillet's foot crossing a wall at 11 degrees, i09o_m9's flange) smoothed at the target
+    // alone twists the hexes over it (8 inverted).
     const MeshPoint along{d.X(), d.Y(), d.Z()};
+    const auto carried = top;
     if (planar_quad_quality(top, source.quads, along).min < 0.2) even_out_moves(source, fixed, top, 5);
     smooth_planar_quads(top, source.quads, fixed, along);
+    if (worst_column(source, top, d * h) < worst_column(source, carried, d * h)) top = carried;
   }
   gp_Trsf step;  // a rotational sweep's turn from one layer to the next
   if (plan.axis) {
@@ -2205,12 +2232,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     }
     return 0;
   };
-  std::vector<std::array<int, 4>> quads = source.quads;
-  for (auto& q : quads) {
-    const auto &a = source.nodes[q[0]], &b = source.nodes[q[1]], &c = source.nodes[q[2]], &e = source.nodes[q[3]];
-    const gp_Vec ac(c[0] - a[0], c[1] - a[1], c[2] - a[2]), be(e[0] - b[0], e[1] - b[1], e[2] - b[2]);
-    if (ac.Crossed(be).Dot(d) * h < 0) std::swap(q[1], q[3]);  // bottom face turning towards the top
-  }
+  const auto quads = turned_along(source.quads, source.nodes, d * h);
   // hex index of (quad, layer)
   for (int k = 0; k < layers; ++k)
     for (const auto& q : quads) {

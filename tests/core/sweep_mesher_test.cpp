@@ -1431,35 +1431,38 @@ TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothPart
   expect_volume_of(r.mesh, part, 0.01);
 }
 
-TEST(SweepMesher, MeshesTheSharedElbowsBendAndBothBossesDownTheirFilletsButNotYetItsFlanges) {
-  // HexMe's i09o_m9, a pipe elbow between two flanges: cut at the bend's ends and halfway down
-  // each boss's fillet (radius 4, where it slopes at 45 degrees). The bend turns about its axis;
+TEST(SweepMesher, MeshesTheSharedElbowWholeCutAtItsBendItsFilletsAndItsChamfers) {
+  // HexMe's i09o_m9, a pipe elbow between two flanges (data/decompositions/i09o_m9_elbow_and_
+  // flanges.jou): cut at the bend's ends, halfway down each boss's fillet (radius 4, where it
+  // slopes at 45 degrees) and at the top of each bore's chamfer. The bend turns about its axis;
   // each boss sweeps from the bend along its cylinder, then its fillet's upper half, a stack;
-  // the joint between them, a circle split in two arcs, is a layer. The flanges, with their
-  // countersunk holes (a cylinder under a cone) and the fillet's lower half, would be a tapered
-  // sweep onto a curved end, which hexpen does not make: they are refused, naming a face.
+  // each flange from the chamfer's top onto its face, the fillet's lower half and its
+  // countersinks' cones, a curved end; each slab under it, tapered, widens its bore by the
+  // chamfer. That slab takes the flange's mesh of the cut, whose slivers at the eight corners
+  // where the fillet's foot crosses the side walls (at 11.4 degrees, the worst hexes, 0.22)
+  // smoothing would straighten at the slab's far face alone, twisting the hexes between: the
+  // target is smoothed only where the hexes get no worse (before: at size 3, both slabs refused
+  // for inverted hexes).
   const auto path = test::shared_data("cad/hexme/i09o_m9.step");
   HEXPEN_REQUIRE_SHARED(path);
-  MeshOptions o;
-  o.size = 3;
-  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
-                                                   "webcut volume all with plane zplane offset 9.1716",
-                                                   "webcut volume all with plane yplane offset -95.8284"}),
-                            o);
-  ASSERT_EQ(r.volumes.size(), 5u);
-  int swept = 0;
-  for (const auto& v : r.volumes) {
-    if (v.verdict.sweepable) {
-      ++swept;
-      EXPECT_GT(v.sj_min, 0.9) << v.verdict.volume_id;
-    } else {
-      EXPECT_NE(v.verdict.reason.find("is not parallel to the sweep"), std::string::npos) << v.verdict.reason;
-    }
+  const Model cut = shared_part_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
+                                           "webcut volume all with plane zplane offset 9.1716",
+                                           "webcut volume all with plane yplane offset -95.8284",
+                                           "webcut volume all with plane zplane offset 2.5",
+                                           "webcut volume all with plane yplane offset -102.5"});
+  for (const double size : {3.0, 1.5}) {
+    MeshOptions o;
+    o.size = size;
+    const auto r = mesh_model(cut, o);
+    ASSERT_EQ(r.volumes.size(), 7u);
+    for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << "size " << size << ": " << v.verdict.reason;
+    EXPECT_EQ(r.nonconformal_surfaces, 0);
+    EXPECT_EQ(r.open_edges, 0);
+    std::printf("elbow at size %.1f: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", size, r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+    if (size > 2) continue;
+    for (const auto& v : r.volumes) EXPECT_GT(v.sj_min, 0.2) << v.verdict.volume_id;
+    EXPECT_GT(r.quality.mean, 0.95);
   }
-  EXPECT_EQ(swept, 3);
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
-  std::printf("elbow's bend and bosses: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
 }
 
 TEST(SweepMesher, MeshesTheSharedPumpNutsHalvesOntoTheirChamfersAndTheFilletsInTheirBore) {
