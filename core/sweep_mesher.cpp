@@ -397,13 +397,44 @@ bool end_is_one_sheet(const std::vector<TopoDS_Face>& end, const std::vector<Top
   return true;
 }
 
-// The level of an edge along `d` when all of it lies at one (its ends and its middle), else none.
-std::optional<double> edge_level(const TopoDS_Edge& e, const gp_Dir& d, double tolerance) {
+// Five points along an edge, its ends and its quarters (a closed circle's ends and middle alone
+// can lie at one level along a direction across it).
+std::array<gp_Pnt, 5> points_on(const TopoDS_Edge& e) {
   const BRepAdaptor_Curve c(e);
-  const double a = c.Value(c.FirstParameter()).XYZ().Dot(d.XYZ()), b = c.Value(c.LastParameter()).XYZ().Dot(d.XYZ()),
-               m = c.Value((c.FirstParameter() + c.LastParameter()) / 2).XYZ().Dot(d.XYZ());
-  if (std::abs(a - b) > tolerance || std::abs(a - m) > tolerance) return std::nullopt;
+  std::array<gp_Pnt, 5> p;
+  for (int k = 0; k < 5; ++k) p[k] = c.Value(c.FirstParameter() + (c.LastParameter() - c.FirstParameter()) * k / 4);
+  return p;
+}
+
+// The level of an edge along `d` when all of it lies at one, else none.
+std::optional<double> edge_level(const TopoDS_Edge& e, const gp_Dir& d, double tolerance) {
+  const auto p = points_on(e);
+  const double a = p[0].XYZ().Dot(d.XYZ());
+  for (const auto& q : p)
+    if (std::abs(q.XYZ().Dot(d.XYZ()) - a) > tolerance) return std::nullopt;
   return a;
+}
+
+// Does `e` run straight along `d` (all of it on one line along it)?
+bool runs_along(const TopoDS_Edge& e, const gp_Dir& d, double tolerance) {
+  const auto p = points_on(e);
+  return std::all_of(p.begin(), p.end(), [&](const gp_Pnt& q) { return gp_Vec(p[0], q).Crossed(gp_Vec(d)).Magnitude() <= tolerance; });
+}
+
+// A linking face of a sweep along `d` with a curve neither on an end, nor along the sweep, nor at
+// one level along it (a row of nodes across the side): the sweep's columns could not follow it
+// (a neighbour's rounded corner imprinted on the side). None when every linking face is so.
+std::optional<TopoDS_Face> side_with_curve_across(const std::vector<TopoDS_Face>& linking, const std::vector<TopoDS_Face>& ends,
+                                                  const gp_Dir& d, double tolerance) {
+  TopTools_IndexedMapOfShape on_ends;
+  for (const auto& f : ends) TopExp::MapShapes(f, TopAbs_EDGE, on_ends);
+  for (const auto& f : linking)
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(e) || on_ends.Contains(e) || runs_along(e, d, tolerance) || edge_level(e, d, tolerance)) continue;
+      return f;
+    }
+  return std::nullopt;
 }
 
 // A linking face's lower and upper edges in a tapered sweep along `d` from `source` to `target`:
@@ -554,6 +585,16 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
       if (tapered) passing += int(slanted.size());
       else if (broken.empty()) broken = surface_name(ids, slanted[0]);
     }
+    if (broken.empty() && !tapered) {
+      std::vector<TopoDS_Face> linking, ends = sources;
+      ends.insert(ends.end(), targets.begin(), targets.end());
+      for (int j = 1; j <= faces.Extent(); ++j) {
+        const TopoDS_Face f = TopoDS::Face(faces(j));
+        if (std::none_of(ends.begin(), ends.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); })) linking.push_back(f);
+      }
+      if (const auto across = side_with_curve_across(linking, ends, d, 1e3 * tolerance))
+        broken = surface_name(ids, *across) + " has a curve across the sweep (neither along it nor at one level)";
+    }
     double source_area = 0, target_area = 0;
     for (const auto& f : sources) source_area += face_area(f);
     for (const auto& f : targets) target_area += face_area(f);
@@ -598,7 +639,7 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     } else {
       best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept: from " +
                             surface_name(ids, source) + " along its normal, " + broken + " is not parallel to the sweep";
-      if (broken.rfind("no planar", 0) == 0 || broken.find("(target)") != std::string::npos)
+      if (broken.rfind("no planar", 0) == 0 || broken.find("(target)") != std::string::npos || broken.find(" across the sweep") != std::string::npos)
         best.verdict.reason = "volume " + std::to_string(volume_id) + " cannot be swept from " + surface_name(ids, source) +
                               ": " + broken;
     }
@@ -2222,15 +2263,23 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     BRepBndLib::Add(linking[i], linking_box[i]);
     linking_box[i].Enlarge(tol);
   }
-  auto surface_on = [&](const gp_Pnt& p) {
+  // The linking face a hex's side lies on: the nearest whose surface its centre is within
+  // `reach` of (a side on a curved face is a chord of it: its centre is off the face by the
+  // sagitta, 0.025 for a side 2 wide round a radius of 20), its foot on the face.
+  auto surface_on = [&](const gp_Pnt& p, double reach) {
+    int nearest = 0;
+    double best = reach;
     for (std::size_t i = 0; i < linking.size(); ++i) {
       const TopoDS_Face& f = linking[i];
-      if (linking_box[i].IsOut(p)) continue;
+      Bnd_Box box = linking_box[i];
+      box.Enlarge(reach);
+      if (box.IsOut(p)) continue;
       GeomAPI_ProjectPointOnSurf onto(p, BRep_Tool::Surface(f));
-      if (onto.NbPoints() == 0 || onto.LowerDistance() > tol) continue;
-      if (BRepClass_FaceClassifier(f, p, tol).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
+      if (onto.NbPoints() == 0 || onto.LowerDistance() > best) continue;
+      if (BRepClass_FaceClassifier(f, onto.NearestPoint(), tol).State() == TopAbs_OUT) continue;
+      nearest = ids.id(EntityKind::Surface, f), best = onto.LowerDistance();
     }
-    return 0;
+    return nearest;
   };
   const auto quads = turned_along(source.quads, source.nodes, d * h);
   // hex index of (quad, layer)
@@ -2257,15 +2306,18 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const TopoDS_Face face = linking_face(seg.edge);
     if (it == quad_of_edge.end() || face.IsNull()) continue;
     const bool whole = plan.axis ? turns_to_target(face) : !plan.curved_target && spans_sweep(face);
-    // The centre of the side a layer's hex has on the segment.
-    auto side_centre = [&](int k) {
+    // The surface of the side a layer's hex has on the segment: the one its centre lies on, within
+    // a quarter of the side's half diagonal (tol at least).
+    auto side_surface = [&](int k) {
+      const std::array<int, 4> corners{id[k * n + seg.a], id[k * n + seg.b], id[(k + 1) * n + seg.a], id[(k + 1) * n + seg.b]};
       gp_XYZ c(0, 0, 0);
-      for (int node : {id[k * n + seg.a], id[k * n + seg.b], id[(k + 1) * n + seg.a], id[(k + 1) * n + seg.b]})
-        c += gp_XYZ(nodes[node][0], nodes[node][1], nodes[node][2]) / 4;
-      return gp_Pnt(c);
+      for (int node : corners) c += gp_XYZ(nodes[node][0], nodes[node][1], nodes[node][2]) / 4;
+      double reach = tol;
+      for (int node : corners) reach = std::max(reach, 0.25 * (gp_XYZ(nodes[node][0], nodes[node][1], nodes[node][2]) - c).Modulus());
+      return surface_on(gp_Pnt(c), reach);
     };
     for (int k = 0; k < layers; ++k) {
-      const int surface = whole ? ids.id(EntityKind::Surface, face) : surface_on(side_centre(k));
+      const int surface = whole ? ids.id(EntityKind::Surface, face) : side_surface(k);
       const int hex = k * per_layer + it->second;
       const int side = lateral_side(vm.hexes[hex], id[k * n + seg.a], id[k * n + seg.b]);
       if (side >= 0 && surface != 0) vm.sides[surface].push_back({hex, side});
@@ -2676,10 +2728,11 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         }
         r.scaled_jacobian.insert(r.scaled_jacobian.end(), sj.begin(), sj.end());
         report.hexes = int(q.hexes), report.sj_min = q.min, report.sj_mean = q.mean, report.sj_histogram = q.histogram;
-        for (const auto& [surface, list] : vm.sides) {
-          ++surface_volumes[surface];
+        for (const auto& [surface, list] : vm.sides)
           for (const auto& s : list) sides[surface].push_back({first + s.hex, s.side});
-        }
+        TopTools_IndexedMapOfShape bounding;
+        TopExp::MapShapes(v.solid, TopAbs_FACE, bounding);
+        for (int i = 1; i <= bounding.Extent(); ++i) ++surface_volumes[impl.ids.id(EntityKind::Surface, bounding(i))];
         r.mesh.blocks.push_back(std::move(block));
       } else {
         report.verdict.scheme = "none";
@@ -2689,15 +2742,16 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   }
   r.quality = summarise_quality(r.scaled_jacobian);
   drop_unused_nodes(r.mesh);
-  // Conformity: on a surface meshed from both sides, every hex face must be one of each side's,
-  // so each appears twice in the surface's sides (by its sorted nodes).
-  for (const auto& [surface, list] : sides) {
-    if (surface_volumes[surface] < 2) continue;
+  // Conformity: on a surface between two volumes meshed, every hex face must be one of each
+  // side's, so each appears twice in the surface's sides (by its sorted nodes). (A side whose
+  // quads went to another surface leaves the other side's alone: not conformal either.)
+  for (const auto& [surface, volumes] : surface_volumes) {
+    if (volumes < 2) continue;
     std::vector<std::array<int, 4>> keys;
-    keys.reserve(list.size());
-    for (const auto& s : list) keys.push_back(sorted_key(hex_side_nodes(r.mesh.hexes[s.hex], s.side)));
+    if (const auto list = sides.find(surface); list != sides.end())
+      for (const auto& s : list->second) keys.push_back(sorted_key(hex_side_nodes(r.mesh.hexes[s.hex], s.side)));
     std::sort(keys.begin(), keys.end());
-    bool conformal = keys.size() % 2 == 0;
+    bool conformal = !keys.empty() && keys.size() % 2 == 0;
     for (std::size_t i = 0; conformal && i < keys.size(); i += 2)
       conformal = keys[i] == keys[i + 1] && (i + 2 >= keys.size() || keys[i + 2] != keys[i]);
     r.nonconformal_surfaces += !conformal;

@@ -1041,6 +1041,23 @@ TEST(SweepMesher, ARingTurnedRoundACoreMatchesTheCoresMeshOnTheirCommonFaces) {
   for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
   const double volume = mesh_volume(r.mesh);
   EXPECT_NEAR(volume, M_PI * 400 * 10, 0.01 * M_PI * 400 * 10);
+  // The side sets cover the outer wall: each hex side there went to the quarter of the cylinder
+  // it lies on, though its centre is off it by the sagitta. (Before, the turned rings' sides on
+  // their walls went to none: no side set held them.)
+  double outer = 0;
+  for (const auto& set : r.mesh.side_sets)
+    for (const auto& side : set.sides) {
+      const auto q = hex_side_nodes(r.mesh.hexes[side.hex], side.side);
+      std::array<gp_Pnt, 4> p;
+      bool on_wall = true;
+      for (int c = 0; c < 4; ++c) {
+        const auto& x = r.mesh.nodes[q[c]];
+        p[c] = gp_Pnt(x[0], x[1], x[2]);
+        on_wall &= std::abs(std::hypot(x[0], x[1]) - 20) < 1e-6;
+      }
+      if (on_wall) outer += (gp_Vec(p[0], p[1]).Crossed(gp_Vec(p[0], p[2])).Magnitude() + gp_Vec(p[0], p[2]).Crossed(gp_Vec(p[0], p[3])).Magnitude()) / 2;
+    }
+  EXPECT_NEAR(outer, 2 * M_PI * 20 * 10, 0.01 * 2 * M_PI * 20 * 10);
 }
 
 TEST(SweepMesher, ASlabBetweenTwoOthersTakesBothTheirMeshesThroughItsRib) {
@@ -1128,6 +1145,30 @@ TEST(SweepMesher, ABlockSweptOntoASlantedTopMeetsItsNeighboursLayersUpTheirCommo
               r.quality.mean);
   expect_conformal_and_closed(r);
   EXPECT_GT(r.quality.min, 0.5);
+}
+
+TEST(SweepMesher, ABarWhoseSideANeighboursCircleCrossesIsRefusedNamingThatSide) {
+  // A bar bored along its length (so it sweeps only along it) with a post standing on its top.
+  // The post's circle, imprinted on the bar's top, crosses the bar's columns along the sweep,
+  // which could not follow it: the bar is refused, naming that side; the post sweeps. (Before,
+  // the bar swept, its top's quads straight across the circle and all given to its top, the post
+  // meshed its disc its own way, and the conformity check, which compared only surfaces both
+  // sides gave quads to, passed it: now a surface between two volumes meshed with quads from one
+  // side only is not conformal. In i03o_m3, the leg under the rounded block beside its wing.)
+  const TopoDS_Shape bar = BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(gp_Pnt(0, 0, 0), 30, 10, 10).Shape(),
+                                           BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(-1, 5, 5), gp::DX()), 2, 32).Shape())
+                               .Shape();
+  const TopoDS_Shape post = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(15, 5, 10), gp::DZ()), 3, 10).Shape();
+  MeshOptions o;
+  o.size = 1.5;
+  const auto r = mesh_model(side_by_side(bar, post, "post_on_bar.step"), o);
+  ASSERT_EQ(r.volumes.size(), 2u);
+  const auto& along_bar = r.volumes[0].verdict;
+  EXPECT_FALSE(along_bar.sweepable);
+  EXPECT_NE(along_bar.reason.find("has a curve across the sweep"), std::string::npos) << along_bar.reason;
+  EXPECT_TRUE(r.volumes[1].verdict.sweepable) << r.volumes[1].verdict.reason;
+  EXPECT_GT(r.volumes[1].sj_min, 0.5);
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
 
 TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
