@@ -1932,15 +1932,26 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       }
     }
     if (stacked) {
-      // The layers between joints as many as their share of the height holds, one at least.
+      // The layers between joints as many as the intervals of a side edge from the one to the
+      // other, else as the size gives for the height between: as a neighbour sharing the face
+      // above a joint has up it (a core in a stacked bore: 17 layers against its 16, cracked).
       std::sort(joints.begin(), joints.end());
       std::vector<double> levels{0.0};
       for (double j : joints)
         if (j > levels.back() + 1e-9 && j < 1 - 1e-9) levels.push_back(j);
       levels.push_back(1.0);
+      auto share_of = [&](const gp_Pnt& p) { return (p.XYZ().Dot(plan.direction.XYZ()) - base) / h; };
+      auto side_intervals = [&](double from, double to) -> std::optional<int> {
+        for (const auto& chain : chains)
+          for (const auto& e : chain) {
+            auto [a, b] = std::minmax(share_of(BRep_Tool::Pnt(TopExp::FirstVertex(e))), share_of(BRep_Tool::Pnt(TopExp::LastVertex(e))));
+            if (std::abs(a - from) < 1e-6 && std::abs(b - to) < 1e-6) return intervals.of(e);
+          }
+        return std::nullopt;
+      };
       share.assign(1, 0.0);
       for (std::size_t k = 1; k < levels.size(); ++k) {
-        const int m = std::max(1, int(std::lround(layers * (levels[k] - levels[k - 1]))));
+        const int m = side_intervals(levels[k - 1], levels[k]).value_or(edge_intervals((levels[k] - levels[k - 1]) * std::abs(h), intervals.size()));
         for (int j = 1; j <= m; ++j) share.push_back(levels[k - 1] + (levels[k] - levels[k - 1]) * j / m);
       }
       layers = int(share.size()) - 1;
@@ -2471,6 +2482,12 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       if (f.IsSame(plan.sources[0]) || f.IsSame(plan.targets[0])) continue;
       auto on_source = edges_on(f, plan.sources[0]), on_target = edges_on(f, plan.targets[0]);
       if (!on_source.empty() && !on_target.empty()) constraints.push_back({std::move(on_source), std::move(on_target)});
+      // A tapered sweep's face in a stack: its lower edges as many as its upper, so that a joint
+      // has the count of the source's edges whose nodes climb to it (a core standing on a joint
+      // of a bore meshes round it with the joint's own).
+      else if (plan.tapered)
+        if (const auto levels = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, 1e3 * level_tolerance(solid)))
+          constraints.push_back({levels->first, levels->second});
     }
   }
   Intervals intervals(size);

@@ -1446,6 +1446,25 @@ TEST(SweepMesher, SweepsATubeWhoseWallFlaresAtItsFootAlongTheStackOfItsFaces) {
   expect_volume_of(r.mesh, tube, 0.01);
 }
 
+TEST(SweepMesher, ACoreInATubeMeetsItOnTheJointOfTheTubesStackedBore) {
+  // A tube up to z = 10 whose bore widens from radius 2 at its foot to 3 at z = 1.7 (a cone),
+  // then stands (a cylinder), with a core of radius 3 in it from z = 1.7 up. The tube sweeps
+  // tapered from its foot, its bore's nodes climbing the cone and then the cylinder the core
+  // shares. The circle at z = 1.7 (the cone's upper edge, the core's lower one) must have as many
+  // intervals as the foot's circle the nodes climb from (before: 1 surface nonconformal, 32 open
+  // edges), and the layers up the cylinder as many as the core has up it, the size's count for
+  // 8.3 (before, the layers' share of the tube's 20: 17 against the core's 16, cracked).
+  const TopoDS_Shape tube = turned_about_z({{2, 0}, {6, 0}, {6, 10}, {3, 10}, {3, 1.7}});
+  const TopoDS_Shape core = turned_about_z({{0, 1.7}, {3, 1.7}, {3, 10}, {0, 10}});
+  const auto r = all_swept(side_by_side(tube, core, "core_in_tube.step"), 0.5, 2);
+  std::printf("core in a tube with a stacked bore: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+  EXPECT_EQ(r.unmet_interval_constraints, 0);
+  // (The worst, 0.28, are the paved foot's quads where the bore's circle, as many intervals as
+  // the core's of radius 3, meets the wall's of radius 6.)
+  EXPECT_GT(r.quality.min, 0.25);
+}
+
 TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothParts) {
   // A boss (radii 2 and 4, up to z = 10) on a flange (radius 8, 2 thick), bored through, the
   // boss's foot filleted with radius 1, cut where the fillet is at 45 degrees (z = 2.293): the
