@@ -1407,12 +1407,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   return out;
 }
 
-// A face whose straight lines between points of its edges lie on it, across a sweep: planes,
-// cylinders and cones.
-bool ruled(const TopoDS_Face& face) {
-  const GeomAbs_SurfaceType type = BRepAdaptor_Surface(face).GetType();
-  return type == GeomAbs_Plane || type == GeomAbs_Cylinder || type == GeomAbs_Cone;
-}
+// A face on which the straight line between any two of its points lies: a plane. (On a cylinder
+// or a cone only along a ruling, which a tapered sweep's nodes need not follow: a frustum cut
+// beside its axis, its base's arc 161 degrees round, its top's 120.)
+bool planar(const TopoDS_Face& face) { return BRepAdaptor_Surface(face).GetType() == GeomAbs_Plane; }
 
 // Edges end to end from a vertex, for distances along them: a linking face's lower or upper
 // edges in a tapered sweep (a circle split in two arcs is one loop of them).
@@ -1687,6 +1685,18 @@ std::vector<std::array<int, 4>> turned_along(std::vector<std::array<int, 4>> qua
     if (ac.Crossed(be).Dot(d) < 0) std::swap(q[1], q[3]);
   }
   return quads;
+}
+
+// The point of `e` at `level` along `d` (its levels rising or falling along it).
+gp_Pnt point_at_level(const TopoDS_Edge& e, const gp_Dir& d, double level) {
+  const BRepAdaptor_Curve c(e);
+  double a = c.FirstParameter(), b = c.LastParameter();
+  const bool rising = c.Value(b).XYZ().Dot(d.XYZ()) > c.Value(a).XYZ().Dot(d.XYZ());
+  for (int step = 0; step < 60; ++step) {
+    const double m = (a + b) / 2;
+    ((c.Value(m).XYZ().Dot(d.XYZ()) < level) == rising ? a : b) = m;
+  }
+  return c.Value((a + b) / 2);
 }
 
 // The worst scaled Jacobian of the hexes from each quad of `source` straight to its image in
@@ -2089,7 +2099,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     const double level = t * longest;
     return level <= flat ? level : flat + (level - flat) * (way - flat) / (longest - flat);
   };
-  std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not ruled
+  std::vector<Handle(Geom_Surface)> curved_side(n);  // a boundary node's linking face, if not planar
   std::vector<bool> placed(n, false);                  // a tapered sweep's boundary nodes
   std::vector<double> total_weight(n, 0);              // an inner node's summed weights from them
   std::vector<MeshPoint> from, to;                     // the boundary nodes, at the source and target
@@ -2103,7 +2113,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         const auto& p = source.nodes[node];
         const gp_Pnt q = climbs[node].back().first;
         top[node] = {q.X(), q.Y(), q.Z()};
-        if (climbs[node].size() == 1 && !ruled(face)) curved_side[node] = BRep_Tool::Surface(face);
+        if (climbs[node].size() == 1 && !planar(face)) curved_side[node] = BRep_Tool::Surface(face);
         placed[node] = true;
         from.push_back(p), to.push_back(top[node]), from_node.push_back(int(node));
       }
@@ -2143,7 +2153,22 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   }
   std::vector<int> id(n * (layers + 1));
   std::vector<MeshPoint> turned = source.nodes;  // a rotational sweep's layer k
-  const bool curved_sides = std::any_of(from_node.begin(), from_node.end(), [&](int i) { return !curved_side[i].IsNull(); });
+  // A tapered sweep's side that is one curved edge from a vertex of the source to one of the
+  // target (where a fillet along a wall meets a face round the wall's corner): the node at that
+  // vertex goes up the edge, on both faces, not straight across (i07o_m7's plate: 0.099 off
+  // the fillet).
+  std::vector<std::optional<TopoDS_Edge>> side_edge(n);
+  const double tol2 = 100 * merger.tolerance() * merger.tolerance();
+  if (plan.tapered && !stacked)
+    for (const auto& chain : chains) {
+      if (chain.size() != 1 || BRepAdaptor_Curve(chain[0]).GetType() == GeomAbs_Line) continue;
+      for (const TopoDS_Vertex& v : {TopExp::FirstVertex(chain[0]), TopExp::LastVertex(chain[0])}) {
+        const gp_Pnt p = BRep_Tool::Pnt(v);
+        for (std::size_t i = 0; i < n; ++i)
+          if (placed[i] && p.SquareDistance(gp_Pnt(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2])) <= tol2) side_edge[i] = chain[0];
+      }
+    }
+  const bool curved_sides = std::any_of(from_node.begin(), from_node.end(), [&](int i) { return !curved_side[i].IsNull() || side_edge[i]; });
   std::vector<MeshPoint> layer(n);
   for (int k = 0; k <= layers; ++k) {
     const double t = share[k];
@@ -2164,11 +2189,12 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
       }
       layer[i] = q;
     }
-    // A boundary node on a linking face that is not ruled leaves the straight line between its
+    // A boundary node on a linking face that is not planar leaves the straight line between its
     // ends for the face; the layer's inner nodes follow what those did, spread as the target's
-    // correction is (a ring whose outer wall bulges 0.3: mean 0.863 -> 0.868).
+    // correction is (a ring whose outer wall bulges 0.3: mean 0.863 -> 0.868). A node at a
+    // vertex whose side is one curved edge goes up that edge.
     // A node up a stack of linking faces goes straight across each from joint to joint, and
-    // onto it too where it is not ruled (a fillet).
+    // onto it too where it is not planar (a fillet).
     if (k > 0 && k < layers && (curved_sides || stacked)) {
       // Onto the face within the layer (the nearest point on the face would leave it: nodes
       // near a shallow end of a bulge rise towards the next layer): Newton steps in the
@@ -2204,11 +2230,13 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
             if (t <= next + 1e-12 || &above == &climbs[i].back().first) {
               const double u = std::clamp((t - at) / std::max(next - at, 1e-300), 0.0, 1.0);
               f = gp_Pnt((1 - u) * below.XYZ() + u * above.XYZ());
-              if (!ruled(face)) f = onto_in_layer(*f, BRep_Tool::Surface(face));
+              if (!planar(face)) f = onto_in_layer(*f, BRep_Tool::Surface(face));
               break;
             }
             below = above, at = next;
           }
+        } else if (side_edge[i]) {
+          f = point_at_level(*side_edge[i], plan.direction, base + t * h);
         } else if (!curved_side[i].IsNull()) {
           f = onto_in_layer(gp_Pnt(layer[i][0], layer[i][1], layer[i][2]), curved_side[i]);
         }

@@ -1465,6 +1465,30 @@ TEST(SweepMesher, ACoreInATubeMeetsItOnTheJointOfTheTubesStackedBore) {
   EXPECT_GT(r.quality.min, 0.25);
 }
 
+TEST(SweepMesher, AFrustumCutOffBesideItsAxisTapersWithItsNodesUpTheHyperbolasOfTheCut) {
+  // A frustum (radius 3 at z = 0 to 1 at z = 2) with the part of it at y < 0.5 cut off: the cut
+  // face meets the cone along two hyperbolas, each from a vertex of the base to one of the top.
+  // The nodes at those vertices go up the hyperbolas, on the cone and the cut both (before,
+  // straight across: refused, 0.018 off the cone); the others on the cone are put onto it in
+  // each layer, as on a face that is not ruled (their arcs, 161 and 120 degrees round, do not
+  // meet along its rulings: straight across, 0.010 off it). The worst, 0.30, are where the cut
+  // meets the top's circle at 60 degrees, the cone sloping at 45.
+  const TopoDS_Shape frustum = BRepPrimAPI_MakeCone(3, 1, 2).Shape();
+  const TopoDS_Shape part = BRepAlgoAPI_Common(frustum, BRepPrimAPI_MakeBox(gp_Pnt(-5, 0.5, -1), 10, 10, 4).Shape()).Shape();
+  const auto r = all_swept(model_from_shape(part), 0.5, 1);
+  EXPECT_NEAR(std::abs(r.volumes[0].verdict.direction[2]), 1, 1e-9);
+  EXPECT_GT(r.quality.min, 0.25);
+  int on_both = 0;  // nodes on the cut and the cone between the ends
+  for (const auto& p : r.mesh.nodes) {
+    const double radius = std::hypot(p[0], p[1]), cone = 3 - p[2];
+    EXPECT_LE(radius, cone + 1e-6);
+    on_both += std::abs(p[1] - 0.5) < 1e-9 && std::abs(radius - cone) < 1e-6 && p[2] > 1e-6 && p[2] < 2 - 1e-6;
+  }
+  EXPECT_GE(on_both, 2);
+  std::printf("frustum cut beside its axis: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min,
+              r.quality.mean);
+}
+
 TEST(SweepMesher, ABossFilletedToItsFlangeAndCutHalfwayUpTheFilletMeshesBothParts) {
   // A boss (radii 2 and 4, up to z = 10) on a flange (radius 8, 2 thick), bored through, the
   // boss's foot filleted with radius 1, cut where the fillet is at 45 degrees (z = 2.293): the
