@@ -16,6 +16,8 @@
 #include <Geom_Plane.hxx>
 #include <GeomProjLib.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeVertex.hxx>
+#include <BRepExtrema_DistShapeShape.hxx>
 #include <IntCurvesFace_Intersector.hxx>
 #include <Geom_Surface.hxx>
 #include <TopTools_ListOfShape.hxx>
@@ -29,6 +31,7 @@
 #include <BRepLProp_SLProps.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GCPnts_UniformAbscissa.hxx>
@@ -38,6 +41,7 @@
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 
 #include <algorithm>
 #include <chrono>
@@ -232,7 +236,16 @@ std::optional<SweepPlan> rotational_plan(const TopoDS_Face& source, const std::o
 }
 
 // The edges of `face` on `end`, or none.
-std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Face& end) {
+// The faces as one shape: a tapered sweep's end of several faces, for its edges and vertices.
+TopoDS_Compound compound_of(const std::vector<TopoDS_Face>& faces) {
+  TopoDS_Compound all;
+  BRep_Builder builder;
+  builder.MakeCompound(all);
+  for (const auto& f : faces) builder.Add(all, f);
+  return all;
+}
+
+std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Shape& end) {
   TopTools_IndexedMapOfShape end_edges;
   TopExp::MapShapes(end, TopAbs_EDGE, end_edges);
   std::vector<TopoDS_Edge> out;
@@ -245,7 +258,7 @@ std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Face& en
 
 // Does the linking face bridge the two ends: one edge on each, every other edge running from a
 // vertex of one end to a vertex of the other?
-bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Face& target) {
+bool bridges(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Shape& target) {
   if (edges_on(face, source).size() != 1 || edges_on(face, target).size() != 1) return false;
   TopTools_IndexedMapOfShape on_source, on_target;
   TopExp::MapShapes(source, TopAbs_VERTEX, on_source);
@@ -443,7 +456,7 @@ std::optional<TopoDS_Face> side_with_curve_across(const std::vector<TopoDS_Face>
 // face's edges are not so. A face between the ends (a boss's cylinder and the fillet flaring
 // from its foot) stands on the one under it, so the faces stack from end to end.
 using LevelEdges = std::pair<std::vector<TopoDS_Edge>, std::vector<TopoDS_Edge>>;
-std::optional<LevelEdges> lower_and_upper(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Face& target,
+std::optional<LevelEdges> lower_and_upper(const TopoDS_Face& face, const TopoDS_Face& source, const TopoDS_Shape& target,
                                           const gp_Dir& d, double tolerance) {
   TopTools_IndexedMapOfShape end_edges;
   TopExp::MapShapes(source, TopAbs_EDGE, end_edges);
@@ -482,7 +495,7 @@ std::optional<LevelEdges> lower_and_upper(const TopoDS_Face& face, const TopoDS_
 // Do a tapered sweep's linking faces stack from its source to its target: each face's lower edges
 // on the source or the upper edges of the faces under it, its upper edges on the target or the
 // lower edges of the faces over it?
-bool faces_stack(const std::vector<TopoDS_Face>& linking, const TopoDS_Face& source, const TopoDS_Face& target, const gp_Dir& d,
+bool faces_stack(const std::vector<TopoDS_Face>& linking, const TopoDS_Face& source, const TopoDS_Shape& target, const gp_Dir& d,
                  double tolerance) {
   TopTools_IndexedMapOfShape on_source, on_target;
   TopExp::MapShapes(source, TopAbs_EDGE, on_source);
@@ -574,14 +587,17 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     // or the faces stack from one end to the other.
     bool tapered = false, stacked = false;
     if (!slanted.empty() && !curved) {
-      tapered = broken.empty() && sources.size() == 1 && targets.size() == 1;
+      // (From one face: to one, or to several side by side, whose common curves then split it.)
+      tapered = broken.empty() && sources.size() == 1 && !targets.empty();
+      const TopoDS_Compound end = compound_of(targets);
       std::vector<TopoDS_Face> linking;
       for (int j = 1; j <= faces.Extent() && tapered; ++j) {
         const TopoDS_Face f = TopoDS::Face(faces(j));
-        if (!f.IsSame(sources[0]) && !f.IsSame(targets[0])) linking.push_back(f);
+        if (!f.IsSame(sources[0]) && std::none_of(targets.begin(), targets.end(), [&](const TopoDS_Face& t) { return t.IsSame(f); }))
+          linking.push_back(f);
       }
-      if (tapered && !std::all_of(linking.begin(), linking.end(), [&](const TopoDS_Face& f) { return bridges(f, sources[0], targets[0]); }))
-        tapered = stacked = faces_stack(linking, sources[0], targets[0], d, 1e3 * tolerance);
+      if (tapered && !std::all_of(linking.begin(), linking.end(), [&](const TopoDS_Face& f) { return bridges(f, sources[0], end); }))
+        tapered = stacked = faces_stack(linking, sources[0], end, d, 1e3 * tolerance);
       if (tapered) passing += int(slanted.size());
       else if (broken.empty()) broken = surface_name(ids, slanted[0]);
     }
@@ -1165,7 +1181,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     for (const auto& f : plan.sources) objects.Append(f);
     std::vector<BRepBuilderAPI_Transform> moved;  // each target moved down, kept to find its edges
     std::vector<std::pair<TopoDS_Edge, TopoDS_Edge>> projected;  // (curve on the source's plane, the end's curve)
-    if (plan.curved_target) {
+    if (plan.curved_target || plan.tapered) {
       const gp_Pln plane = BRepAdaptor_Surface(plan.sources[0]).Plane();
       for (const auto& edge : common_curves(plan.targets)) {
         double first = 0, last = 0;
@@ -1235,9 +1251,19 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
   };
   // The surfaces a piece lies on and under, from a point inside it.
   auto source_of = [&](const gp_Pnt& p) { return surface_at(plan.sources, p); };
+  // (A tapered sweep's target is narrower than its source where it tapers: a point of a piece
+  // there, moved up, may miss it; then the target nearest to it.)
   auto target_of = [&](const gp_Pnt& p) {
-    return plan.curved_target ? first_along(plan.targets, p, plan.direction, tolerance, ids)
-                              : surface_at(plan.targets, p.Translated(up));
+    if (plan.curved_target) return first_along(plan.targets, p, plan.direction, tolerance, ids);
+    const int on = surface_at(plan.targets, p.Translated(up));
+    if (on != 0 || !plan.tapered) return on;
+    int nearest = 0;
+    double best = 1e300;
+    for (const auto& f : plan.targets) {
+      BRepExtrema_DistShapeShape gap(BRepBuilderAPI_MakeVertex(p.Translated(up)).Vertex(), f);
+      if (gap.IsDone() && gap.Value() < best) best = gap.Value(), nearest = ids.id(EntityKind::Surface, f);
+    }
+    return nearest;
   };
   // An end face a volume meshed before keeps its mesh where it is one piece, not cut by the
   // other ends' outlines (a neighbour's mesh across a cut lies on it whole): that piece takes
@@ -1274,6 +1300,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     };
     const double base = level(plan.sources[0], plan.direction);
     for (const auto& f : plan.sources) take(f, piece_source, [](const QuadMesh& m) { return m; });
+    for (const auto& f : plan.targets)
+      if (plan.tapered && meshed.count(f.TShape().get()))
+        throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": a tapered sweep to " + surface_name(ids, f) +
+                         " cannot take that surface's mesh from a volume meshed before");
     for (const auto& f : plan.targets)
       take(f, piece_target, [&](const QuadMesh& m) {
         if (plan.curved_target) return carried_back(m, plan.direction, base);
@@ -1899,14 +1929,15 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   bool stacked = false;
   if (plan.tapered) {
     const double tolerance = 1e3 * level_tolerance(solid);
+    const TopoDS_Compound target = compound_of(plan.targets);
     TopTools_IndexedMapOfShape on_target;
-    TopExp::MapShapes(plan.targets[0], TopAbs_EDGE, on_target);
+    TopExp::MapShapes(target, TopAbs_EDGE, on_target);
     std::vector<double> joints;  // shares of the way, 0 to 1
     // Each linking face's edges at its two levels and the crossing between them, once.
     std::map<const TopoDS_TShape*, std::pair<LevelEdges, Crossing>> across;
     auto across_face = [&](const TopoDS_Face& f) -> const std::pair<LevelEdges, Crossing>& {
       if (const auto it = across.find(f.TShape().get()); it != across.end()) return it->second;
-      const auto ends = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, tolerance);
+      const auto ends = lower_and_upper(f, plan.sources[0], target, plan.direction, tolerance);
       if (!ends)
         throw ModelError("volume " + std::to_string(plan.verdict.volume_id) + ": " + surface_name(ids, f) +
                          " does not stand between the ends of the sweep");
@@ -2114,6 +2145,18 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         const gp_Pnt q = climbs[node].back().first;
         top[node] = {q.X(), q.Y(), q.Z()};
         if (climbs[node].size() == 1 && !planar(face)) curved_side[node] = BRep_Tool::Surface(face);
+        placed[node] = true;
+        from.push_back(p), to.push_back(top[node]), from_node.push_back(int(node));
+      }
+    }
+    // Nodes on the targets' common curves carried down onto the source (the pieces' edges that
+    // are not the solid's) go straight up onto them.
+    for (const auto& seg : source.boundary) {
+      if (!linking_face(seg.edge).IsNull()) continue;
+      for (int node : {seg.a, seg.b}) {
+        if (placed[node]) continue;
+        const auto& p = source.nodes[node];
+        top[node] = {p[0] + h * d.X(), p[1] + h * d.Y(), p[2] + h * d.Z()};
         placed[node] = true;
         from.push_back(p), to.push_back(top[node]), from_node.push_back(int(node));
       }
@@ -2496,25 +2539,28 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
         for (std::size_t k = 1; k < levels.size(); ++k) constraints.push_back({levels[0].second, levels[k].second});
       }
     }
-    if (plan.sources.size() != 1 || plan.targets.size() != 1 || plan.curved_target) continue;
+    if (plan.sources.size() != 1 || (plan.targets.size() != 1 && !plan.tapered) || plan.curved_target) continue;
     // A source face that submaps (its corners quarter turns: a rectangle, an L, a sector of a
-    // ring) balances its opposite directions, and submaps instead of being paved.
-    if (const auto sides = submap_sides(plan.sources[0])) {
+    // ring) balances its opposite directions, and submaps instead of being paved (unless the
+    // targets' common curves split it).
+    if (const auto sides = plan.targets.size() == 1 ? submap_sides(plan.sources[0]) : std::nullopt) {
       std::array<std::vector<TopoDS_Edge>, 4> along;
       for (std::size_t k = 0; k < sides->edges.size(); ++k) along[sides->direction[k]].push_back(sides->edges[k]);
       constraints.push_back({along[0], along[2]});
       constraints.push_back({along[1], along[3]});
     }
+    const TopoDS_Compound target = compound_of(plan.targets);
+    const auto ends = end_shapes(plan);
     for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
       const TopoDS_Face& f = TopoDS::Face(ex.Current());
-      if (f.IsSame(plan.sources[0]) || f.IsSame(plan.targets[0])) continue;
-      auto on_source = edges_on(f, plan.sources[0]), on_target = edges_on(f, plan.targets[0]);
+      if (ends.count(f.TShape().get())) continue;
+      auto on_source = edges_on(f, plan.sources[0]), on_target = edges_on(f, target);
       if (!on_source.empty() && !on_target.empty()) constraints.push_back({std::move(on_source), std::move(on_target)});
       // A tapered sweep's face in a stack: its lower edges as many as its upper, so that a joint
       // has the count of the source's edges whose nodes climb to it (a core standing on a joint
       // of a bore meshes round it with the joint's own).
       else if (plan.tapered)
-        if (const auto levels = lower_and_upper(f, plan.sources[0], plan.targets[0], plan.direction, 1e3 * level_tolerance(solid)))
+        if (const auto levels = lower_and_upper(f, plan.sources[0], target, plan.direction, 1e3 * level_tolerance(solid)))
           constraints.push_back({levels->first, levels->second});
     }
   }
@@ -2691,7 +2737,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         if (const auto it = side_of.find(f.TShape().get()); it != side_of.end())
           for (std::size_t j : it->second) waits += int(j != i && !done[j]);
       }
-    return std::make_tuple(waits == 0, ready, p.curved_target && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
+    return std::make_tuple(waits == 0, ready, (p.curved_target || p.tapered) && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
   };
   r.volumes.resize(plans.size());
   for (std::size_t step = 0; step < plans.size(); ++step) {

@@ -609,7 +609,6 @@ void expect_volume_of(const HexMesh& mesh, const TopoDS_Shape& shape, double sha
   EXPECT_NEAR(mesh_volume(mesh), exact.Mass(), share * exact.Mass());
 }
 
-// A frustum of a square pyramid: 40 x 40 at z = 0 to 20 x 20 at z = 20, about (20, 20).
 // A square frustum about x = y = 20, from half-width `half0` at `z0` to `half1` at `z1`.
 TopoDS_Shape square_frustum(double half0 = 20, double z0 = 0, double half1 = 10, double z1 = 20) {
   BRepOffsetAPI_ThruSections loft(true, true);
@@ -650,6 +649,7 @@ TEST(SweepMesher, SweepsAFrustumTaperedLayerByLayer) {
   EXPECT_NEAR(volume, 20.0 / 3 * (1600 + 800 + 400), 1e-6 * 18667);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
 }
+
 
 TEST(SweepMesher, ATaperedSweepStartsFromTheEndANeighbourMeshedFirst) {
   // An hourglass: two frusta meeting at their smaller ends, merged. The lower one, meshed first,
@@ -1169,6 +1169,22 @@ TEST(SweepMesher, ABarWhoseSideANeighboursCircleCrossesIsRefusedNamingThatSide) 
   EXPECT_TRUE(r.volumes[1].verdict.sweepable) << r.volumes[1].verdict.reason;
   EXPECT_GT(r.volumes[1].sj_min, 0.5);
   EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
+TEST(SweepMesher, AFrustumTapersOntoATopSplitByABlockStandingOnIt) {
+  // A square slab narrowing from 40 to 36 wide over its 4 of height, with a block 12 x 12
+  // bored along z standing on its top: the top is three faces, the block's foot, the disc in its
+  // bore and the ring round it. The slab tapers from its base onto all three; its base is split
+  // along their outlines carried down, the nodes there go straight up onto them, and the block
+  // then takes its foot's mesh. (Before, a tapered sweep went to one face only: the slab was
+  // refused.)
+  const auto r = all_swept(side_by_side(square_frustum(20, 0, 18, 4), bored(BRepPrimAPI_MakeBox(gp_Pnt(14, 14, 4), 12, 12, 6).Shape(), 20, 20),
+                                        "block_on_frustum.step"),
+                           1, 2);
+  for (const auto& v : r.volumes) EXPECT_NEAR(std::abs(v.verdict.direction[2]), 1, 1e-9) << v.verdict.volume_id;
+  EXPECT_EQ(r.volumes[0].verdict.target_surfaces.size(), 3u);
+  EXPECT_GT(r.quality.min, 0.5);
+  std::printf("frustum under a block: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
 }
 
 TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
