@@ -1,6 +1,7 @@
 #include "core/distance_to_surface.hpp"
 
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepTools.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomAPI_ProjectPointOnSurf.hxx>
 #include <Geom_Surface.hxx>
@@ -59,10 +60,18 @@ double farthest_from_surface(const TopoDS_Face& face, const std::vector<gp_Pnt>&
       return farthest;
     }
     default: {
+      // One projector for all the points: its sampling of the surface is made once (per point,
+      // it was most of the pump cover's check). Over the face's parameters and half their span
+      // again each way, within the surface's own: wide enough for a node near the face.
       const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
+      double u0 = 0, u1 = 0, v0 = 0, v1 = 0, su0 = 0, su1 = 0, sv0 = 0, sv1 = 0;
+      BRepTools::UVBounds(face, u0, u1, v0, v1);
+      surface->Bounds(su0, su1, sv0, sv1);
+      const double du = (u1 - u0) / 2, dv = (v1 - v0) / 2;
       GeomAPI_ProjectPointOnSurf project;
+      project.Init(surface, std::max(su0, u0 - du), std::min(su1, u1 + du), std::max(sv0, v0 - dv), std::min(sv1, v1 + dv));
       for (const auto& p : points) {
-        project.Init(p, surface);
+        project.Perform(p);
         if (project.NbPoints() > 0) farthest = std::max(farthest, project.LowerDistance());
       }
       return farthest;
