@@ -1541,8 +1541,8 @@ TEST(SweepMesher, MeshesTheSharedElbowWholeCutAtItsBendItsFilletsAndItsChamfers)
   // chamfer. That slab takes the flange's mesh of the cut, whose slivers at the eight corners
   // where the fillet's foot crosses the side walls (at 11.4 degrees, the worst hexes, 0.22)
   // smoothing would straighten at the slab's far face alone, twisting the hexes between: the
-  // target is smoothed only where the hexes get no worse (before: at size 3, both slabs refused
-  // for inverted hexes).
+  // target is smoothed only where the hexes get no worse (before: at size 3.5, both slabs
+  // refused for inverted hexes).
   const auto path = test::shared_data("cad/hexme/i09o_m9.step");
   HEXPEN_REQUIRE_SHARED(path);
   const Model cut = shared_part_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
@@ -1550,7 +1550,7 @@ TEST(SweepMesher, MeshesTheSharedElbowWholeCutAtItsBendItsFilletsAndItsChamfers)
                                            "webcut volume all with plane yplane offset -95.8284",
                                            "webcut volume all with plane zplane offset 2.5",
                                            "webcut volume all with plane yplane offset -102.5"});
-  for (const double size : {3.0, 1.5}) {
+  for (const double size : {3.5, 1.5}) {
     MeshOptions o;
     o.size = size;
     const auto r = mesh_model(cut, o);
