@@ -235,7 +235,6 @@ std::optional<SweepPlan> rotational_plan(const TopoDS_Face& source, const std::o
   return plan;
 }
 
-// The edges of `face` on `end`, or none.
 // The faces as one shape: a tapered sweep's end of several faces, for its edges and vertices.
 TopoDS_Compound compound_of(const std::vector<TopoDS_Face>& faces) {
   TopoDS_Compound all;
@@ -245,6 +244,7 @@ TopoDS_Compound compound_of(const std::vector<TopoDS_Face>& faces) {
   return all;
 }
 
+// The edges of `face` on `end`, or none.
 std::vector<TopoDS_Edge> edges_on(const TopoDS_Face& face, const TopoDS_Shape& end) {
   TopTools_IndexedMapOfShape end_edges;
   TopExp::MapShapes(end, TopAbs_EDGE, end_edges);
@@ -1705,8 +1705,6 @@ std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const std
   return shares;
 }
 
-// Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
-// `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
 // The quads turned to go round `d` anticlockwise, as a hex's bottom face goes round towards its top.
 std::vector<std::array<int, 4>> turned_along(std::vector<std::array<int, 4>> quads, const std::vector<MeshPoint>& nodes, const gp_Vec& d) {
   for (auto& q : quads) {
@@ -1741,6 +1739,8 @@ double worst_column(const QuadMesh& source, const std::vector<MeshPoint>& top, c
   return worst;
 }
 
+// Each free node's move from `mesh` to `moved` replaced by the mean of its edge neighbours',
+// `passes` times over (Gauss-Seidel): a tangle where the moves change abruptly is spread out.
 void even_out_moves(const QuadMesh& mesh, const std::vector<bool>& fixed, std::vector<MeshPoint>& moved, int passes) {
   const std::size_t n = mesh.nodes.size();
   const auto next_to = edge_neighbours(n, mesh.quads);

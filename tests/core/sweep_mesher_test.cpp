@@ -1486,7 +1486,7 @@ TEST(SweepMesher, AFrustumCutOffBesideItsAxisTapersWithItsNodesUpTheHyperbolasOf
   // face meets the cone along two hyperbolas, each from a vertex of the base to one of the top.
   // The nodes at those vertices go up the hyperbolas, on the cone and the cut both (before,
   // straight across: refused, 0.018 off the cone); the others on the cone are put onto it in
-  // each layer, as on a face that is not ruled (their arcs, 161 and 120 degrees round, do not
+  // each layer, as on any face not a plane (their arcs, 161 and 120 degrees round, do not
   // meet along its rulings: straight across, 0.010 off it). The worst, 0.30, are where the cut
   // meets the top's circle at 60 degrees, the cone sloping at 45.
   const TopoDS_Shape frustum = BRepPrimAPI_MakeCone(3, 1, 2).Shape();
