@@ -61,18 +61,28 @@ double farthest_from_surface(const TopoDS_Face& face, const std::vector<gp_Pnt>&
     }
     default: {
       // One projector for all the points: its sampling of the surface is made once (per point,
-      // it was most of the pump cover's check). Over the face's parameters and half their span
-      // again each way, within the surface's own: wide enough for a node near the face.
+      // it was most of the pump cover's check), over the face's parameters and half their span
+      // again each way (a whole turn round a periodic direction). Bounded, it can only find a
+      // foot farther than the nearest: a point it finds farther than the farthest so far is
+      // projected again without bounds (a point past a half cylinder's seam, 5 off within
+      // them: i07o_m7's holes).
       const Handle(Geom_Surface) surface = BRep_Tool::Surface(face);
       double u0 = 0, u1 = 0, v0 = 0, v1 = 0, su0 = 0, su1 = 0, sv0 = 0, sv1 = 0;
       BRepTools::UVBounds(face, u0, u1, v0, v1);
       surface->Bounds(su0, su1, sv0, sv1);
-      const double du = (u1 - u0) / 2, dv = (v1 - v0) / 2;
-      GeomAPI_ProjectPointOnSurf project;
-      project.Init(surface, std::max(su0, u0 - du), std::min(su1, u1 + du), std::max(sv0, v0 - dv), std::min(sv1, v1 + dv));
+      auto widened = [](double a, double b, double lowest, double highest, bool periodic, double period) {
+        if (periodic) return std::pair{(a + b) / 2 - period / 2, (a + b) / 2 + period / 2};
+        return std::pair{std::max(lowest, a - (b - a) / 2), std::min(highest, b + (b - a) / 2)};
+      };
+      const auto [ua, ub] = widened(u0, u1, su0, su1, surface->IsUPeriodic(), surface->IsUPeriodic() ? surface->UPeriod() : 0);
+      const auto [va, vb] = widened(v0, v1, sv0, sv1, surface->IsVPeriodic(), surface->IsVPeriodic() ? surface->VPeriod() : 0);
+      GeomAPI_ProjectPointOnSurf bounded, anywhere;
+      bounded.Init(surface, ua, ub, va, vb);
       for (const auto& p : points) {
-        project.Perform(p);
-        if (project.NbPoints() > 0) farthest = std::max(farthest, project.LowerDistance());
+        bounded.Perform(p);
+        if (bounded.NbPoints() > 0 && bounded.LowerDistance() <= farthest) continue;
+        anywhere.Init(p, surface);
+        if (anywhere.NbPoints() > 0) farthest = std::max(farthest, anywhere.LowerDistance());
       }
       return farthest;
     }

@@ -9,6 +9,8 @@
 #include <BRepAdaptor_Surface.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <Geom_Line.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
 #include <gp_Pln.hxx>
 #include <gtest/gtest.h>
 
@@ -49,6 +51,18 @@ TEST(FarthestFromSurface, ProjectsOntoOtherSurfaces) {
   const TopoDS_Face side = TopoDS::Face(BRepBuilderAPI_NurbsConvert(face_of(BRepPrimAPI_MakeCylinder(2, 5).Shape(), GeomAbs_Cylinder)).Shape());
   ASSERT_EQ(BRepAdaptor_Surface(side).GetType(), GeomAbs_BSplineSurface);
   EXPECT_NEAR(farthest_from_surface(side, {gp_Pnt(2, 0, 1), gp_Pnt(0, 2.5, 3)}), 0.5, 1e-6);
+}
+
+TEST(FarthestFromSurface, ProjectsPastAPeriodicFacesSeam) {
+  // Half a cylinder of radius 2 turned from a line (a surface of revolution, measured by
+  // projection): a point on the cylinder just past the face's end is on its surface, 0 off it.
+  // (Projected only within the face's parameters, clamped to the turn's 0 to 2 pi, it was found
+  // 4 off: the far end of the half.)
+  const Handle(Geom_Surface) turned = new Geom_SurfaceOfRevolution(new Geom_Line(gp_Pnt(2, 0, 0), gp::DZ()), gp::OZ());
+  const TopoDS_Face half = BRepBuilderAPI_MakeFace(turned, 0, M_PI, 0, 5, 1e-7).Face();
+  ASSERT_EQ(BRepAdaptor_Surface(half).GetType(), GeomAbs_SurfaceOfRevolution);
+  EXPECT_NEAR(farthest_from_surface(half, {gp_Pnt(2, 0, 1), gp_Pnt(2 * std::cos(-0.2), 2 * std::sin(-0.2), 2)}), 0, 1e-6);
+  EXPECT_NEAR(farthest_from_surface(half, {gp_Pnt(0, 2.5, 1)}), 0.5, 1e-6);
 }
 
 }  // namespace
