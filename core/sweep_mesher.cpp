@@ -1082,10 +1082,10 @@ std::vector<TopoDS_Edge> rows_on_sides(const SweepPlan& plan, const TopoDS_Shape
   for (int i = 1; i <= edges.Extent(); ++i) {
     const TopoDS_Edge& e = TopoDS::Edge(edges(i));
     if (on_ends.Contains(e) || BRep_Tool::Degenerated(e)) continue;
-    const double a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ().Dot(plan.direction.XYZ()) - base;
-    const double b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ().Dot(plan.direction.XYZ()) - base;
-    const double mid = edge_midpoint(e).XYZ().Dot(plan.direction.XYZ()) - base;
-    if (std::abs(a - b) > tolerance || std::abs(a - mid) > tolerance || std::min(std::abs(a), std::abs(a - h)) <= tolerance) continue;
+    const auto at = edge_level(e, plan.direction, tolerance);
+    if (!at) continue;
+    const double a = *at - base;
+    if (std::min(std::abs(a), std::abs(a - h)) <= tolerance) continue;
     gp_Trsf down;
     down.SetTranslation(-gp_Vec(plan.direction) * a);
     const TopoDS_Edge flat = TopoDS::Edge(BRepBuilderAPI_Transform(e, down, true).Shape());
@@ -2499,17 +2499,17 @@ std::unordered_set<const TopoDS_TShape*> end_shapes(const SweepPlan& plan) {
   return ends;
 }
 
-// A straight sweep's linking face's edges square to the sweep along `d` (both ends and the middle
-// at one level), by level: what the sweep carries from one level to the next.
+// A straight sweep's linking face's edges square to the sweep along `d` (all of each at one
+// level), by level: what the sweep carries from one level to the next.
 std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const TopoDS_Face& face, const gp_Dir& d, double tolerance) {
   std::vector<std::pair<double, std::vector<TopoDS_Edge>>> levels;
   for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
     const TopoDS_Edge e = TopoDS::Edge(ex.Current());
     if (BRep_Tool::Degenerated(e)) continue;
-    const double a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ().Dot(d.XYZ()), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ().Dot(d.XYZ());
-    if (std::abs(a - b) > tolerance || std::abs(a - edge_midpoint(e).XYZ().Dot(d.XYZ())) > tolerance) continue;
-    auto at = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return std::abs(l.first - a) <= tolerance; });
-    if (at == levels.end()) at = levels.insert(levels.end(), {a, {}});
+    const auto a = edge_level(e, d, tolerance);
+    if (!a) continue;
+    auto at = std::find_if(levels.begin(), levels.end(), [&](const auto& l) { return std::abs(l.first - *a) <= tolerance; });
+    if (at == levels.end()) at = levels.insert(levels.end(), {*a, {}});
     if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
   }
   return levels;
