@@ -585,32 +585,26 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     if (!curved && broken.empty() && !uneven.empty()) broken = uneven;
     // Slanted linking faces make the sweep tapered, if every linking face bridges the two ends,
     // or the faces stack from one end to the other.
+    // (The linking faces: all but the ends.)
+    std::vector<TopoDS_Face> linking, ends = sources;
+    ends.insert(ends.end(), targets.begin(), targets.end());
+    for (int j = 1; j <= faces.Extent(); ++j) {
+      const TopoDS_Face f = TopoDS::Face(faces(j));
+      if (std::none_of(ends.begin(), ends.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); })) linking.push_back(f);
+    }
     bool tapered = false, stacked = false;
     if (!slanted.empty() && !curved) {
       // (From one face: to one, or to several side by side, whose common curves then split it.)
       tapered = broken.empty() && sources.size() == 1 && !targets.empty();
       const TopoDS_Compound end = compound_of(targets);
-      std::vector<TopoDS_Face> linking;
-      for (int j = 1; j <= faces.Extent() && tapered; ++j) {
-        const TopoDS_Face f = TopoDS::Face(faces(j));
-        if (!f.IsSame(sources[0]) && std::none_of(targets.begin(), targets.end(), [&](const TopoDS_Face& t) { return t.IsSame(f); }))
-          linking.push_back(f);
-      }
       if (tapered && !std::all_of(linking.begin(), linking.end(), [&](const TopoDS_Face& f) { return bridges(f, sources[0], end); }))
         tapered = stacked = faces_stack(linking, sources[0], end, d, 1e3 * tolerance);
       if (tapered) passing += int(slanted.size());
       else if (broken.empty()) broken = surface_name(ids, slanted[0]);
     }
-    if (broken.empty() && !tapered) {
-      std::vector<TopoDS_Face> linking, ends = sources;
-      ends.insert(ends.end(), targets.begin(), targets.end());
-      for (int j = 1; j <= faces.Extent(); ++j) {
-        const TopoDS_Face f = TopoDS::Face(faces(j));
-        if (std::none_of(ends.begin(), ends.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); })) linking.push_back(f);
-      }
+    if (broken.empty() && !tapered)
       if (const auto across = side_with_curve_across(linking, ends, d, 1e3 * tolerance))
         broken = surface_name(ids, *across) + " has a curve across the sweep (neither along it nor at one level)";
-    }
     double source_area = 0, target_area = 0;
     for (const auto& f : sources) source_area += face_area(f);
     for (const auto& f : targets) target_area += face_area(f);
@@ -2529,10 +2523,10 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     const TopoDS_Shape& solid = impl.volumes[i].solid;
     const auto chains = side_chains(solid, plan.sources, plan.targets);
     for (std::size_t k = 1; k < chains.size(); ++k) constraints.push_back({chains[0], chains[k]});
+    const auto ends = end_shapes(plan);
     // A straight sweep carries each linking face's edges square to it from level to level: as
     // many at each (a face between two slabs, its far end split by a cut that stops there).
     if (!plan.axis && !plan.tapered && !plan.curved_target) {
-      const auto ends = end_shapes(plan);
       for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
         if (ends.count(ex.Current().TShape().get())) continue;
         const auto levels = edges_by_level(TopoDS::Face(ex.Current()), plan.direction, 10 * level_tolerance(solid));
@@ -2550,7 +2544,6 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       constraints.push_back({along[1], along[3]});
     }
     const TopoDS_Compound target = compound_of(plan.targets);
-    const auto ends = end_shapes(plan);
     for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
       const TopoDS_Face& f = TopoDS::Face(ex.Current());
       if (ends.count(f.TShape().get())) continue;
