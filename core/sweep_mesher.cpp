@@ -799,15 +799,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A quad mesh of one planar face, smoothed: a structured grid when the face maps, a submapped one
-// when the face submaps with its worst quad over 0.9 (core/submap.hpp), else the best of the
-// submapped grid, the ring round a single hole (core/ring_mesh.hpp: the demo's block halves,
-// mean 0.931 -> 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared
-// rod 0.920 -> 0.954), Gmsh's quads split from a mesh twice as coarse and, when that one has a
-// quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better
-// mean (the shared nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but
-// may still hold a poor quad where the coarse mesh was poor, so the mesh whose worst quad is
-// better, up to 0.5, then whose mean is, is kept.
 // A planar face's quads turned to `normal` and smoothed, its boundary nodes fixed.
 QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   orient_planar_quads(m.nodes, m.quads, normal);
@@ -817,19 +808,32 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   return m;
 }
 
+// A quad mesh of one planar face, smoothed: a structured grid when the face maps with quarter-turn
+// corners; the grid of a four-sided face with other corners, or a submapped one, when its worst
+// quad is over 0.9 (core/submap.hpp); else the best of that grid (a four-sided face with a 45
+// degree corner maps into parallelograms where, paved, a side crowded by a neighbour's nodes gave
+// 0.23), the ring round a single hole (core/ring_mesh.hpp: the demo's block halves, mean 0.931 ->
+// 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared rod 0.920 ->
+// 0.954), Gmsh's quads split from a mesh twice as coarse and, when that one has a quad under 0.5,
+// Gmsh's quads. The split one has fewer irregular nodes and mostly the better mean (the shared
+// nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but may still hold a
+// poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
+// then whose mean is, is kept.
 QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const std::string& name,
                           const MeshPoint& normal, bool rings) {
   auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
-  if (auto grid = structured_face_mesh(face, intervals)) return smoothed(std::move(*grid));
-  // A submapped grid that is square almost everywhere needs no free mesh to compare with.
+  auto grid = structured_face_mesh(face, intervals);
+  if (grid && submap_sides(face)) return smoothed(std::move(*grid));
   using Candidate = std::pair<QuadMesh, QuadQuality>;
   auto rated = [&](QuadMesh m) {
     m = smoothed(std::move(m));
     const auto q = planar_quad_quality(m.nodes, m.quads, normal);
     return Candidate{std::move(m), q};
   };
+  // A grid that is square almost everywhere needs no free mesh to compare with.
   std::optional<Candidate> submap;
-  if (auto grid = submap_face_mesh(face, intervals)) {
+  if (!grid) grid = submap_face_mesh(face, intervals);
+  if (grid) {
     submap = rated(std::move(*grid));
     if (submap->second.min >= 0.9) return std::move(submap->first);
   }
@@ -2542,6 +2546,20 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       for (std::size_t k = 0; k < sides->edges.size(); ++k) along[sides->direction[k]].push_back(sides->edges[k]);
       constraints.push_back({along[0], along[2]});
       constraints.push_back({along[1], along[3]});
+    } else if (plan.targets.size() == 1) {
+      // A source face of four straight edges with a corner far from a quarter turn (i02o_m2's
+      // foot beside the bore's thin end: 45 and 135 degrees) balances its opposite edges too, so
+      // that it can map into parallelograms; planar_face_mesh rates that grid against paving.
+      // (With curved edges as well, mal_vis's head fell from 0.846 to 0.130.)
+      std::vector<TopoDS_Edge> edges;
+      TopTools_IndexedMapOfShape wires;
+      TopExp::MapShapes(plan.sources[0], TopAbs_WIRE, wires);
+      if (wires.Extent() == 1)
+        for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), plan.sources[0]); w.More(); w.Next()) edges.push_back(w.Current());
+      if (edges.size() == 4 && std::all_of(edges.begin(), edges.end(), [](const TopoDS_Edge& e) { return BRepAdaptor_Curve(e).GetType() == GeomAbs_Line; })) {
+        constraints.push_back({{edges[0]}, {edges[2]}});
+        constraints.push_back({{edges[1]}, {edges[3]}});
+      }
     }
     const TopoDS_Compound target = compound_of(plan.targets);
     for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {

@@ -511,7 +511,7 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
 }
 
 TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45Degrees) {
-  // HexMe's i02o_m2, cut by the journal bench/mesh_quality meshes: ten volumes swept along y, x
+  // HexMe's i02o_m2, cut by the journal bench/mesh_quality meshes: eleven volumes swept along y, x
   // and the hole's axis, whose neighbours across the oblique planes sweep other ways, and the
   // bore's part sweeps onto the pocket's floor and the ring round it.
   HEXPEN_REQUIRE_SHARED(test::shared_data("cad/hexme/i02o_m2.step"));
@@ -521,7 +521,7 @@ TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45De
   MeshOptions o;
   o.size = 0.4;
   const auto r = mesh_model(s.model(), o);
-  ASSERT_EQ(r.volumes.size(), 10u);
+  ASSERT_EQ(r.volumes.size(), 11u);
   int onto_two = 0;
   for (const auto& v : r.volumes) {
     ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
@@ -530,8 +530,9 @@ TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45De
   }
   EXPECT_EQ(onto_two, 1);
   expect_conformal_and_closed(r);
-  // measured at size 0.4: 15504 hexes, min 0.377, mean 0.915 (at 0.35: 0.128 / 0.882)
-  EXPECT_GT(r.quality.min, 0.3);
+  // measured at size 0.4: 18256 hexes, min 0.496, mean 0.920 (the foot not cut at the bore's
+  // thin end: 0.377 / 0.914; at size 0.35: 0.020 / 0.842)
+  EXPECT_GT(r.quality.min, 0.45);
   EXPECT_GT(r.quality.mean, 0.9);
 }
 
@@ -686,6 +687,38 @@ TEST(SweepMesher, AnExtrudedTrapezoidIsSweptStraightNotTapered) {
     const auto v = sweep_verdict(model_from_shape(prism), 1);
     ASSERT_TRUE(v.sweepable) << v.reason;
     EXPECT_NEAR(std::abs(v.direction[2]), 1, 1e-9) << "height " << height;
+  }
+}
+
+// A prism along x on the polygon of (y, z) corners `section`, from x = 0 to 2.
+TopoDS_Shape prism_along_x(const std::vector<std::pair<double, double>>& section) {
+  BRepBuilderAPI_MakePolygon polygon;
+  for (auto [y, z] : section) polygon.Add(gp_Pnt(0, y, z));
+  polygon.Close();
+  return BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(polygon.Wire()).Face(), gp_Vec(2, 0, 0)).Shape();
+}
+
+TEST(SweepMesher, AStripAtA45DegreeCornerMapsWithTheFineNodesItsNeighbourPutOnItsEnd) {
+  // i02o_m2's gusset foot in small: a wedge with a bore along (0, 1, 1) sweeps along it onto
+  // z = 0 at 45 degrees, its thin side 0.28 long and its thick one 5.9, so its layers crowd on
+  // the thin side; the strip
+  // beside that side (corners 45, 90, 90 and 135 degrees: no quarter turns to submap) is swept
+  // along x with its far end given as many intervals, so its section maps into parallelograms
+  // (sin 45 = 0.707) rather than being paved from the crowded nodes to the two at its far end.
+  BRep_Builder b;
+  TopoDS_Compound solids;
+  b.MakeCompound(solids);
+  const TopoDS_Shape bore = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(1, 1, -2), gp_Dir(0, 1, 1)), 0.4, 12).Shape();
+  b.Add(solids, BRepAlgoAPI_Cut(prism_along_x({{0, 0}, {8, 0}, {8.2, 0.2}, {4.2, 4.2}}), bore).Shape());  // the wedge
+  b.Add(solids, prism_along_x({{8, 0}, {12, 0}, {12, 0.2}, {8.2, 0.2}}));  // the strip
+  b.Add(solids, prism_along_x({{8.2, 0.2}, {12, 0.2}, {12, 2}, {10, 2}}));  // the rest of the foot
+  const auto r = all_swept(imprinted_and_merged(solids, "foot.step"), 0.25, 3);
+  // measured: the strip 0.707 / 0.869 (paved: 0.233 / 0.813), the rest of the foot paved
+  // (0.707 / 0.946, its grid 0.869)
+  for (const auto& v : r.volumes) {
+    if (std::abs(v.verdict.direction[0]) < 0.5) continue;  // the wedge, 0.406
+    EXPECT_GT(v.sj_min, 0.70) << "volume " << v.verdict.volume_id;
+    EXPECT_GT(v.sj_mean, 0.86) << "volume " << v.verdict.volume_id;
   }
 }
 
