@@ -2738,6 +2738,17 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
       if (!ends.count(ex.Current().TShape().get())) side_of[ex.Current().TShape().get()].push_back(i);
   }
+  // And a volume waits while an end of it is the one face at an end of a sweep whose other end
+  // is several: that one's pieces' outlines split the face (a slab swept along a hole between
+  // a block and two others stacked: the block, first, meshed the face whole, and the slab could
+  // not take it).
+  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> lone_end_of;  // face -> those plans
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const auto& p = plans[i];
+    if (!p.verdict.sweepable) continue;
+    if (p.sources.size() == 1 && p.targets.size() > 1) lone_end_of[p.sources[0].TShape().get()].push_back(i);
+    if (p.targets.size() == 1 && p.sources.size() > 1) lone_end_of[p.targets[0].TShape().get()].push_back(i);
+  }
   std::vector<bool> done(plans.size(), false);
   auto priority = [&](std::size_t i) {
     const SweepPlan& p = plans[i];
@@ -2745,8 +2756,9 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     for (const auto* ends : {&p.sources, &p.targets})
       for (const auto& f : *ends) {
         ready += int(meshed.count(f.TShape().get()));
-        if (const auto it = side_of.find(f.TShape().get()); it != side_of.end())
-          for (std::size_t j : it->second) waits += int(j != i && !done[j]);
+        for (const auto* before : {&side_of, &lone_end_of})
+          if (const auto it = before->find(f.TShape().get()); it != before->end())
+            for (std::size_t j : it->second) waits += int(j != i && !done[j]);
       }
     return std::make_tuple(waits == 0, ready, (p.curved_target || p.tapered) && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
   };

@@ -994,6 +994,37 @@ TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem)
   expect_volume_of(r.mesh, block_with_blind_hole(30), 0.005);
 }
 
+TEST(SweepMesher, ASlabSweptFromTwoStackedFacesGoesBeforeTheBlockAtItsOtherEnd) {
+  // A 50 x 60 x 40 block bored through along y (the demo's half with its hole), cut across the
+  // bore at y = 15.8 and 9.7, and beyond the slab between at z = 8.3, under the bore: the slab
+  // sweeps along the bore from the two stacked faces onto the one at y = 9.7, so its mesh there
+  // has a row of nodes at z = 8.3. The block before it along y takes that mesh; meshed first,
+  // it laid the face without that row and the slab could not take it (not meshed).
+  const TopoDS_Shape bored =
+      BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(50, 60, 40).Shape(),
+                      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(25, -1, 20), gp_Dir(0, 1, 0)), 10, 62).Shape())
+          .Shape();
+  const auto step = temp_file("bored_block.step");
+  export_step(model_from_shape(bored), step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  cut_and_merge(s, {"webcut volume 1 with plane yplane offset 15.8", "webcut volume 2 with plane zplane offset 8.3",
+                    "webcut volume all with plane yplane offset 9.7"});
+  MeshOptions o;
+  o.size = 4;
+  const auto r = mesh_model(s.model(), o);
+  ASSERT_EQ(r.volumes.size(), 4u);
+  int from_two = 0;
+  for (const auto& v : r.volumes) {
+    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+    from_two += v.verdict.source_surfaces.size() == 2 || v.verdict.target_surfaces.size() == 2;
+  }
+  EXPECT_EQ(from_two, 1);
+  expect_conformal_and_closed(r);
+  expect_volume_of(r.mesh, bored, 0.01);
+}
+
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
   // so a line down from the rod's flat end would meet it twice.
