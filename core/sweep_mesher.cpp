@@ -2749,16 +2749,33 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     if (p.sources.size() == 1 && p.targets.size() > 1) lone_end_of[p.sources[0].TShape().get()].push_back(i);
     if (p.targets.size() == 1 && p.sources.size() > 1) lone_end_of[p.targets[0].TShape().get()].push_back(i);
   }
+  // And a volume waits rather than mesh an end that is an end of another still to come whose
+  // other end is meshed: that one would have two meshes to match (a slab swept between a block
+  // meshed before it and a block swept onto it and the slab's neighbour, the latter first).
+  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> end_of;  // face -> the plans it is an end of
+  for (std::size_t i = 0; i < plans.size(); ++i)
+    if (plans[i].verdict.sweepable)
+      for (const auto* ends : {&plans[i].sources, &plans[i].targets})
+        for (const auto& f : *ends) end_of[f.TShape().get()].push_back(i);
   std::vector<bool> done(plans.size(), false);
+  auto other_end_meshed = [&](std::size_t j, const TopoDS_Face& f) {
+    const auto& sources = plans[j].sources;
+    const bool from_source = std::any_of(sources.begin(), sources.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); });
+    const auto& other = from_source ? plans[j].targets : sources;
+    return std::any_of(other.begin(), other.end(), [&](const TopoDS_Face& g) { return meshed.count(g.TShape().get()) > 0; });
+  };
   auto priority = [&](std::size_t i) {
     const SweepPlan& p = plans[i];
     int ready = 0, waits = 0;
     for (const auto* ends : {&p.sources, &p.targets})
       for (const auto& f : *ends) {
-        ready += int(meshed.count(f.TShape().get()));
+        const bool fresh = !meshed.count(f.TShape().get());
+        ready += int(!fresh);
         for (const auto* before : {&side_of, &lone_end_of})
           if (const auto it = before->find(f.TShape().get()); it != before->end())
             for (std::size_t j : it->second) waits += int(j != i && !done[j]);
+        if (fresh)
+          for (std::size_t j : end_of[f.TShape().get()]) waits += int(j != i && !done[j] && other_end_meshed(j, f));
       }
     return std::make_tuple(waits == 0, ready, (p.curved_target || p.tapered) && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
   };

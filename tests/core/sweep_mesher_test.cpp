@@ -994,26 +994,35 @@ TEST(SweepMesher, ASlabSweptFromTwoFacesTakesTheRingItsNeighbourLaidOnOneOfThem)
   expect_volume_of(r.mesh, block_with_blind_hole(30), 0.005);
 }
 
+// A 50 x 60 x 40 block bored through along y, radius 10 (the demo's half with its hole).
+TopoDS_Shape bored_block() {
+  return BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(50, 60, 40).Shape(),
+                         BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(25, -1, 20), gp_Dir(0, 1, 0)), 10, 62).Shape())
+      .Shape();
+}
+
+// `part` imported, cut with each of `webcuts`, imprinted, merged and meshed at size 4.
+MeshResult meshed_after_cuts(const Model& part, const std::vector<std::string>& webcuts) {
+  const auto step = temp_file("cut_part.step");
+  export_step(part, step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  cut_and_merge(s, webcuts);
+  MeshOptions o;
+  o.size = 4;
+  return mesh_model(s.model(), o);
+}
+
 TEST(SweepMesher, ASlabSweptFromTwoStackedFacesGoesBeforeTheBlockAtItsOtherEnd) {
   // A 50 x 60 x 40 block bored through along y (the demo's half with its hole), cut across the
   // bore at y = 15.8 and 9.7, and beyond the slab between at z = 8.3, under the bore: the slab
   // sweeps along the bore from the two stacked faces onto the one at y = 9.7, so its mesh there
   // has a row of nodes at z = 8.3. The block before it along y takes that mesh; meshed first,
   // it laid the face without that row and the slab could not take it (not meshed).
-  const TopoDS_Shape bored =
-      BRepAlgoAPI_Cut(BRepPrimAPI_MakeBox(50, 60, 40).Shape(),
-                      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(25, -1, 20), gp_Dir(0, 1, 0)), 10, 62).Shape())
-          .Shape();
-  const auto step = temp_file("bored_block.step");
-  export_step(model_from_shape(bored), step.string());
-  Session s;
-  s.execute("import \"" + step.string() + "\"");
-  fs::remove(step);
-  cut_and_merge(s, {"webcut volume 1 with plane yplane offset 15.8", "webcut volume 2 with plane zplane offset 8.3",
-                    "webcut volume all with plane yplane offset 9.7"});
-  MeshOptions o;
-  o.size = 4;
-  const auto r = mesh_model(s.model(), o);
+  const auto r = meshed_after_cuts(model_from_shape(bored_block()),
+                                   {"webcut volume 1 with plane yplane offset 15.8", "webcut volume 2 with plane zplane offset 8.3",
+                                    "webcut volume all with plane yplane offset 9.7"});
   ASSERT_EQ(r.volumes.size(), 4u);
   int from_two = 0;
   for (const auto& v : r.volumes) {
@@ -1022,7 +1031,22 @@ TEST(SweepMesher, ASlabSweptFromTwoStackedFacesGoesBeforeTheBlockAtItsOtherEnd) 
   }
   EXPECT_EQ(from_two, 1);
   expect_conformal_and_closed(r);
-  expect_volume_of(r.mesh, bored, 0.01);
+  expect_volume_of(r.mesh, bored_block(), 0.01);
+}
+
+TEST(SweepMesher, ASlabBetweenTwoBlocksGoesBeforeTheSecondWhoseOtherPieceIsReady) {
+  // The demo's block cut between its holes, across the y hole at y = 30.8 and 35.4, and the slab
+  // between at z = 19.3, through the hole: each block beside the slab sweeps along the hole onto
+  // the slab's two pieces. The first laid its mesh on both; the lower piece took it, and then
+  // the second block, one of its ends ready and three ends to the upper piece's two, went before
+  // the upper piece and laid its own mesh on that piece's other end, which the piece could not
+  // match to the first's (1 nonconformal surface, 26 open edges).
+  const auto r = meshed_after_cuts(make_two_hole_block(),
+                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane yplane offset 30.8",
+                                    "webcut volume 4 with plane yplane offset 35.4", "webcut volume 4 with plane zplane offset 19.3"});
+  ASSERT_EQ(r.volumes.size(), 6u);
+  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  expect_conformal_and_closed(r);
 }
 
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
