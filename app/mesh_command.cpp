@@ -57,7 +57,7 @@ void mesh(const MeshCommandOptions& opt) {
                                 {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min}, {"sj_mean", q.mean},
                                 {"sj_below_0_2", q.below_0_2}, {"sj_below_0_5", q.below_0_5},
                                 {"sj_histogram", q.histogram}, {"nonconformal_surfaces", r.nonconformal_surfaces},
-                                {"open_edges", r.open_edges},
+                                {"nonconformal_surface_ids", r.nonconformal_surface_ids}, {"open_edges", r.open_edges},
                                 {"unmet_interval_constraints", r.unmet_interval_constraints}, {"out", opt.out},
                                 {"seconds", seconds}}
                      .dump(2)
@@ -73,6 +73,11 @@ void mesh(const MeshCommandOptions& opt) {
               << seconds << " s -> " << opt.out << "\n";
   }
   if (!unmeshed.empty()) std::cerr << "hexpen mesh: " << unmeshed.size() << " volume(s) not meshed (see above)\n";
+  if (!r.nonconformal_surface_ids.empty()) {
+    std::cerr << "hexpen mesh: the two volumes on surface";
+    for (int id : r.nonconformal_surface_ids) std::cerr << " " << id;
+    std::cerr << " meshed it differently (the mesh there is not conformal)\n";
+  }
 }
 
 }  // namespace

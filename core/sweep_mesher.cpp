@@ -2608,6 +2608,27 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
   return sides;
 }
 
+// Where the spacing of `nodes` (in order along a curve) changes: the nodes between two segments
+// of different lengths.
+std::vector<gp_Pnt> spacing_changes(const std::vector<gp_Pnt>& nodes, double tolerance) {
+  std::vector<gp_Pnt> at;
+  for (std::size_t k = 1; k + 1 < nodes.size(); ++k)
+    if (std::abs(nodes[k].Distance(nodes[k - 1]) - nodes[k + 1].Distance(nodes[k])) > tolerance) at.push_back(nodes[k]);
+  return at;
+}
+
+// Whether `after` keeps every place where the spacing of `before` changes and changes it at more:
+// nodes carried onto a curve from a neighbour placed since, not a stale copy of its own (a face
+// between two others carries nodes both ways; the one placed first would otherwise be carried
+// back over the newer).
+bool spacing_changes_within(const std::vector<gp_Pnt>& before, const std::vector<gp_Pnt>& after, double tolerance) {
+  const auto old_changes = spacing_changes(before, tolerance), new_changes = spacing_changes(after, tolerance);
+  if (new_changes.size() <= old_changes.size()) return false;
+  return std::all_of(old_changes.begin(), old_changes.end(), [&](const gp_Pnt& p) {
+    return std::any_of(new_changes.begin(), new_changes.end(), [&](const gp_Pnt& q) { return p.Distance(q) <= tolerance; });
+  });
+}
+
 // Where straight sweeps put the nodes of curves square to them. Across a linking face a
 // straight sweep carries the nodes of the face's edges at one level (square to the sweep) to the
 // same places at every other level; so an edge at one level that spans a vertex of the edges at
@@ -2623,7 +2644,11 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
 // the split side's nodes to the other's evenly spaced ones (seed 3 trial 48, a slab 0.03 thick
 // at size 0.25: 0.225); the other side takes them, and the volume beyond it spreads the
 // difference over its own height. Repeated while it places more: a placed edge
-// carries its nodes across the next sweep's faces. An edge keeps the first nodes carried onto it.
+// carries its nodes across the next sweep's faces. An edge keeps the nodes carried onto it
+// unless later ones keep every change of their spacing and add more (the demo's block cut thin
+// through its y hole: a curve took one cut's nodes from below and another's from above later,
+// and the block under it, its foot having taken the first alone, cracked against the block
+// beside it).
 void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
   // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
   // where they are as many as its nodes and not evenly spaced. Returns whether it placed any.
@@ -2636,14 +2661,18 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
       }
     bool placed_any = false;
     for (const auto& e : onto) {
-      if (intervals.nodes(e)) continue;
       auto nodes = points_along(e, carried, tolerance);
       const int n = intervals.of(e);
       if (int(nodes.size()) != n + 1) continue;
-      const auto even = edge_points(e, n, TopExp::FirstVertex(e));
-      bool uneven = even.size() != nodes.size();
-      for (std::size_t k = 0; k < nodes.size() && !uneven; ++k) uneven = nodes[k].Distance(even[k]) > tolerance;
-      if (!uneven) continue;
+      const auto* placed = intervals.nodes(e);
+      if (!placed) {
+        const auto even = edge_points(e, n, TopExp::FirstVertex(e));
+        bool uneven = even.size() != nodes.size();
+        for (std::size_t k = 0; k < nodes.size() && !uneven; ++k) uneven = nodes[k].Distance(even[k]) > tolerance;
+        if (!uneven) continue;
+      } else if (!spacing_changes_within(*placed, nodes, tolerance)) {
+        continue;
+      }
       intervals.place(e, std::move(nodes));
       placed_any = true;
     }
@@ -2885,8 +2914,9 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     bool conformal = !keys.empty() && keys.size() % 2 == 0;
     for (std::size_t i = 0; conformal && i < keys.size(); i += 2)
       conformal = keys[i] == keys[i + 1] && (i + 2 >= keys.size() || keys[i + 2] != keys[i]);
-    r.nonconformal_surfaces += !conformal;
+    if (!conformal) r.nonconformal_surface_ids.push_back(surface);
   }
+  r.nonconformal_surfaces = int(r.nonconformal_surface_ids.size());
   for (auto& [surface, list] : sides) r.mesh.side_sets.push_back({surface, std::move(list)});
   r.open_edges = open_boundary_edges(r.mesh);
   // A ring round a hole has as many nodes round it as its outline; when the hole's surface is

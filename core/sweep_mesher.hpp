@@ -59,6 +59,7 @@ struct MeshResult {
   QualitySummary quality;
   std::vector<double> scaled_jacobian;  // per hex
   int nonconformal_surfaces = 0;        // shared surfaces whose two meshes do not match
+  std::vector<int> nonconformal_surface_ids;  // which, by surface ID
   // Edges of boundary hex faces that are not on exactly two of them: where the mesh cracks
   // inside a volume (two pieces of a source face with different nodes on their common curve).
   int open_edges = 0;

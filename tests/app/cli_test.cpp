@@ -255,6 +255,7 @@ TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
   }
   EXPECT_EQ(binned, j["hexes"].get<int>());
   EXPECT_EQ(j["nonconformal_surfaces"], 0);
+  EXPECT_TRUE(j["nonconformal_surface_ids"].empty());  // which surfaces, when some are
   EXPECT_TRUE(std::filesystem::exists(out));
   // The uncut block cannot be swept: exit 1, and the reason names a surface.
   r = run_hexpen("mesh '" + (dir / "two_hole_block.step").string() + "' --out '" + (dir / "none.msh").string() + "'", true);

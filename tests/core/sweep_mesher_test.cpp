@@ -1049,6 +1049,22 @@ TEST(SweepMesher, ASlabBetweenTwoBlocksGoesBeforeTheSecondWhoseOtherPieceIsReady
   expect_conformal_and_closed(r);
 }
 
+TEST(SweepMesher, NodesCarriedOntoACurveAreCarriedOnAgainWhenItsNeighbourSplitsItLater) {
+  // The demo's block cut between its holes, at z = 17.7 and 18.2 (a thin slab through the y
+  // hole), the slab's piece beside the cut at y = 10.7 and the block above the z hole's slab at
+  // y = 52.3. The curve at x = 50, z = 17.7 takes the nodes of y = 10.7 from below it and, later,
+  // of y = 52.3 from above; the block under it, swept along z, carries them all to its foot at
+  // z = 0, which had taken the first alone and kept them (the block beside it, swept along y,
+  // then met a different row there: 1 nonconformal surface, 4 open edges).
+  const auto r = meshed_after_cuts(make_two_hole_block(),
+                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane zplane offset 17.7",
+                                    "webcut volume all with plane zplane offset 18.2", "webcut volume 4 with plane yplane offset 10.7",
+                                    "webcut volume 5 with plane yplane offset 52.3"});
+  ASSERT_EQ(r.volumes.size(), 9u);
+  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  expect_conformal_and_closed(r);
+}
+
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
   // so a line down from the rod's flat end would meet it twice.
