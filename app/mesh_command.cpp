@@ -74,9 +74,9 @@ void mesh(const MeshCommandOptions& opt) {
   }
   if (!unmeshed.empty()) std::cerr << "hexpen mesh: " << unmeshed.size() << " volume(s) not meshed (see above)\n";
   if (!r.nonconformal_surface_ids.empty()) {
-    std::cerr << "hexpen mesh: the two volumes on surface";
-    for (int id : r.nonconformal_surface_ids) std::cerr << " " << id;
-    std::cerr << " meshed it differently (the mesh there is not conformal)\n";
+    std::cerr << "hexpen mesh: not conformal on surface(s)";
+    for (std::size_t k = 0; k < r.nonconformal_surface_ids.size(); ++k) std::cerr << (k ? ", " : " ") << r.nonconformal_surface_ids[k];
+    std::cerr << ": the volumes on either side meshed it differently\n";
   }
 }
 

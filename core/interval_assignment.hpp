@@ -25,8 +25,8 @@ class Intervals {
   // Where the curve's nodes lie, its count + 1 of them from its first vertex (TopExp::FirstVertex)
   // to its last, when they are not evenly spaced (a sweep carries a neighbour's nodes onto it,
   // see place_carried_nodes in core/sweep_mesher.cpp); null when they are. Sweeps' layers follow
-  // them along their sides, and grids of faces (structured, submapped, ring, circle) on their
-  // edges (edge_nodes, core/quad_mesher.hpp); Gmsh's paving still spaces them evenly.
+  // them along their sides, grids of faces (structured, submapped, ring, circle) on their
+  // edges (edge_nodes, core/quad_mesher.hpp), and a paved face's nodes are moved onto them.
   const std::vector<gp_Pnt>* nodes(const TopoDS_Edge& edge) const;
   void place(const TopoDS_Edge& edge, std::vector<gp_Pnt> nodes);
 

@@ -128,6 +128,43 @@ void cut_flat_cornered_quads(const std::vector<MeshPoint>& nodes, const std::vec
   }
 }
 
+// Gmsh spaces each curve's nodes evenly; where the model placed them otherwise
+// (Intervals::nodes: a sweep carried a neighbour's nodes there), the mesh's nodes along the curve
+// are moved onto those, in order from its first vertex (the face's smoothing then follows; the
+// demo's block cut thin beside its y hole: the hole's paved end against the placed rows of the
+// block beside it, 2 nonconformal surfaces). A closed curve, or one whose nodes do not run in
+// one line of as many segments, keeps Gmsh's.
+void move_onto_placed_nodes(QuadMesh& mesh, const Intervals& intervals) {
+  std::map<const TopoDS_TShape*, std::vector<const QuadMesh::Segment*>> on_edge;
+  for (const auto& seg : mesh.boundary) on_edge[seg.edge.TShape().get()].push_back(&seg);
+  for (const auto& [shape, segments] : on_edge) {
+    const TopoDS_Edge& edge = segments.front()->edge;
+    const auto* placed = intervals.nodes(edge);
+    if (!placed || segments.size() + 1 != placed->size() || TopExp::FirstVertex(edge).IsSame(TopExp::LastVertex(edge))) continue;
+    std::map<int, std::vector<int>> along;
+    for (const auto* s : segments) along[s->a].push_back(s->b), along[s->b].push_back(s->a);
+    const gp_Pnt first = BRep_Tool::Pnt(TopExp::FirstVertex(edge));
+    int at = -1;
+    double nearest = std::numeric_limits<double>::max();
+    for (const auto& [node, next] : along) {
+      const auto& p = mesh.nodes[node];
+      if (const double d = first.Distance(gp_Pnt(p[0], p[1], p[2])); next.size() == 1 && d < nearest) nearest = d, at = node;
+    }
+    if (at < 0) continue;
+    std::vector<int> line{at};
+    for (int previous = -1; line.size() < placed->size();) {
+      int step = -1;
+      for (int n : along[line.back()])
+        if (n != previous) step = n;
+      if (step < 0) break;
+      previous = line.back();
+      line.push_back(step);
+    }
+    if (line.size() != placed->size()) continue;
+    for (std::size_t k = 0; k < line.size(); ++k) mesh.nodes[line[k]] = {(*placed)[k].X(), (*placed)[k].Y(), (*placed)[k].Z()};
+  }
+}
+
 }  // namespace
 
 int edge_intervals(double length, double size) {
@@ -289,6 +326,7 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, con
   }
   gmsh_api::clear();
   if (result.quads.empty()) throw ModelError(face_name + ": Gmsh made no quads");
+  move_onto_placed_nodes(result, intervals);
   return result;
 }
 

@@ -1065,6 +1065,23 @@ TEST(SweepMesher, NodesCarriedOntoACurveAreCarriedOnAgainWhenItsNeighbourSplitsI
   expect_conformal_and_closed(r);
 }
 
+TEST(SweepMesher, APavedEndTakesTheNodesCarriedOntoItsCurves) {
+  // The demo's block cut between its holes, at z = 16.7 (under the y hole's axis), the half with
+  // the z hole at x = 38.8 and at z = 15.7 beside that, and all at y = 14.4: the block between
+  // the z hole's slab and the x = 50 cut is swept along z and its layers follow the slab's
+  // split side, so the curves along z at x = 50 carry those rows; the y hole's half beside them,
+  // swept along y, paves its end round the hole, and Gmsh spaced those curves evenly (2
+  // nonconformal surfaces, 16 open edges).
+  const auto r = meshed_after_cuts(make_two_hole_block(),
+                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane zplane offset 16.7",
+                                    "webcut volume 1 with plane xplane offset 38.8", "webcut volume 1 with plane zplane offset 15.7",
+                                    "webcut volume all with plane yplane offset 14.4"});
+  ASSERT_EQ(r.volumes.size(), 12u);
+  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  expect_conformal_and_closed(r);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
   // so a line down from the rod's flat end would meet it twice.
