@@ -55,25 +55,29 @@ Model brick_model() {
   return s.model();
 }
 
-// `model` through a STEP file into a session, cut with `webcut`, imprinted and merged.
-Model imported_and_cut(const Model& model, const std::string& webcut) {
-  const auto step = fs::temp_directory_path() / ("hexpen_mesh_cut_" + std::to_string(::getpid()) + ".step");
-  export_step(model, step.string());
-  Session s;
-  s.execute("import \"" + step.string() + "\"");
-  fs::remove(step);
-  for (const std::string& c : {webcut, std::string("imprint volume all"), std::string("merge volume all")}) s.execute(c);
-  return s.model();
-}
-
 // Each of `webcuts` run in `s`, then imprint and merge, as a journal would.
 void cut_and_merge(Session& s, const std::vector<std::string>& webcuts) {
   for (const auto& c : webcuts) s.execute(c);
   for (const char* c : {"imprint volume all", "merge volume all"}) s.execute(c);
 }
 
+// `model` through a STEP file into a session, cut with each of `webcuts`, imprinted and merged.
+Model imported_and_cut(const Model& model, const std::vector<std::string>& webcuts) {
+  const auto step = fs::temp_directory_path() / ("hexpen_mesh_cut_" + std::to_string(::getpid()) + ".step");
+  export_step(model, step.string());
+  Session s;
+  s.execute("import \"" + step.string() + "\"");
+  fs::remove(step);
+  cut_and_merge(s, webcuts);
+  return s.model();
+}
+
+Model imported_and_cut(const Model& model, const std::string& webcut) {
+  return imported_and_cut(model, std::vector<std::string>{webcut});
+}
+
 // A shared part imported, cut with each of `webcuts`, imprinted and merged.
-Model shared_part_cut(const std::string& path, const std::vector<std::string>& webcuts) {
+Model shared_imported_and_cut(const std::string& path, const std::vector<std::string>& webcuts) {
   Session s;
   s.execute("import \"" + path + "\"");
   cut_and_merge(s, webcuts);
@@ -475,7 +479,7 @@ TEST(SweepMesher, MeshesTheHexMeFlangeCutFromItsBoss) {
   // mesh, and Gmsh's Delaunay mesh is recombined instead.
   const auto path = test::shared_data("cad/hexme/i01o_m1.step");
   HEXPEN_REQUIRE_SHARED(path);
-  const Model model = shared_part_cut(path, {"webcut volume all with plane zplane offset 20"});
+  const Model model = shared_imported_and_cut(path, {"webcut volume all with plane zplane offset 20"});
   for (double size : {0.0, 4.0}) {
     MeshOptions o;
     o.size = size;
@@ -498,7 +502,7 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   HEXPEN_REQUIRE_SHARED(path);
   MeshOptions o;
   o.size = 3;
-  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 6",
+  const auto r = mesh_model(shared_imported_and_cut(path, {"webcut volume all with plane zplane offset 6",
                                                    "webcut volume all with plane yplane offset 6",
                                                    "webcut volume all with plane yplane offset -6"}),
                             o);
@@ -544,7 +548,7 @@ TEST(SweepMesher, TurnsTheQuartersOfTheSharedPumpCoverAboutItsAxis) {
   HEXPEN_REQUIRE_SHARED(path);
   MeshOptions o;
   o.size = 6;
-  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane xplane offset 81.301",
+  const auto r = mesh_model(shared_imported_and_cut(path, {"webcut volume all with plane xplane offset 81.301",
                                                    "webcut volume all with plane zplane offset 0"}),
                             o);
   ASSERT_EQ(r.volumes.size(), 4u);
@@ -563,7 +567,7 @@ TEST(SweepMesher, MeshesTheSharedBoltCutFromItsHead) {
   // Gmsh's full-size quads of one piece keep triangles, so the split mesh is used alone.
   const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_bolt.stp");
   HEXPEN_REQUIRE_SHARED(path);
-  const auto r = mesh_model(shared_part_cut(path, {"webcut volume all with plane zplane offset 3"}), {});
+  const auto r = mesh_model(shared_imported_and_cut(path, {"webcut volume all with plane zplane offset 3"}), {});
   ASSERT_EQ(r.volumes.size(), 2u);
   EXPECT_EQ(r.mesh.blocks.size(), 2u);
   for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
@@ -1001,36 +1005,19 @@ TopoDS_Shape bored_block() {
       .Shape();
 }
 
-// `part` imported, cut with each of `webcuts`, imprinted, merged and meshed at size 4.
-MeshResult meshed_after_cuts(const Model& part, const std::vector<std::string>& webcuts) {
-  const auto step = temp_file("cut_part.step");
-  export_step(part, step.string());
-  Session s;
-  s.execute("import \"" + step.string() + "\"");
-  fs::remove(step);
-  cut_and_merge(s, webcuts);
-  MeshOptions o;
-  o.size = 4;
-  return mesh_model(s.model(), o);
-}
-
 TEST(SweepMesher, ASlabSweptFromTwoStackedFacesGoesBeforeTheBlockAtItsOtherEnd) {
   // A 50 x 60 x 40 block bored through along y (the demo's half with its hole), cut across the
   // bore at y = 15.8 and 9.7, and beyond the slab between at z = 8.3, under the bore: the slab
   // sweeps along the bore from the two stacked faces onto the one at y = 9.7, so its mesh there
   // has a row of nodes at z = 8.3. The block before it along y takes that mesh; meshed first,
   // it laid the face without that row and the slab could not take it (not meshed).
-  const auto r = meshed_after_cuts(model_from_shape(bored_block()),
-                                   {"webcut volume 1 with plane yplane offset 15.8", "webcut volume 2 with plane zplane offset 8.3",
-                                    "webcut volume all with plane yplane offset 9.7"});
-  ASSERT_EQ(r.volumes.size(), 4u);
+  const auto r = all_swept(imported_and_cut(model_from_shape(bored_block()), {"webcut volume 1 with plane yplane offset 15.8",
+                                                                       "webcut volume 2 with plane zplane offset 8.3",
+                                                                       "webcut volume all with plane yplane offset 9.7"}),
+                           4, 4);
   int from_two = 0;
-  for (const auto& v : r.volumes) {
-    ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-    from_two += v.verdict.source_surfaces.size() == 2 || v.verdict.target_surfaces.size() == 2;
-  }
+  for (const auto& v : r.volumes) from_two += v.verdict.source_surfaces.size() == 2 || v.verdict.target_surfaces.size() == 2;
   EXPECT_EQ(from_two, 1);
-  expect_conformal_and_closed(r);
   expect_volume_of(r.mesh, bored_block(), 0.01);
 }
 
@@ -1041,12 +1028,9 @@ TEST(SweepMesher, ASlabBetweenTwoBlocksGoesBeforeTheSecondWhoseOtherPieceIsReady
   // the second block, one of its ends ready and three ends to the upper piece's two, went before
   // the upper piece and laid its own mesh on that piece's other end, which the piece could not
   // match to the first's (1 nonconformal surface, 26 open edges).
-  const auto r = meshed_after_cuts(make_two_hole_block(),
-                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane yplane offset 30.8",
-                                    "webcut volume 4 with plane yplane offset 35.4", "webcut volume 4 with plane zplane offset 19.3"});
-  ASSERT_EQ(r.volumes.size(), 6u);
-  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  expect_conformal_and_closed(r);
+  all_swept(imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane yplane offset 30.8",
+                                              "webcut volume 4 with plane yplane offset 35.4", "webcut volume 4 with plane zplane offset 19.3"}),
+            4, 6);
 }
 
 TEST(SweepMesher, NodesCarriedOntoACurveAreCarriedOnAgainWhenItsNeighbourSplitsItLater) {
@@ -1056,13 +1040,10 @@ TEST(SweepMesher, NodesCarriedOntoACurveAreCarriedOnAgainWhenItsNeighbourSplitsI
   // of y = 52.3 from above; the block under it, swept along z, carries them all to its foot at
   // z = 0, which had taken the first alone and kept them (the block beside it, swept along y,
   // then met a different row there: 1 nonconformal surface, 4 open edges).
-  const auto r = meshed_after_cuts(make_two_hole_block(),
-                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane zplane offset 17.7",
-                                    "webcut volume all with plane zplane offset 18.2", "webcut volume 4 with plane yplane offset 10.7",
-                                    "webcut volume 5 with plane yplane offset 52.3"});
-  ASSERT_EQ(r.volumes.size(), 9u);
-  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  expect_conformal_and_closed(r);
+  all_swept(imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane zplane offset 17.7",
+                                              "webcut volume all with plane zplane offset 18.2", "webcut volume 4 with plane yplane offset 10.7",
+                                              "webcut volume 5 with plane yplane offset 52.3"}),
+            4, 9);
 }
 
 TEST(SweepMesher, APavedEndTakesTheNodesCarriedOntoItsCurves) {
@@ -1072,13 +1053,12 @@ TEST(SweepMesher, APavedEndTakesTheNodesCarriedOntoItsCurves) {
   // split side, so the curves along z at x = 50 carry those rows; the y hole's half beside them,
   // swept along y, paves its end round the hole, and Gmsh spaced those curves evenly (2
   // nonconformal surfaces, 16 open edges).
-  const auto r = meshed_after_cuts(make_two_hole_block(),
-                                   {"webcut volume 1 with plane xplane offset 50", "webcut volume all with plane zplane offset 16.7",
-                                    "webcut volume 1 with plane xplane offset 38.8", "webcut volume 1 with plane zplane offset 15.7",
-                                    "webcut volume all with plane yplane offset 14.4"});
-  ASSERT_EQ(r.volumes.size(), 12u);
-  for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  expect_conformal_and_closed(r);
+  const auto r = all_swept(imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50",
+                                                             "webcut volume all with plane zplane offset 16.7",
+                                                             "webcut volume 1 with plane xplane offset 38.8",
+                                                             "webcut volume 1 with plane zplane offset 15.7",
+                                                             "webcut volume all with plane yplane offset 14.4"}),
+                           4, 12);
   EXPECT_GT(r.quality.min, 0.5);
 }
 
@@ -1666,7 +1646,7 @@ TEST(SweepMesher, MeshesTheSharedElbowWholeCutAtItsBendItsFilletsAndItsChamfers)
   // refused for inverted hexes).
   const auto path = test::shared_data("cad/hexme/i09o_m9.step");
   HEXPEN_REQUIRE_SHARED(path);
-  const Model cut = shared_part_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
+  const Model cut = shared_imported_and_cut(path, {"webcut volume all with plane zplane offset 40", "webcut volume all with plane yplane offset -65",
                                            "webcut volume all with plane zplane offset 9.1716",
                                            "webcut volume all with plane yplane offset -95.8284",
                                            "webcut volume all with plane zplane offset 2.5",
@@ -1696,7 +1676,7 @@ TEST(SweepMesher, MeshesTheSharedPumpNutsHalvesOntoTheirChamfersAndTheFilletsInT
   // refused for their nodes off the fillet.)
   const auto path = test::shared_data("cad/occt/Pump_Nut.brep");
   HEXPEN_REQUIRE_SHARED(path);
-  const auto r = all_swept(shared_part_cut(path, {"webcut volume all with plane yplane offset 270.523"}), 2, 2);
+  const auto r = all_swept(shared_imported_and_cut(path, {"webcut volume all with plane yplane offset 270.523"}), 2, 2);
   std::printf("pump nut halves: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
   // Nodes on the bore (radius 15 about x = 81.301, z = 0) stop 1 short of either end.
   int at_fillets = 0;
