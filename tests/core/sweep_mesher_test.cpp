@@ -1062,6 +1062,21 @@ TEST(SweepMesher, APavedEndTakesTheNodesCarriedOntoItsCurves) {
   EXPECT_GT(r.quality.min, 0.5);
 }
 
+TEST(SweepMesher, AFaceSplitAtOnePlaceAboveAndAnotherBelowTakesBothOnEveryLevel) {
+  // The demo's block cut between its holes, the z hole's half at z = 25.5, its top at y = 14.6,
+  // the y hole's half at z = 16.1 and its foot at y = 27.5: the face between the z hole's lower
+  // block and the y hole's upper one has its edge at z = 25.5 split at y = 14.6 and its edge at
+  // z = 16.1 at y = 27.5. Neither edge's nodes could be carried onto the other (each lacks the
+  // other's vertex), and the blocks on either side met different rows (3 nonconformal surfaces,
+  // 12 open edges); each edge now takes both vertices.
+  all_swept(imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50",
+                                                     "webcut volume 1 with plane zplane offset 25.5",
+                                                     "webcut volume 3 with plane yplane offset 14.6",
+                                                     "webcut volume 2 with plane zplane offset 16.1",
+                                                     "webcut volume 2 with plane yplane offset 27.5"}),
+            4, 6);
+}
+
 TEST(SweepMesher, ABallWiderThanItsRodCannotBeSweptOntoAndTheVerdictNamesIt) {
   // A ball of radius 12 on the end of a rod of radius 10: above its equator the ball faces up,
   // so a line down from the rod's flat end would meet it twice.
