@@ -2650,6 +2650,16 @@ bool spacing_changes_within(const std::vector<gp_Pnt>& before, const std::vector
 // and the block under it, its foot having taken the first alone, cracked against the block
 // beside it).
 void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& plans, Intervals& intervals, double tolerance) {
+  // `nodes` placed on `e` where they are not its nodes now and, if those were placed before, keep
+  // every change of their spacing and add more. Returns whether it placed them.
+  auto place_if_newer = [&](const TopoDS_Edge& e, std::vector<gp_Pnt> nodes) {
+    if (const auto* placed = intervals.nodes(e); placed && !spacing_changes_within(*placed, nodes, tolerance)) return false;
+    const auto now = edge_nodes(e, intervals, TopExp::FirstVertex(e));
+    bool differs = now.size() != nodes.size();
+    for (std::size_t k = 0; k < nodes.size() && !differs; ++k) differs = nodes[k].Distance(now[k]) > tolerance;
+    if (differs) intervals.place(e, std::move(nodes));
+    return differs;
+  };
   // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
   // where they are as many as its nodes and not evenly spaced. Returns whether it placed any.
   auto carry = [&](const std::vector<TopoDS_Edge>& from, const gp_Vec& move, const std::vector<TopoDS_Edge>& onto) {
@@ -2662,19 +2672,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     bool placed_any = false;
     for (const auto& e : onto) {
       auto nodes = points_along(e, carried, tolerance);
-      const int n = intervals.of(e);
-      if (int(nodes.size()) != n + 1) continue;
-      const auto* placed = intervals.nodes(e);
-      if (!placed) {
-        const auto even = edge_points(e, n, TopExp::FirstVertex(e));
-        bool uneven = even.size() != nodes.size();
-        for (std::size_t k = 0; k < nodes.size() && !uneven; ++k) uneven = nodes[k].Distance(even[k]) > tolerance;
-        if (!uneven) continue;
-      } else if (!spacing_changes_within(*placed, nodes, tolerance)) {
-        continue;
-      }
-      intervals.place(e, std::move(nodes));
-      placed_any = true;
+      if (int(nodes.size()) == intervals.of(e) + 1) placed_any |= place_if_newer(e, std::move(nodes));
     }
     return placed_any;
   };
@@ -2683,8 +2681,8 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
   // another: each lacks the other's vertex. Straight and along one line, the levels' vertices
   // together split the line into stretches, each with the intervals the levels agree it has
   // (counted from the line's start: as many at each level, by the interval constraint), its nodes
-  // where a level has as many there, else evenly; every level then takes them. Returns whether
-  // it placed any.
+  // from a level with both ends for vertices or as many nodes there, else even; each level that
+  // lacks a vertex then takes them. Returns whether it placed any.
   auto merge_levels = [&](const std::vector<std::pair<double, std::vector<TopoDS_Edge>>>& levels) {
     if (levels.size() < 2) return false;
     gp_XYZ u;  // the line's direction
@@ -2767,15 +2765,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         merged.emplace_back(e, std::move(nodes));
       }
     bool placed_any = false;
-    for (auto& [e, nodes] : merged) {
-      if (const auto* placed = intervals.nodes(e); placed && !spacing_changes_within(*placed, nodes, tolerance)) continue;
-      const auto now = edge_nodes(e, intervals, TopExp::FirstVertex(e));
-      bool differs = now.size() != nodes.size();
-      for (std::size_t k = 0; k < nodes.size() && !differs; ++k) differs = nodes[k].Distance(now[k]) > tolerance;
-      if (!differs) continue;
-      intervals.place(e, std::move(nodes));
-      placed_any = true;
-    }
+    for (auto& [e, nodes] : merged) placed_any |= place_if_newer(e, std::move(nodes));
     return placed_any;
   };
   // Two parallel sides (long_sides): each one's nodes onto the other, moved across.
