@@ -4,7 +4,9 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
 
+#include <algorithm>
 #include <set>
+#include <utility>
 #include <vector>
 
 namespace hexpen::core {
@@ -47,12 +49,19 @@ EntityIds EntityIds::carried(const Handle(BRepTools_History) & history,
   out.next_ = next_;
   for (int k = 0; k < 3; ++k) {
     const auto kind = static_cast<EntityKind>(k);
-    // image -> the ID of the shape it came from
+    // image -> the ID of the shape it came from; an image of several shapes (faces glued by a
+    // merge) takes the lowest ID. The map iterates in the order of the shapes' addresses, which
+    // differs from run to run: sorted, a journal yields the same IDs every time.
     TopTools_DataMapOfShapeInteger origin;
-    if (!history.IsNull())
+    if (!history.IsNull()) {
+      std::vector<std::pair<int, TopoDS_Shape>> by_id;
       for (TopTools_DataMapIteratorOfDataMapOfShapeInteger it(ids_[k]); it.More(); it.Next())
-        for (const TopoDS_Shape& image : history->Modified(it.Key()))
-          if (!origin.IsBound(image)) origin.Bind(image, it.Value());
+        by_id.emplace_back(it.Value(), it.Key());
+      std::sort(by_id.begin(), by_id.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      for (const auto& [from_id, shape] : by_id)
+        for (const TopoDS_Shape& image : history->Modified(shape))
+          if (!origin.IsBound(image)) origin.Bind(image, from_id);
+    }
 
     TopTools_IndexedMapOfShape shapes;
     TopExp::MapShapes(result, shape_type(kind), shapes);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/cad_io.hpp"
+#include "core/pick.hpp"
 #include "core/two_hole_block.hpp"
 #include "tests/shared_data.hpp"
 
@@ -171,6 +172,34 @@ TEST(Session, RunsAJournalOnTheTwoHoleBlockAndExportsIt) {
   Session reread;
   reread.execute("import \"" + (dir / "cut.step").string() + "\"");
   EXPECT_EQ(reread.model().volumes().size(), 2u);
+  fs::remove_all(dir);
+}
+
+TEST(Session, AJournalNumbersTheSurfacesTheSameWayEveryTime) {
+  // Cuts through one volume at a time, then imprint and merge: the faces glued by the merge and
+  // the pieces of the split ones take their IDs by rule (the lowest of those they came from),
+  // not by where OpenCASCADE's shapes lie in memory, so a journal's surface 15 is the same
+  // surface in every run and meshes the same way.
+  auto dir = temp_dir();
+  export_step(make_two_hole_block(), (dir / "block.step").string());
+  std::ofstream(dir / "cut.jou") << "import \"block.step\"\n"
+                                    "webcut volume 1 with plane xplane offset 50\n"
+                                    "webcut volume 2 with plane yplane offset 25.9\n"
+                                    "webcut volume 3 with plane yplane offset 44.3\n"
+                                    "webcut volume 2 with plane zplane offset 14.9\n"
+                                    "webcut volume 3 with plane zplane offset 24.6\n"
+                                    "imprint volume all\n"
+                                    "merge volume all\n";
+  auto surfaces = [&] {
+    Session s("", dir.string());
+    run_journal(s, (dir / "cut.jou").string());
+    std::vector<std::vector<int>> of_volume;
+    for (int id : s.model().volume_ids()) of_volume.push_back(surfaces_of_volume(s.model(), id));
+    return of_volume;
+  };
+  const auto first = surfaces();
+  ASSERT_EQ(first.size(), 6u);
+  for (int run = 0; run < 4; ++run) EXPECT_EQ(surfaces(), first) << "run " << run + 2;
   fs::remove_all(dir);
 }
 
