@@ -2858,16 +2858,20 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
     for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
       if (!ends.count(ex.Current().TShape().get())) side_of[ex.Current().TShape().get()].push_back(i);
   }
-  // And a volume waits while an end of it is the one face at an end of a sweep whose other end
-  // is several: that one's pieces' outlines split the face (a slab swept along a hole between
-  // a block and two others stacked: the block, first, meshed the face whole, and the slab could
-  // not take it).
-  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> lone_end_of;  // face -> those plans
+  // And a volume waits while an end of it is a face at an end of a sweep whose other end is
+  // several: that one's pieces' outlines split the face (a slab swept along a hole between a
+  // block and two others stacked: the block, first, meshed the face whole, and the slab could
+  // not take it; the same with two pieces at each end, split at different heights). When the
+  // volumes wait on each other in a circle, one waiting only for rows to match goes before one
+  // waiting for such a split: a mesh that does not split a face cannot be taken at all.
+  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_end_of;  // face -> those plans
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const auto& p = plans[i];
     if (!p.verdict.sweepable) continue;
-    if (p.sources.size() == 1 && p.targets.size() > 1) lone_end_of[p.sources[0].TShape().get()].push_back(i);
-    if (p.targets.size() == 1 && p.sources.size() > 1) lone_end_of[p.targets[0].TShape().get()].push_back(i);
+    if (p.targets.size() > 1)
+      for (const auto& f : p.sources) split_end_of[f.TShape().get()].push_back(i);
+    if (p.sources.size() > 1)
+      for (const auto& f : p.targets) split_end_of[f.TShape().get()].push_back(i);
   }
   // And a volume waits rather than mesh an end that is an end of another still to come whose
   // other end is meshed: that one would have two meshes to match (a slab swept between a block
@@ -2886,23 +2890,27 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   };
   auto priority = [&](std::size_t i) {
     const SweepPlan& p = plans[i];
-    int ready = 0, waits = 0;
+    int ready = 0, waits = 0, split_waits = 0;
     for (const auto* ends : {&p.sources, &p.targets})
       for (const auto& f : *ends) {
         const bool fresh = !meshed.count(f.TShape().get());
         ready += int(!fresh);
-        for (const auto* before : {&side_of, &lone_end_of})
+        for (const auto* before : {&side_of, &split_end_of})
           if (const auto it = before->find(f.TShape().get()); it != before->end())
-            for (std::size_t j : it->second) waits += int(j != i && !done[j]);
+            for (std::size_t j : it->second) {
+              waits += int(j != i && !done[j]);
+              split_waits += int(before == &split_end_of && j != i && !done[j]);
+            }
         if (fresh)
           for (std::size_t j : end_of[f.TShape().get()]) waits += int(j != i && !done[j] && other_end_meshed(j, f));
       }
-    return std::make_tuple(waits == 0, ready, (p.curved_target || p.tapered) && p.targets.size() > 1, -waits, p.sources.size() + p.targets.size());
+    return std::make_tuple(waits == 0, split_waits == 0, ready, (p.curved_target || p.tapered) && p.targets.size() > 1, -waits,
+                           p.sources.size() + p.targets.size());
   };
   r.volumes.resize(plans.size());
   for (std::size_t step = 0; step < plans.size(); ++step) {
     std::size_t next = plans.size();
-    std::tuple<bool, int, bool, int, std::size_t> best{false, -1, false, 0, 0};
+    std::tuple<bool, bool, int, bool, int, std::size_t> best{false, false, -1, false, 0, 0};
     for (std::size_t i = 0; i < plans.size(); ++i)
       if (!done[i] && plans[i].verdict.sweepable && (next == plans.size() || priority(i) > best)) next = i, best = priority(i);
     if (next == plans.size())  // the unsweepable ones, in order

@@ -1033,6 +1033,22 @@ TEST(SweepMesher, ASlabBetweenTwoBlocksGoesBeforeTheSecondWhoseOtherPieceIsReady
             4, 6);
 }
 
+TEST(SweepMesher, ASweepWithTwoPiecesAtEachEndGoesFirstWhenItsNeighboursWaitInACircle) {
+  // The demo's block cut between its holes; its y hole's half at y = 25.9 and 44.3, the pieces
+  // at z = 14.9 (before), 24.6 (between) and 7.9 (beyond). The piece between sweeps along the
+  // hole from two faces split at z = 7.9 onto three split at z = 14.9: it lays both rows across
+  // its ends. The box beyond, swept along z, has one of those faces for a side; the block above
+  // the box, swept onto the other face, has the box's top for a side. Each waited for the next
+  // (the box for the block's layers, the block for the piece's rows, the piece for the box's
+  // layers); the block went first, laid its face without the row at z = 14.9, and the piece
+  // could not take it (not meshed). A mesh that cannot be taken outweighs one to be matched.
+  all_swept(imported_and_cut(make_two_hole_block(),
+                             {"webcut volume 1 with plane xplane offset 50", "webcut volume 2 with plane yplane offset 25.9",
+                              "webcut volume 3 with plane yplane offset 44.3", "webcut volume 2 with plane zplane offset 14.9",
+                              "webcut volume 3 with plane zplane offset 24.6", "webcut volume 4 with plane zplane offset 7.9"}),
+            4, 7);
+}
+
 TEST(SweepMesher, NodesCarriedOntoACurveAreCarriedOnAgainWhenItsNeighbourSplitsItLater) {
   // The demo's block cut between its holes, at z = 17.7 and 18.2 (a thin slab through the y
   // hole), the slab's piece beside the cut at y = 10.7 and the block above the z hole's slab at
