@@ -47,6 +47,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <memory>
 #include <optional>
 #include <tuple>
@@ -530,7 +531,8 @@ double level_tolerance(const TopoDS_Shape& solid) {
   return 1e-7 * std::sqrt(box.SquareExtent());
 }
 
-SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id) {
+// `first`, when given, is tried first as the source: a box maps from the first face tried.
+SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume_id, const TopoDS_Face* first = nullptr) {
   SweepPlan best;
   best.verdict.volume_id = volume_id;
   best.verdict.scheme = "none";
@@ -540,7 +542,10 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
   int best_passing = -1;
   double best_source_area = 0;
   bool best_stacked = false;  // the best is a tapered sweep whose linking faces stack
-  for (int i = 1; i <= faces.Extent(); ++i) {
+  std::vector<int> order(faces.Extent());
+  std::iota(order.begin(), order.end(), 1);
+  if (first && faces.Contains(*first)) std::rotate(order.begin(), order.begin() + (faces.FindIndex(*first) - 1), order.begin() + faces.FindIndex(*first));
+  for (int i : order) {
     const auto n = planar_outward_normal(TopoDS::Face(faces(i)));
     if (!n) continue;
     const gp_Dir d = n->Reversed();  // into the volume
@@ -1673,30 +1678,52 @@ std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
   return DropOntoPlane{{plan.direction.X(), plan.direction.Y(), plan.direction.Z()}, {n.X(), n.Y(), n.Z()}, n.XYZ().Dot(plane->Location().XYZ())};
 }
 
-// The shares of the way (0 to 1, `layers` steps) of the nodes of `mesh`, a face's mesh (`next_to`:
-// its edge_neighbours), up the column of its edges that rises from `from` along `d` over
-// `height`; nothing when no node of it is at `from`, or its edges there do not rise `layers`
-// steps to the far end.
-std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const std::vector<std::vector<int>>& next_to,
-                                                 const MeshPoint& from, const gp_Dir& d, int layers, double height,
-                                                 double tolerance) {
+// A face's mesh and its edge_neighbours, for climbing columns of it.
+struct FaceMeshWalk {
+  const QuadMesh* mesh;
+  const std::vector<std::vector<int>>* next_to;
+};
+
+// The shares of the way (0 to 1, `layers` steps) of the nodes up the column of mesh edges that
+// rises from `from` along `d` over `height`, starting in `faces[first]`'s mesh and going on into
+// another of `faces` where it reaches the edge of one (a side split part of the way along the
+// sweep by a neighbour's vertex, each part meshed by the volume beside it); nothing when no node
+// of the first is at `from`, or the edges do not rise `layers` steps to the far end.
+std::optional<std::vector<double>> rising_column(const std::vector<FaceMeshWalk>& faces, std::size_t first, const MeshPoint& from,
+                                                 const gp_Dir& d, int layers, double height, double tolerance) {
   auto distance = [](const MeshPoint& a, const MeshPoint& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); };
-  int at = -1;
-  for (int i = 0; i < int(mesh.nodes.size()); ++i)
-    if (distance(mesh.nodes[i], from) <= tolerance) at = i;
-  if (at < 0) return std::nullopt;
-  auto rise = [&](int a, int b) {
-    const auto &p = mesh.nodes[a], &q = mesh.nodes[b];
-    return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
+  auto node_at = [&](const QuadMesh& mesh, const MeshPoint& p) {
+    int at = -1;
+    for (int i = 0; i < int(mesh.nodes.size()); ++i)
+      if (distance(mesh.nodes[i], p) <= tolerance) at = i;
+    return at;
   };
+  // The neighbour of `at` in face f's mesh most along d, rising at 0.7 or more; -1 when none.
+  auto up_from = [&](std::size_t f, int at) {
+    const auto& nodes = faces[f].mesh->nodes;
+    auto rise = [&](int a, int b) {
+      const auto &p = nodes[a], &q = nodes[b];
+      return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
+    };
+    int up = -1;
+    for (int j : (*faces[f].next_to)[at])
+      if (rise(at, j) > 0.7 && (up < 0 || rise(at, j) > rise(at, up))) up = j;
+    return up;
+  };
+  std::size_t f = first;
+  int at = node_at(*faces[f].mesh, from);
+  if (at < 0) return std::nullopt;
   std::vector<double> shares{0.0};
   for (int k = 0; k < layers; ++k) {
-    int up = -1;
-    for (int j : next_to[at])
-      if (rise(at, j) > 0.7 && (up < 0 || rise(at, j) > rise(at, up))) up = j;
+    int up = up_from(f, at);
+    for (std::size_t g = 0; g < faces.size() && up < 0; ++g) {
+      if (g == f) continue;
+      const int there = node_at(*faces[g].mesh, faces[f].mesh->nodes[at]);
+      if (there >= 0 && (up = up_from(g, there)) >= 0) f = g;
+    }
     if (up < 0) return std::nullopt;
     at = up;
-    const auto& q = mesh.nodes[at];
+    const auto& q = faces[f].mesh->nodes[at];
     shares.push_back(((q[0] - from[0]) * d.X() + (q[1] - from[1]) * d.Y() + (q[2] - from[2]) * d.Z()) / height);
   }
   if (std::abs(shares.back() - 1) * std::abs(height) > tolerance) return std::nullopt;
@@ -2084,20 +2111,29 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // its own split side: cracked before along that face).
   if (!plan.curved_target && !plan.tapered && !plan.axis) {
     std::vector<std::vector<double>> walked(n);
-    std::map<const QuadMesh*, std::vector<std::vector<int>>> next_to;  // each face mesh's, made once
+    // The linking faces meshed before, each mesh's neighbours made once.
+    std::map<const QuadMesh*, std::vector<std::vector<int>>> next_to;
+    std::vector<FaceMeshWalk> walks;
+    std::map<const TopoDS_TShape*, std::size_t> walk_of;  // linking face -> its index in walks
+    for (const auto& face : linking) {
+      const QuadMesh* there = nullptr;
+      for (const EndMeshes* meshes : {&meshed, &side_meshes})
+        if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
+      if (!there || walk_of.count(face.TShape().get())) continue;
+      auto [neighbours, fresh] = next_to.try_emplace(there);
+      if (fresh) neighbours->second = edge_neighbours(there->nodes.size(), there->quads);
+      walk_of[face.TShape().get()] = walks.size();
+      walks.push_back({there, &neighbours->second});
+    }
     bool differs = false;
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
       if (face.IsNull()) continue;
-      const QuadMesh* there = nullptr;
-      for (const EndMeshes* meshes : {&meshed, &side_meshes})
-        if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
-      if (!there) continue;
-      auto [neighbours, fresh] = next_to.try_emplace(there);
-      if (fresh) neighbours->second = edge_neighbours(there->nodes.size(), there->quads);
+      const auto walk = walk_of.find(face.TShape().get());
+      if (walk == walk_of.end()) continue;
       for (int node : {seg.a, seg.b}) {
         if (!walked[node].empty()) continue;
-        auto column = rising_column(*there, neighbours->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
+        auto column = rising_column(walks, walk->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
         if (!column) continue;
         const auto& now = node_share.empty() ? share : node_share[node];
         for (int k = 0; k <= layers; ++k) differs |= std::abs((*column)[k] - now[k]) * std::abs(h) > merger.tolerance();
@@ -2806,6 +2842,21 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
   }
 }
 
+// The faces at an end of a sweep whose other end is several faces, each with those plans: the
+// other end's outlines split such a face, so only that sweep can lay its mesh.
+std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_ends(const std::vector<SweepPlan>& plans) {
+  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> of;
+  for (std::size_t i = 0; i < plans.size(); ++i) {
+    const auto& p = plans[i];
+    if (!p.verdict.sweepable) continue;
+    if (p.targets.size() > 1)
+      for (const auto& f : p.sources) of[f.TShape().get()].push_back(i);
+    if (p.sources.size() > 1)
+      for (const auto& f : p.targets) of[f.TShape().get()].push_back(i);
+  }
+  return of;
+}
+
 MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (model.empty()) throw ModelError("mesh: the model has no volumes");
   const auto start = std::chrono::steady_clock::now();
@@ -2829,6 +2880,22 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // through (a slab between two others, meshed after both, would have two meshes to match).
   std::vector<SweepPlan> plans;
   for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
+  // A box maps along any of its three ways: one whose side is a face a sweep splits maps from
+  // that face instead, taking the split (a box beside a slab swept onto two pieces, mapped
+  // across, laid the slab's end whole: 1 nonconformal surface, 36 open edges).
+  {
+    const auto split = split_ends(plans);
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      if (plans[i].verdict.scheme != "map") continue;
+      const auto ends = end_shapes(plans[i]);
+      for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
+        if (!ends.count(ex.Current().TShape().get()) && split.count(ex.Current().TShape().get())) {
+          const TopoDS_Face face = TopoDS::Face(ex.Current());
+          plans[i] = plan_sweep(impl.volumes[i].solid, impl.ids, impl.volumes[i].id, &face);
+          break;
+        }
+    }
+  }
   Intervals intervals = model_intervals(impl, plans, r.size, r.unmet_interval_constraints);
   place_carried_nodes(impl, plans, intervals, 10 * merger.tolerance());
   // Curves of more than one volume: where a neighbour's mesh meets this one's.
@@ -2864,15 +2931,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // not take it; the same with two pieces at each end, split at different heights). When the
   // volumes wait on each other in a circle, one waiting only for rows to match goes before one
   // waiting for such a split: a mesh that does not split a face cannot be taken at all.
-  std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_end_of;  // face -> those plans
-  for (std::size_t i = 0; i < plans.size(); ++i) {
-    const auto& p = plans[i];
-    if (!p.verdict.sweepable) continue;
-    if (p.targets.size() > 1)
-      for (const auto& f : p.sources) split_end_of[f.TShape().get()].push_back(i);
-    if (p.sources.size() > 1)
-      for (const auto& f : p.targets) split_end_of[f.TShape().get()].push_back(i);
-  }
+  auto split_end_of = split_ends(plans);
   // And a volume waits rather than mesh an end that is an end of another still to come whose
   // other end is meshed: that one would have two meshes to match (a slab swept between a block
   // meshed before it and a block swept onto it and the slab's neighbour, the latter first).

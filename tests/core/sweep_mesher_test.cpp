@@ -1387,6 +1387,31 @@ TEST(SweepMesher, ARowOfNodesAlongPartOfASideStartsAtTheSource) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
 }
 
+TEST(SweepMesher, ABoxBesideASweepThatSplitsItsSideMapsFromThatSide) {
+  // A 4 x 3 x 2 brick cut at z = 0.27 and 0.01, the slab between cut upright at 30 degrees to x,
+  // the top part at z = 0.44. The part between z = 0.27 and 0.44 sweeps down onto the slab's two
+  // pieces, so its top has the slanted line across it; the box above maps from that face, taking
+  // it. Before, the box mapped along x (its first face) and laid that face whole as its side:
+  // cracked (1 nonconformal surface, 36 open edges).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.27", "webcut volume 1 with plane zplane offset 0.01",
+                                              "webcut volume 3 with plane normal -0.866025 0.5 0 point 0.95 -0.21 0",
+                                              "webcut volume all with plane zplane offset 0.44"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
+}
+
+TEST(SweepMesher, ASweepFollowsTheRowsOfASideTwoNeighboursMeshedOnEitherSideOfAVertex) {
+  // A 4 x 3 x 2 brick cut at y = -0.6 and z = -0.53, the two parts beyond y = -0.6 cut upright
+  // at 30 and 150 degrees to x. The lower part at y < -0.6 sweeps along x; its side at y = -0.6
+  // is two faces, split at x = 1.526 where the slanted cut meets it, each meshed before by the
+  // block beside it. Its nodes up that side follow the two meshes, the column going on from the
+  // one into the other. Before, only a face spanning the whole sweep was followed, and the side
+  // took the sweep's own shares: cracked (2 nonconformal surfaces, 7 open edges).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 0 1 0 point 1.39 -0.6 0", "webcut volume all with plane zplane offset -0.53",
+                                              "webcut volume 2 with plane normal -0.866025 0.5 0 point -1.13 1.07 0",
+                                              "webcut volume 4 with plane normal 0.866025 0.5 0 point 1.26 -0.14 0"});
+  all_swept(cut, 0.25, 6);
+}
+
 TEST(SweepMesher, ASweepWhoseTargetsOutlineHasAVertexMoreSplitsItsSourceThere) {
   // A 4 x 3 x 2 brick cut in four at x = 0 and y = -0.78, one quarter again at z = 0.61. The two
   // quarters at x < 0 sweep along x: one onto the cut quarter's two faces (many-to-one, its
