@@ -1225,14 +1225,23 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     for (const auto& f : plan.sources)
       for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) keep_counts(ex.Current(), intervals.of(TopoDS::Edge(ex.Current())));
     // And placed nodes (Intervals::nodes): each part of a source edge, or of a target's edge
-    // moved down, has those on it.
+    // moved down, has those on it. Where the nodes split at the parts' ends, each part takes as
+    // many intervals as it has of them, not its share by length (a source edge whose nodes were
+    // carried from a target's split edge, uneven: cracked along the linking face above it).
     auto keep_nodes = [&](const TopoDS_Shape& edge, const std::vector<gp_Pnt>& placed) {
       std::vector<TopoDS_Edge> parts;
       for (const auto& part : splitter.Modified(edge)) parts.push_back(TopoDS::Edge(part));
       if (parts.empty()) parts.push_back(TopoDS::Edge(edge));
+      std::vector<std::vector<gp_Pnt>> on;
+      std::size_t segments = 0;
       for (const auto& part : parts) {
-        auto nodes = points_along(part, placed, tolerance);
-        if (int(nodes.size()) == piece_intervals.of(part) + 1) piece_intervals.place(part, std::move(nodes));
+        on.push_back(points_along(part, placed, tolerance));
+        segments += on.back().empty() ? placed.size() : on.back().size() - 1;
+      }
+      const bool split_at_parts = segments + 1 == placed.size();
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        if (split_at_parts) piece_intervals.set(parts[i], int(on[i].size()) - 1);
+        if (int(on[i].size()) == piece_intervals.of(parts[i]) + 1) piece_intervals.place(parts[i], std::move(on[i]));
       }
     };
     for (const auto& f : plan.sources)
@@ -1678,52 +1687,30 @@ std::optional<DropOntoPlane> slanted_plane_end(const SweepPlan& plan) {
   return DropOntoPlane{{plan.direction.X(), plan.direction.Y(), plan.direction.Z()}, {n.X(), n.Y(), n.Z()}, n.XYZ().Dot(plane->Location().XYZ())};
 }
 
-// A face's mesh and its edge_neighbours, for climbing columns of it.
-struct FaceMeshWalk {
-  const QuadMesh* mesh;
-  const std::vector<std::vector<int>>* next_to;
-};
-
-// The shares of the way (0 to 1, `layers` steps) of the nodes up the column of mesh edges that
-// rises from `from` along `d` over `height`, starting in `faces[first]`'s mesh and going on into
-// another of `faces` where it reaches the edge of one (a side split part of the way along the
-// sweep by a neighbour's vertex, each part meshed by the volume beside it); nothing when no node
-// of the first is at `from`, or the edges do not rise `layers` steps to the far end.
-std::optional<std::vector<double>> rising_column(const std::vector<FaceMeshWalk>& faces, std::size_t first, const MeshPoint& from,
-                                                 const gp_Dir& d, int layers, double height, double tolerance) {
+// The shares of the way (0 to 1, `layers` steps) of the nodes of `mesh`, a face's mesh (`next_to`:
+// its edge_neighbours), up the column of its edges that rises from `from` along `d` over
+// `height`; nothing when no node of it is at `from`, or its edges there do not rise `layers`
+// steps to the far end.
+std::optional<std::vector<double>> rising_column(const QuadMesh& mesh, const std::vector<std::vector<int>>& next_to,
+                                                 const MeshPoint& from, const gp_Dir& d, int layers, double height,
+                                                 double tolerance) {
   auto distance = [](const MeshPoint& a, const MeshPoint& b) { return std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]); };
-  auto node_at = [&](const QuadMesh& mesh, const MeshPoint& p) {
-    int at = -1;
-    for (int i = 0; i < int(mesh.nodes.size()); ++i)
-      if (distance(mesh.nodes[i], p) <= tolerance) at = i;
-    return at;
-  };
-  // The neighbour of `at` in face f's mesh most along d, rising at 0.7 or more; -1 when none.
-  auto up_from = [&](std::size_t f, int at) {
-    const auto& nodes = faces[f].mesh->nodes;
-    auto rise = [&](int a, int b) {
-      const auto &p = nodes[a], &q = nodes[b];
-      return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
-    };
-    int up = -1;
-    for (int j : (*faces[f].next_to)[at])
-      if (rise(at, j) > 0.7 && (up < 0 || rise(at, j) > rise(at, up))) up = j;
-    return up;
-  };
-  std::size_t f = first;
-  int at = node_at(*faces[f].mesh, from);
+  int at = -1;
+  for (int i = 0; i < int(mesh.nodes.size()); ++i)
+    if (distance(mesh.nodes[i], from) <= tolerance) at = i;
   if (at < 0) return std::nullopt;
+  auto rise = [&](int a, int b) {
+    const auto &p = mesh.nodes[a], &q = mesh.nodes[b];
+    return ((q[0] - p[0]) * d.X() + (q[1] - p[1]) * d.Y() + (q[2] - p[2]) * d.Z()) / std::max(distance(p, q), 1e-300);
+  };
   std::vector<double> shares{0.0};
   for (int k = 0; k < layers; ++k) {
-    int up = up_from(f, at);
-    for (std::size_t g = 0; g < faces.size() && up < 0; ++g) {
-      if (g == f) continue;
-      const int there = node_at(*faces[g].mesh, faces[f].mesh->nodes[at]);
-      if (there >= 0 && (up = up_from(g, there)) >= 0) f = g;
-    }
+    int up = -1;
+    for (int j : next_to[at])
+      if (rise(at, j) > 0.7 && (up < 0 || rise(at, j) > rise(at, up))) up = j;
     if (up < 0) return std::nullopt;
     at = up;
-    const auto& q = faces[f].mesh->nodes[at];
+    const auto& q = mesh.nodes[at];
     shares.push_back(((q[0] - from[0]) * d.X() + (q[1] - from[1]) * d.Y() + (q[2] - from[2]) * d.Z()) / height);
   }
   if (std::abs(shares.back() - 1) * std::abs(height) > tolerance) return std::nullopt;
@@ -2111,29 +2098,20 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // its own split side: cracked before along that face).
   if (!plan.curved_target && !plan.tapered && !plan.axis) {
     std::vector<std::vector<double>> walked(n);
-    // The linking faces meshed before, each mesh's neighbours made once.
-    std::map<const QuadMesh*, std::vector<std::vector<int>>> next_to;
-    std::vector<FaceMeshWalk> walks;
-    std::map<const TopoDS_TShape*, std::size_t> walk_of;  // linking face -> its index in walks
-    for (const auto& face : linking) {
-      const QuadMesh* there = nullptr;
-      for (const EndMeshes* meshes : {&meshed, &side_meshes})
-        if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
-      if (!there || walk_of.count(face.TShape().get())) continue;
-      auto [neighbours, fresh] = next_to.try_emplace(there);
-      if (fresh) neighbours->second = edge_neighbours(there->nodes.size(), there->quads);
-      walk_of[face.TShape().get()] = walks.size();
-      walks.push_back({there, &neighbours->second});
-    }
+    std::map<const QuadMesh*, std::vector<std::vector<int>>> next_to;  // each face mesh's, made once
     bool differs = false;
     for (const auto& seg : source.boundary) {
       const TopoDS_Face face = linking_face(seg.edge);
       if (face.IsNull()) continue;
-      const auto walk = walk_of.find(face.TShape().get());
-      if (walk == walk_of.end()) continue;
+      const QuadMesh* there = nullptr;
+      for (const EndMeshes* meshes : {&meshed, &side_meshes})
+        if (const auto it = meshes->find(face.TShape().get()); !there && it != meshes->end()) there = &it->second;
+      if (!there) continue;
+      auto [neighbours, fresh] = next_to.try_emplace(there);
+      if (fresh) neighbours->second = edge_neighbours(there->nodes.size(), there->quads);
       for (int node : {seg.a, seg.b}) {
         if (!walked[node].empty()) continue;
-        auto column = rising_column(walks, walk->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
+        auto column = rising_column(*there, neighbours->second, source.nodes[node], plan.direction, layers, h, 10 * merger.tolerance());
         if (!column) continue;
         const auto& now = node_share.empty() ? share : node_share[node];
         for (int k = 0; k <= layers; ++k) differs |= std::abs((*column)[k] - now[k]) * std::abs(h) > merger.tolerance();

@@ -1399,17 +1399,29 @@ TEST(SweepMesher, ABoxBesideASweepThatSplitsItsSideMapsFromThatSide) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
 }
 
-TEST(SweepMesher, ASweepFollowsTheRowsOfASideTwoNeighboursMeshedOnEitherSideOfAVertex) {
+TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
+  // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
+  // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
+  // split where x = -0.03 meets the slanted edge; that edge had 4 + 8 nodes carried onto it
+  // from the split edge below (as many as the other side's blocks have), and each part of it now
+  // takes those. Before, the parts shared its 12 intervals by length (2 + 10) and the slanted
+  // face between the upper parts cracked (3 nonconformal surfaces, 40 open edges).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume all with plane normal -0.707107 0.707107 0 point 0.69 -0.48 0",
+                                              "webcut volume all with plane zplane offset -0.18", "webcut volume 1 with plane xplane offset -0.03"});
+  EXPECT_GE(all_swept(cut, 0.25, 5).quality.min, 0.5);
+}
+
+TEST(SweepMesher, ASweepAlongASideSplitByASlantedCutTakesTheNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut at y = -0.6 and z = -0.53, the two parts beyond y = -0.6 cut upright
-  // at 30 and 150 degrees to x. The lower part at y < -0.6 sweeps along x; its side at y = -0.6
-  // is two faces, split at x = 1.526 where the slanted cut meets it, each meshed before by the
-  // block beside it. Its nodes up that side follow the two meshes, the column going on from the
-  // one into the other. Before, only a face spanning the whole sweep was followed, and the side
-  // took the sweep's own shares: cracked (2 nonconformal surfaces, 7 open edges).
+  // at 30 and 150 degrees to x. The upper of them sweeps down onto the lower's two pieces, its
+  // source split where the slanted cut meets its edge at y = -0.6, x = 1.526; that edge's
+  // carried nodes (16 + 2) go to its parts, and the part at y < -0.6 swept along x meets them.
+  // Before, the parts shared the edge's intervals by length (14 + 4): cracked (2 nonconformal
+  // surfaces, 7 open edges), and at 0.336.
   const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 0 1 0 point 1.39 -0.6 0", "webcut volume all with plane zplane offset -0.53",
                                               "webcut volume 2 with plane normal -0.866025 0.5 0 point -1.13 1.07 0",
                                               "webcut volume 4 with plane normal 0.866025 0.5 0 point 1.26 -0.14 0"});
-  all_swept(cut, 0.25, 6);
+  EXPECT_GE(all_swept(cut, 0.25, 6).quality.min, 0.5 - 1e-9);  // its 30 degree corners: sin 30
 }
 
 TEST(SweepMesher, ASweepWhoseTargetsOutlineHasAVertexMoreSplitsItsSourceThere) {
