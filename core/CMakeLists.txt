@@ -39,6 +39,7 @@ hexpen_library(hexpen_core
   submap.cpp
   ring_mesh.cpp
   disk_mesh.cpp
+  tri_primitive.cpp
   face_normal.cpp
   distance_to_surface.cpp
   sweep_mesher.cpp

@@ -64,6 +64,7 @@
 #include "core/quad_smoothing.hpp"
 #include "core/ring_mesh.hpp"
 #include "core/submap.hpp"
+#include "core/tri_primitive.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -819,7 +820,7 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
 // degree corner maps into parallelograms where, paved, a side crowded by a neighbour's nodes gave
 // 0.23), the ring round a single hole (core/ring_mesh.hpp: the demo's block halves, mean 0.931 ->
 // 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared rod 0.920 ->
-// 0.954), Gmsh's quads split from a mesh twice as coarse and, when that one has a quad under 0.5,
+// 0.954), the triangle scheme of a face of three edges (core/tri_primitive.hpp), Gmsh's quads split from a mesh twice as coarse and, when that one has a quad under 0.5,
 // Gmsh's quads. The split one has fewer irregular nodes and mostly the better mean (the shared
 // nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but may still hold a
 // poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
@@ -893,6 +894,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
     }
   }
   if (submap) candidates.push_back(std::move(*submap));
+  if (auto m = tri_primitive_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*m)));
   for (auto* c : {&ring, &disk})
     if (*c) candidates.push_back(std::move(**c));
   auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };

@@ -1,0 +1,72 @@
+#include "core/tri_primitive.hpp"
+
+#include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRep_Tool.hxx>
+#include <TopExp.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "core/interval_assignment.hpp"
+#include "core/quad_smoothing.hpp"
+
+namespace hexpen::core {
+namespace {
+
+// A triangle in the plane z = 0: a right angle at (0, 0), legs `a` along x and `b` along y.
+TopoDS_Face right_triangle(double a, double b) {
+  return BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(0, b, 0), true).Wire(), true).Face();
+}
+
+// Its edges: the two legs and the hypotenuse, by length.
+std::map<double, TopoDS_Edge> edges_by_length(const TopoDS_Face& f) {
+  std::map<double, TopoDS_Edge> out;
+  for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const auto e = TopoDS::Edge(ex.Current());
+    TopoDS_Vertex v1, v2;
+    TopExp::Vertices(e, v1, v2);
+    out[BRep_Tool::Pnt(v1).Distance(BRep_Tool::Pnt(v2))] = e;
+  }
+  return out;
+}
+
+TEST(TriPrimitiveFaceMesh, GivesEachCornerOnePatchOfQuads) {
+  // A right isosceles triangle of legs 2 at size 0.5: 4, 4 and 6 intervals, three mapped patches
+  // meeting at one node inside, each 45 degree corner in one quad of about 45 degrees (sin 45 =
+  // 0.707), none much worse.
+  const auto face = right_triangle(2, 2);
+  const auto m = tri_primitive_face_mesh(face, Intervals(0.5));
+  ASSERT_TRUE(m.has_value());
+  std::set<int> on_boundary;
+  for (const auto& seg : m->boundary) on_boundary.insert(seg.a), on_boundary.insert(seg.b);
+  EXPECT_EQ(on_boundary.size(), 4u + 4u + 6u);
+  // Each edge is split where half the boundary's 14 intervals are reached from the corner
+  // opposite: into 3 + 1 (legs) and 3 + 3 (hypotenuse); the patches are 3 x 3, 3 x 1 and 1 x 3.
+  EXPECT_EQ(m->quads.size(), 9u + 3u + 3u);
+  const auto q = planar_quad_quality(m->nodes, m->quads, {0, 0, 1});
+  EXPECT_GT(q.min, 0.7);
+  EXPECT_GT(q.mean, 0.78);
+}
+
+TEST(TriPrimitiveFaceMesh, RefusesCountsThatDoNotSplitIntoThreePatches) {
+  // One edge with as many intervals as the other two together: its patch would have no width.
+  const auto face = right_triangle(2, 2);
+  Intervals intervals(0.5);
+  const auto edges = edges_by_length(face);
+  auto it = edges.begin();
+  intervals.set(it++->second, 2);
+  intervals.set(it++->second, 2);
+  intervals.set(it->second, 4);  // the hypotenuse
+  EXPECT_FALSE(tri_primitive_face_mesh(face, intervals).has_value());
+  // A face of four edges is not a triangle.
+  const auto square = BRepBuilderAPI_MakeFace(
+      BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, 0), gp_Pnt(1, 0, 0), gp_Pnt(1, 1, 0), gp_Pnt(0, 1, 0), true).Wire(), true).Face();
+  EXPECT_FALSE(tri_primitive_face_mesh(square, Intervals(0.25)).has_value());
+}
+
+}  // namespace
+}  // namespace hexpen::core
