@@ -2860,19 +2860,23 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // through (a slab between two others, meshed after both, would have two meshes to match).
   std::vector<SweepPlan> plans;
   for (const auto& v : impl.volumes) plans.push_back(plan_sweep(v.solid, impl.ids, v.id));
-  // A box maps along any of its three ways: one whose side is a face a sweep splits maps from
-  // that face instead, taking the split (a box beside a slab swept onto two pieces, mapped
-  // across, laid the slab's end whole: 1 nonconformal surface, 36 open edges).
+  // A volume that sweeps as well from a face another sweep splits as along it does so, taking the
+  // split, where its layers would lay that face whole (a box beside a slab swept onto two pieces,
+  // mapped across it: 1 nonconformal surface, 36 open edges; a block under a corner swept onto
+  // its top from two faces, swept along x: that one not meshed).
   {
     const auto split = split_ends(plans);
     for (std::size_t i = 0; i < plans.size(); ++i) {
-      if (plans[i].verdict.scheme != "map") continue;
+      if (!plans[i].verdict.sweepable) continue;
       const auto ends = end_shapes(plans[i]);
       for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
         if (!ends.count(ex.Current().TShape().get()) && split.count(ex.Current().TShape().get())) {
           const TopoDS_Face face = TopoDS::Face(ex.Current());
-          plans[i] = plan_sweep(impl.volumes[i].solid, impl.ids, impl.volumes[i].id, &face);
-          break;
+          auto from_it = plan_sweep(impl.volumes[i].solid, impl.ids, impl.volumes[i].id, &face);
+          if (from_it.verdict.sweepable && end_shapes(from_it).count(face.TShape().get())) {
+            plans[i] = std::move(from_it);
+            break;
+          }
         }
     }
   }

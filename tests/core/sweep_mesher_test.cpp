@@ -1399,6 +1399,20 @@ TEST(SweepMesher, ABoxBesideASweepThatSplitsItsSideMapsFromThatSide) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
 }
 
+TEST(SweepMesher, ABlockUnderAFaceASweepSplitsSweepsFromThatFace) {
+  // A 4 x 3 x 2 brick cut at z = 0.67, the lower part at x = -1.51, both lower parts at z = -0.74,
+  // and two parts above that cut upright at 45 degrees. The part above the block in the corner
+  // sweeps down from two faces onto the block's top, so that face has the slanted line across
+  // it; the block, which sweeps along x (onto its end split by the slanted cut) as well as down
+  // from that top, now sweeps down from it, taking its mesh. Before, it went along x and laid its
+  // top whole, and the part above could not take it (not meshed).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.67", "webcut volume 1 with plane xplane offset -1.51",
+                                              "webcut volume all with plane zplane offset -0.74",
+                                              "webcut volume 3 with plane normal -0.707107 0.707107 0 point -1.48 -0.08 0",
+                                              "webcut volume 2 with plane normal -0.707107 0.707107 0 point -0.64 -0.21 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 7).quality.min, 0.6);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
