@@ -2566,15 +2566,26 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       // A source face of four straight edges with a corner far from a quarter turn (i02o_m2's
       // foot beside the bore's thin end: 45 and 135 degrees) balances its opposite edges too, so
       // that it can map into parallelograms; planar_face_mesh rates that grid against paving.
-      // (With curved edges as well, mal_vis's head fell from 0.846 to 0.130.)
+      // (With curved edges as well, mal_vis's head fell from 0.846 to 0.130.) Only where opposite
+      // edges are within twice each other's length: a brick's corner cut off at 45 degrees beside
+      // a cut square to it left a trapezoid whose ends, 0.43 and 2.88 long, were given as many
+      // intervals, and the triangle beside it, with 2, 2 and 4, paved at 0.382 (now 0.707).
+      // (Within three times gave the same on the random cuts.)
       std::vector<TopoDS_Edge> edges;
       TopTools_IndexedMapOfShape wires;
       TopExp::MapShapes(plan.sources[0], TopAbs_WIRE, wires);
       if (wires.Extent() == 1)
         for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), plan.sources[0]); w.More(); w.Next()) edges.push_back(w.Current());
       if (edges.size() == 4 && std::all_of(edges.begin(), edges.end(), [](const TopoDS_Edge& e) { return BRepAdaptor_Curve(e).GetType() == GeomAbs_Line; })) {
-        constraints.push_back({{edges[0]}, {edges[2]}});
-        constraints.push_back({{edges[1]}, {edges[3]}});
+        auto length = [](const TopoDS_Edge& e) { return GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)); };
+        auto alike = [&](const TopoDS_Edge& a, const TopoDS_Edge& b) {
+          const double la = length(a), lb = length(b);
+          return std::max(la, lb) <= 2 * std::min(la, lb);
+        };
+        if (alike(edges[0], edges[2]) && alike(edges[1], edges[3])) {
+          constraints.push_back({{edges[0]}, {edges[2]}});
+          constraints.push_back({{edges[1]}, {edges[3]}});
+        }
       }
     }
     const TopoDS_Compound target = compound_of(plan.targets);

@@ -1413,6 +1413,17 @@ TEST(SweepMesher, ABlockUnderAFaceASweepSplitsSweepsFromThatFace) {
   EXPECT_GT(all_swept(cut, 0.25, 7).quality.min, 0.6);
 }
 
+TEST(SweepMesher, ATrapezoidWithEndsFarApartInLengthIsNotBalancedAcrossThem) {
+  // A 4 x 3 x 2 brick's corner cut off upright at 45 degrees, the rest cut at x = -0.45: a
+  // triangle's prism in the corner (legs 0.43) beside a block whose top is a trapezoid with
+  // ends 0.43 and 2.88 long. Balanced across those as a four-sided source, the short end got as
+  // many intervals as the long, and the triangle 2, 2 and 4: paved, 0.382. Now every corner's
+  // quads are about as square as its angle (sin 45 = 0.707).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 0.707107 0.707107 0 point -0.22 0.84 0",
+                                              "webcut volume 2 with plane normal 1 0 0 point -0.45 -0.78 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 3).quality.min, 0.7);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
