@@ -2936,11 +2936,18 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       for (const auto* ends : {&plans[i].sources, &plans[i].targets})
         for (const auto& f : *ends) end_of[f.TShape().get()].push_back(i);
   std::vector<bool> done(plans.size(), false);
+  // Whether plan j's end opposite its end f is meshed, or will be by the layers of another
+  // still to come that has it for a side (a block swept onto a face a neighbour swept across it
+  // lays: the block's other end, meshed first by the one before it along the sweep, differed).
   auto other_end_meshed = [&](std::size_t j, const TopoDS_Face& f) {
     const auto& sources = plans[j].sources;
     const bool from_source = std::any_of(sources.begin(), sources.end(), [&](const TopoDS_Face& g) { return g.IsSame(f); });
     const auto& other = from_source ? plans[j].targets : sources;
-    return std::any_of(other.begin(), other.end(), [&](const TopoDS_Face& g) { return meshed.count(g.TShape().get()) > 0; });
+    return std::any_of(other.begin(), other.end(), [&](const TopoDS_Face& g) {
+      if (meshed.count(g.TShape().get()) || side_meshes.count(g.TShape().get())) return true;
+      const auto it = side_of.find(g.TShape().get());
+      return it != side_of.end() && std::any_of(it->second.begin(), it->second.end(), [&](std::size_t k) { return k != j && !done[k]; });
+    });
   };
   auto priority = [&](std::size_t i) {
     const SweepPlan& p = plans[i];

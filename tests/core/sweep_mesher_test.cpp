@@ -1424,6 +1424,21 @@ TEST(SweepMesher, ATrapezoidWithEndsFarApartInLengthIsNotBalancedAcrossThem) {
   EXPECT_GT(all_swept(cut, 0.25, 3).quality.min, 0.7);
 }
 
+TEST(SweepMesher, AVolumeWaitsForItsNeighbourAlongTheSweepWhoseOtherEndAnotherLaysAsItsSide) {
+  // A 4 x 3 x 2 brick cut seven times (at z = -0.56 and 0.55, upright at x = -1.57 and -0.62, at
+  // y = -0.86 and -0.66, and at 45 degrees): 18 volumes. Between y = -0.86 and -0.66 a slab swept
+  // along y onto the face at y = -0.66, which the block beyond, swept along x, lays as its side;
+  // the slab's other end is the end of the block before it along y. That block went first (the
+  // slab's far end not yet laid), then the block beyond, and the slab had two meshes to match
+  // (1 nonconformal surface, 4 open edges). It now waits: the slab's far end will be, or is, laid.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset -0.56", "webcut volume 2 with plane normal 0 1 0 point -0.54 -0.86 0",
+                                              "webcut volume all with plane normal 1 0 0 point -1.57 0.72 0",
+                                              "webcut volume all with plane normal 0 1 0 point 1.02 -0.66 0", "webcut volume all with plane zplane offset 0.55",
+                                              "webcut volume 12 with plane normal -0.707107 0.707107 0 point -0.24 0.89 0",
+                                              "webcut volume 13 with plane normal 1 0 0 point -0.62 1.07 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 18).quality.min, 0.7);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
