@@ -2834,7 +2834,9 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
 }
 
 // The faces at an end of a sweep whose other end is several faces, each with those plans: the
-// other end's outlines split such a face, so only that sweep can lay its mesh.
+// other end's outlines split such a face, so only that sweep can lay its mesh. And on through
+// straight one-to-one sweeps, which copy the split from end to end: the far end of one from such
+// a face, with that plan (a slab under a block swept onto it from two faces: its bottom too).
 std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_ends(const std::vector<SweepPlan>& plans) {
   std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> of;
   for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -2844,6 +2846,19 @@ std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_ends(co
       for (const auto& f : p.sources) of[f.TShape().get()].push_back(i);
     if (p.sources.size() > 1)
       for (const auto& f : p.targets) of[f.TShape().get()].push_back(i);
+  }
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      const auto& p = plans[i];
+      if (!p.verdict.sweepable || p.sources.size() != 1 || p.targets.size() != 1 || p.tapered || p.axis || p.curved_target) continue;
+      for (const auto& [from, to] : {std::pair{p.sources[0], p.targets[0]}, std::pair{p.targets[0], p.sources[0]}}) {
+        const auto it = of.find(from.TShape().get());
+        if (it == of.end() || std::all_of(it->second.begin(), it->second.end(), [&](std::size_t j) { return j == i; })) continue;
+        auto& at = of[to.TShape().get()];
+        if (std::find(at.begin(), at.end(), i) == at.end()) at.push_back(i), grew = true;
+      }
+    }
   }
   return of;
 }
@@ -2875,19 +2890,20 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // split, where its layers would lay that face whole (a box beside a slab swept onto two pieces,
   // mapped across it: 1 nonconformal surface, 36 open edges; a block under a corner swept onto
   // its top from two faces, swept along x: that one not meshed).
-  {
+  std::size_t passes = 0;
+  // (Again while any changes, a volume turned so passing the split on to the next; a bounded
+  // number of times, should two splits turn one volume back and forth.)
+  for (bool turned = true; turned && passes++ < 2 * plans.size();) {
+    turned = false;
     const auto split = split_ends(plans);
-    for (std::size_t i = 0; i < plans.size(); ++i) {
+    for (std::size_t i = 0; i < plans.size() && !turned; ++i) {
       if (!plans[i].verdict.sweepable) continue;
       const auto ends = end_shapes(plans[i]);
-      for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next())
+      for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More() && !turned; ex.Next())
         if (!ends.count(ex.Current().TShape().get()) && split.count(ex.Current().TShape().get())) {
           const TopoDS_Face face = TopoDS::Face(ex.Current());
           auto from_it = plan_sweep(impl.volumes[i].solid, impl.ids, impl.volumes[i].id, &face);
-          if (from_it.verdict.sweepable && end_shapes(from_it).count(face.TShape().get())) {
-            plans[i] = std::move(from_it);
-            break;
-          }
+          if (from_it.verdict.sweepable && end_shapes(from_it).count(face.TShape().get())) plans[i] = std::move(from_it), turned = true;
         }
     }
   }

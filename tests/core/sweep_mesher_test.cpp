@@ -1439,6 +1439,18 @@ TEST(SweepMesher, AVolumeWaitsForItsNeighbourAlongTheSweepWhoseOtherEndAnotherLa
   EXPECT_GT(all_swept(cut, 0.25, 18).quality.min, 0.7);
 }
 
+TEST(SweepMesher, ASplitIsPassedOnThroughASlabToTheBlockUnderIt) {
+  // A 4 x 3 x 2 brick cut at z = 0.56, 0.78 and (all) 0.5, the top part at 45 degrees. The slab
+  // between 0.56 and 0.78 sweeps down from the top's two pieces, a thin slab under it (0.5 to
+  // 0.56) copies that split onto its bottom, and the block under that now sweeps down from it.
+  // Before, the block mapped along x, laying its top whole: cracked (1 nonconformal surface, 56
+  // open edges).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.56", "webcut volume 2 with plane zplane offset 0.78",
+                                              "webcut volume all with plane zplane offset 0.5",
+                                              "webcut volume 3 with plane normal -0.707107 0.707107 0 point 1.33 1.11 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.7);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
