@@ -2572,11 +2572,24 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       // intervals, and the triangle beside it, with 2, 2 and 4, paved at 0.382 (now 0.707).
       // (Within three times gave the same on the random cuts.)
       std::vector<TopoDS_Edge> edges;
+      std::vector<gp_Vec> along;  // each edge's way round the face
       TopTools_IndexedMapOfShape wires;
       TopExp::MapShapes(plan.sources[0], TopAbs_WIRE, wires);
       if (wires.Extent() == 1)
-        for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), plan.sources[0]); w.More(); w.Next()) edges.push_back(w.Current());
-      if (edges.size() == 4 && std::all_of(edges.begin(), edges.end(), [](const TopoDS_Edge& e) { return BRepAdaptor_Curve(e).GetType() == GeomAbs_Line; })) {
+        for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), plan.sources[0]); w.More(); w.Next()) {
+          edges.push_back(w.Current());
+          const TopoDS_Vertex from = w.CurrentVertex(), first = TopExp::FirstVertex(w.Current());
+          const TopoDS_Vertex to = from.IsSame(first) ? TopExp::LastVertex(w.Current()) : first;
+          along.emplace_back(BRep_Tool::Pnt(from), BRep_Tool::Pnt(to));
+        }
+      // (Not a triangle with a neighbour's vertex on a side, where it runs on straight: that is
+      // no corner, and the triangle scheme wants its own counts.)
+      bool flat_corner = false;
+      for (std::size_t k = 0; k < along.size(); ++k)
+        flat_corner |= along[k].Magnitude() > 0 && along[(k + 1) % along.size()].Magnitude() > 0 &&
+                       along[k].Normalized().Dot(along[(k + 1) % along.size()].Normalized()) > std::cos(20 * M_PI / 180);
+      if (edges.size() == 4 && !flat_corner &&
+          std::all_of(edges.begin(), edges.end(), [](const TopoDS_Edge& e) { return BRepAdaptor_Curve(e).GetType() == GeomAbs_Line; })) {
         auto length = [](const TopoDS_Edge& e) { return GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)); };
         auto alike = [&](const TopoDS_Edge& a, const TopoDS_Edge& b) {
           const double la = length(a), lb = length(b);

@@ -5,8 +5,10 @@
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Wire.hxx>
+#include <gp_Vec.hxx>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "core/face_normal.hpp"
@@ -14,6 +16,8 @@
 
 namespace hexpen::core {
 namespace {
+
+constexpr double kFlat = 20 * M_PI / 180;  // a turn of less than this at a vertex is no corner
 
 // The nodes `from` to `to` (indices into `nodes`) and `count` - 1 new ones evenly between.
 std::vector<int> straight_line(int from, int to, int count, std::vector<MeshPoint>& nodes) {
@@ -66,28 +70,41 @@ std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const I
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   const auto normal = planar_outward_normal(face);
   if (wires.Extent() != 1 || !normal) return std::nullopt;
+  // The outline's nodes in order round it, each segment with its edge, and where the edges meet.
   QuadMesh m;
-  std::array<std::vector<int>, 3> side;  // node indices along each edge, corner to corner
-  int k = 0;
-  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next(), ++k) {
-    if (k == 3) return std::nullopt;
+  std::vector<int> joints;  // outline node indices where one edge ends and the next starts
+  std::vector<TopoDS_Edge> segment_edge;
+  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {
     const auto points = edge_nodes(w.Current(), intervals, w.CurrentVertex());
     if (points.size() < 2) return std::nullopt;
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      if (i == 0 && k > 0) {  // the corner the last edge ended at
-        side[k].push_back(side[k - 1].back());
-        continue;
-      }
-      if (i + 1 == points.size() && k == 2) {  // back at the first corner
-        side[k].push_back(side[0].front());
-        continue;
-      }
+    joints.push_back(int(m.nodes.size()));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
       m.nodes.push_back({points[i].X(), points[i].Y(), points[i].Z()});
-      side[k].push_back(int(m.nodes.size()) - 1);
+      segment_edge.push_back(w.Current());
     }
-    for (std::size_t i = 0; i + 1 < side[k].size(); ++i) m.boundary.push_back({side[k][i], side[k][i + 1], w.Current()});
   }
-  if (k != 3) return std::nullopt;
+  const int n = int(m.nodes.size());
+  if (n < 6) return std::nullopt;
+  // The corners: joints where the outline turns by more than kFlat (a vertex a neighbour
+  // imprinted on a side, where it runs on straight, is no corner).
+  auto direction = [&](int from, int to) {
+    const auto &a = m.nodes[from], &b = m.nodes[to];
+    gp_Vec v(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+    return v.Magnitude() > 0 ? v.Normalized() : v;
+  };
+  std::vector<int> corners;
+  for (int j : joints)
+    if (direction((j + n - 1) % n, j).Dot(direction(j, (j + 1) % n)) < std::cos(kFlat)) corners.push_back(j);
+  if (corners.size() != 3) return std::nullopt;
+  std::array<std::vector<int>, 3> side;  // node indices along each side, corner to corner
+  for (int k = 0; k < 3; ++k) {
+    const int from = corners[k], to = corners[(k + 1) % 3];
+    for (int i = from;; i = (i + 1) % n) {
+      side[k].push_back(i);
+      if (i == to) break;
+    }
+  }
+  for (int i = 0; i < n; ++i) m.boundary.push_back({i, (i + 1) % n, segment_edge[i]});
   // Corners A, B, C at the starts of sides 0 (A to B), 1 (B to C) and 2 (C to A); P, Q, R the
   // nodes the centre O is joined to on each. A's patch A-P-O-R has x intervals along AB and y
   // along CA; mapped patches then need BQ = y, QC = x, CR = n0 - x.

@@ -12,9 +12,10 @@
 
 namespace hexpen::core {
 
-// Smoothed (core/quad_smoothing.hpp). Nothing when the face is not planar, has a hole or other
-// than three edges, or its intervals n0, n1, n2 do not split so (each must be fewer than the
-// other two together: n0 + n1 + n2 is even, as every edge's count is).
+// Smoothed (core/quad_smoothing.hpp). A side may be several edges meeting straight on (a
+// neighbour's vertex imprinted on it). Nothing when the face is not planar, has a hole or other
+// than three corners, or its sides' intervals n0, n1, n2 do not split so (each must be fewer
+// than the other two together: n0 + n1 + n2 is even, as every edge's count is).
 std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const Intervals& intervals);
 
 }  // namespace hexpen::core

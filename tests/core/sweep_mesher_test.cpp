@@ -1451,6 +1451,16 @@ TEST(SweepMesher, ASplitIsPassedOnThroughASlabToTheBlockUnderIt) {
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.7);
 }
 
+TEST(SweepMesher, ATriangleWithANeighboursVertexOnItsSideIsATriangleNotAFourSidedFace) {
+  // A 4 x 3 x 2 brick's corner cut off at 45 degrees and the rest cut at x = -1.6, whose edge
+  // meets the corner's slanted face halfway along it: the corner's ends are triangles with a
+  // vertex on their long side. Balanced as four-sided faces (the vertex taken for a corner),
+  // they paved at 0.382; as triangles they get the triangle scheme.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume all with plane normal -0.707107 0.707107 0 point -1.55 1.09 0",
+                                              "webcut volume 1 with plane normal 1 0 0 point -1.6 0.77 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 3).quality.min, 0.7);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source

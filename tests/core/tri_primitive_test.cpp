@@ -52,6 +52,19 @@ TEST(TriPrimitiveFaceMesh, GivesEachCornerOnePatchOfQuads) {
   EXPECT_GT(q.mean, 0.78);
 }
 
+TEST(TriPrimitiveFaceMesh, TakesASideOfTwoEdgesMeetingStraightOn) {
+  // The same triangle with a vertex halfway along its hypotenuse (a neighbour's, imprinted):
+  // four edges, three corners; the hypotenuse's two edges are one side.
+  const auto face = BRepBuilderAPI_MakeFace(
+      BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, 0), gp_Pnt(2, 0, 0), gp_Pnt(1, 1, 0), gp_Pnt(0, 2, 0), true).Wire(), true).Face();
+  const auto m = tri_primitive_face_mesh(face, Intervals(0.5));
+  ASSERT_TRUE(m.has_value());
+  EXPECT_GT(planar_quad_quality(m->nodes, m->quads, {0, 0, 1}).min, 0.7);
+  std::set<int> on_boundary;
+  for (const auto& seg : m->boundary) on_boundary.insert(seg.a), on_boundary.insert(seg.b);
+  EXPECT_EQ(on_boundary.size(), 4u + 4u + 2u + 2u);  // the hypotenuse's halves, 1.41 long: 2 each
+}
+
 TEST(TriPrimitiveFaceMesh, RefusesCountsThatDoNotSplitIntoThreePatches) {
   // One edge with as many intervals as the other two together: its patch would have no width.
   const auto face = right_triangle(2, 2);
