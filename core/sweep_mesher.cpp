@@ -820,8 +820,8 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
 // degree corner maps into parallelograms where, paved, a side crowded by a neighbour's nodes gave
 // 0.23), the ring round a single hole (core/ring_mesh.hpp: the demo's block halves, mean 0.931 ->
 // 0.952), the circle scheme of a face with no hole (core/disk_mesh.hpp: the shared rod 0.920 ->
-// 0.954), the triangle scheme of a face of three edges (core/tri_primitive.hpp), Gmsh's quads split from a mesh twice as coarse and, when that one has a quad under 0.5,
-// Gmsh's quads. The split one has fewer irregular nodes and mostly the better mean (the shared
+// 0.954), the triangle scheme of a face of three corners (core/tri_primitive.hpp), Gmsh's quads
+// split from a mesh twice as coarse and, when that one has a quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better mean (the shared
 // nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but may still hold a
 // poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
 // then whose mean is, is kept.
@@ -2587,7 +2587,7 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
       bool flat_corner = false;
       for (std::size_t k = 0; k < along.size(); ++k)
         flat_corner |= along[k].Magnitude() > 0 && along[(k + 1) % along.size()].Magnitude() > 0 &&
-                       along[k].Normalized().Dot(along[(k + 1) % along.size()].Normalized()) > std::cos(20 * M_PI / 180);
+                       along[k].Normalized().Dot(along[(k + 1) % along.size()].Normalized()) > std::cos(kFlatTurn);
       if (edges.size() == 4 && !flat_corner &&
           std::all_of(edges.begin(), edges.end(), [](const TopoDS_Edge& e) { return BRepAdaptor_Curve(e).GetType() == GeomAbs_Line; })) {
         auto length = [](const TopoDS_Edge& e) { return GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e)); };
@@ -2903,9 +2903,9 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   // split, where its layers would lay that face whole (a box beside a slab swept onto two pieces,
   // mapped across it: 1 nonconformal surface, 36 open edges; a block under a corner swept onto
   // its top from two faces, swept along x: that one not meshed).
-  std::size_t passes = 0;
   // (Again while any changes, a volume turned so passing the split on to the next; a bounded
   // number of times, should two splits turn one volume back and forth.)
+  std::size_t passes = 0;
   for (bool turned = true; turned && passes++ < 2 * plans.size();) {
     turned = false;
     const auto split = split_ends(plans);

@@ -17,8 +17,6 @@
 namespace hexpen::core {
 namespace {
 
-constexpr double kFlat = 20 * M_PI / 180;  // a turn of less than this at a vertex is no corner
-
 // The nodes `from` to `to` (indices into `nodes`) and `count` - 1 new ones evenly between.
 std::vector<int> straight_line(int from, int to, int count, std::vector<MeshPoint>& nodes) {
   std::vector<int> line{from};
@@ -85,7 +83,7 @@ std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const I
   }
   const int n = int(m.nodes.size());
   if (n < 6) return std::nullopt;
-  // The corners: joints where the outline turns by more than kFlat (a vertex a neighbour
+  // The corners: joints where the outline turns by kFlatTurn or more (a vertex a neighbour
   // imprinted on a side, where it runs on straight, is no corner).
   auto direction = [&](int from, int to) {
     const auto &a = m.nodes[from], &b = m.nodes[to];
@@ -94,7 +92,7 @@ std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const I
   };
   std::vector<int> corners;
   for (int j : joints)
-    if (direction((j + n - 1) % n, j).Dot(direction(j, (j + 1) % n)) < std::cos(kFlat)) corners.push_back(j);
+    if (direction((j + n - 1) % n, j).Dot(direction(j, (j + 1) % n)) <= std::cos(kFlatTurn)) corners.push_back(j);
   if (corners.size() != 3) return std::nullopt;
   std::array<std::vector<int>, 3> side;  // node indices along each side, corner to corner
   for (int k = 0; k < 3; ++k) {

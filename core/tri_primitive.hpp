@@ -1,16 +1,20 @@
 #pragma once
-// Private to core/: the triangle scheme (Cubit's "triprimitive") for a planar face of three edges
+// Private to core/: the triangle scheme (Cubit's "triprimitive") for a planar face of three corners
 // (a wedge's end, where a slanted cut takes off a corner): a point inside joined to a node on each
-// edge, and the three four-sided patches between mapped. Each corner gets one patch, so a corner
+// side, and the three four-sided patches between mapped. Each corner gets one patch, so a corner
 // of a degrees gets quads of about a degrees there, where a free mesh of a small triangle gave
 // 0.38 at a 45 degree corner.
 #include <TopoDS_Face.hxx>
 
+#include <numbers>
 #include <optional>
 
 #include "core/quad_mesher.hpp"
 
 namespace hexpen::core {
+
+// An outline turning by less than this at a vertex runs on straight there: no corner.
+constexpr double kFlatTurn = 20 * std::numbers::pi / 180;
 
 // Smoothed (core/quad_smoothing.hpp). A side may be several edges meeting straight on (a
 // neighbour's vertex imprinted on it). Nothing when the face is not planar, has a hole or other
