@@ -8,7 +8,9 @@
 #include <TopoDS.hxx>
 #include <gtest/gtest.h>
 
-#include <map>
+#include <algorithm>
+#include <utility>
+#include <vector>
 #include <set>
 
 #include "core/interval_assignment.hpp"
@@ -22,15 +24,16 @@ TopoDS_Face right_triangle(double a, double b) {
   return BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakePolygon(gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(0, b, 0), true).Wire(), true).Face();
 }
 
-// Its edges: the two legs and the hypotenuse, by length.
-std::map<double, TopoDS_Edge> edges_by_length(const TopoDS_Face& f) {
-  std::map<double, TopoDS_Edge> out;
+// Its edges, shortest first: the two legs, then the hypotenuse.
+std::vector<TopoDS_Edge> edges_by_length(const TopoDS_Face& f) {
+  std::vector<std::pair<double, TopoDS_Edge>> by;
   for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
     const auto e = TopoDS::Edge(ex.Current());
-    TopoDS_Vertex v1, v2;
-    TopExp::Vertices(e, v1, v2);
-    out[BRep_Tool::Pnt(v1).Distance(BRep_Tool::Pnt(v2))] = e;
+    by.emplace_back(BRep_Tool::Pnt(TopExp::FirstVertex(e)).Distance(BRep_Tool::Pnt(TopExp::LastVertex(e))), e);
   }
+  std::stable_sort(by.begin(), by.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<TopoDS_Edge> out;
+  for (const auto& [length, e] : by) out.push_back(e);
   return out;
 }
 
@@ -70,10 +73,10 @@ TEST(TriPrimitiveFaceMesh, RefusesCountsThatDoNotSplitIntoThreePatches) {
   const auto face = right_triangle(2, 2);
   Intervals intervals(0.5);
   const auto edges = edges_by_length(face);
-  auto it = edges.begin();
-  intervals.set(it++->second, 2);
-  intervals.set(it++->second, 2);
-  intervals.set(it->second, 4);  // the hypotenuse
+  ASSERT_EQ(edges.size(), 3u);
+  intervals.set(edges[0], 2);
+  intervals.set(edges[1], 2);
+  intervals.set(edges[2], 4);  // the hypotenuse
   EXPECT_FALSE(tri_primitive_face_mesh(face, intervals).has_value());
   // A face of four edges is not a triangle.
   const auto square = BRepBuilderAPI_MakeFace(
