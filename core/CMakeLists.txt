@@ -33,6 +33,7 @@ hexpen_library(hexpen_core
   hex_quality.cpp
   quad_mesher.cpp
   interval_assignment.cpp
+  level_pieces.cpp
   gmsh_runtime.cpp
   mesh_import.cpp
   quad_smoothing.cpp

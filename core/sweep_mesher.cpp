@@ -58,6 +58,7 @@
 #include "core/disk_mesh.hpp"
 #include "core/distance_to_surface.hpp"
 #include "core/face_normal.hpp"
+#include "core/level_pieces.hpp"
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
 #include "core/quad_mesher.hpp"
@@ -2537,6 +2538,7 @@ std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const To
 // sweeps split their source by the targets' outlines, whose parts keep their own counts.
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
+  std::vector<std::tuple<TopoDS_Edge, std::vector<TopoDS_Edge>, double>> split_edges;  // their edges along more than one piece (and the tolerance)
   for (std::size_t i = 0; i < plans.size(); ++i) {
     const auto& plan = plans[i];
     if (!plan.verdict.sweepable) continue;
@@ -2546,10 +2548,23 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     const auto ends = end_shapes(plan);
     // A straight sweep carries each linking face's edges square to it from level to level: as
     // many at each (a face between two slabs, its far end split by a cut that stops there).
+    // Where the levels are split at different places, each edge as many as the pieces the
+    // sweep's columns cut it into (core/level_pieces.hpp).
     if (!plan.axis && !plan.tapered && !plan.curved_target) {
+      std::vector<gp_Pnt> vertices;
+      for (TopExp_Explorer ex(solid, TopAbs_VERTEX); ex.More(); ex.Next()) vertices.push_back(BRep_Tool::Pnt(TopoDS::Vertex(ex.Current())));
+      const double tolerance = 10 * level_tolerance(solid);
+      std::vector<TopoDS_Edge> pieces;
       for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
         if (ends.count(ex.Current().TShape().get())) continue;
-        const auto levels = edges_by_level(TopoDS::Face(ex.Current()), plan.direction, 10 * level_tolerance(solid));
+        const auto levels = edges_by_level(TopoDS::Face(ex.Current()), plan.direction, tolerance);
+        if (const auto spans = level_pieces(levels, vertices, plan.direction, tolerance, pieces)) {
+          for (const auto& [edge, spanned] : *spans) {
+            constraints.push_back({{edge}, spanned});
+            if (spanned.size() > 1) split_edges.emplace_back(edge, spanned, tolerance);
+          }
+          continue;
+        }
         for (std::size_t k = 1; k < levels.size(); ++k) constraints.push_back({levels[0].second, levels[k].second});
       }
     }
@@ -2617,6 +2632,14 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   }
   Intervals intervals(size);
   unmet = assign_intervals(intervals, constraints);
+  // An edge along several pieces has their nodes, not its own even ones: the sweep's columns
+  // stand there, and a neighbour meshing the edge must meet them.
+  for (const auto& [edge, spanned, tolerance] : split_edges) {
+    std::vector<int> counts;
+    for (const auto& piece : spanned) counts.push_back(intervals.of(piece));
+    auto nodes = nodes_along_pieces(edge, spanned, counts, tolerance);
+    if (!intervals.nodes(edge) && int(nodes.size()) == intervals.of(edge) + 1) intervals.place(edge, std::move(nodes));
+  }
 
   return intervals;
 }

@@ -1392,11 +1392,14 @@ TEST(SweepMesher, ABoxBesideASweepThatSplitsItsSideMapsFromThatSide) {
   // the top part at z = 0.44. The part between z = 0.27 and 0.44 sweeps down onto the slab's two
   // pieces, so its top has the slanted line across it; the box above maps from that face, taking
   // it. Before, the box mapped along x (its first face) and laid that face whole as its side:
-  // cracked (1 nonconformal surface, 36 open edges).
+  // cracked (1 nonconformal surface, 36 open edges). (0.761: the slab's piece beyond the line is
+  // four-sided with one side 0.063 long, paved with 2 intervals there; before the linking faces
+  // were counted in pieces, that side took 6 by how its edge's parts shared their total, and the
+  // piece mapped at 0.846.)
   const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.27", "webcut volume 1 with plane zplane offset 0.01",
                                               "webcut volume 3 with plane normal -0.866025 0.5 0 point 0.95 -0.21 0",
                                               "webcut volume all with plane zplane offset 0.44"});
-  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.8);
+  EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.75);
 }
 
 TEST(SweepMesher, ABlockUnderAFaceASweepSplitsSweepsFromThatFace) {
@@ -1449,6 +1452,20 @@ TEST(SweepMesher, ASplitIsPassedOnThroughASlabToTheBlockUnderIt) {
                                               "webcut volume all with plane zplane offset 0.5",
                                               "webcut volume 3 with plane normal -0.707107 0.707107 0 point 1.33 1.11 0"});
   EXPECT_GT(all_swept(cut, 0.25, 5).quality.min, 0.7);
+}
+
+TEST(SweepMesher, ALinkingFaceSplitAtOnePlaceAboveAndAnotherBelowIsCountedInPieces) {
+  // A 4 x 3 x 2 brick cut at z = 0.33 (the top then at x = 0.23), y = -0.4 and z = -0.45 (all),
+  // and the front bottom block at 45 degrees. The front middle block sweeps down from the top's
+  // two pieces onto the bottom's two: its back face is cut by its columns at x = 0.23 and 0.88
+  // at every level. Counted by level sums alone, the block behind it got 14 + 4 along its bottom
+  // edge, the front block laid 16 + 4 on its part of it (its top edge's 16 carried down):
+  // cracked (3 nonconformal surfaces, 12 open edges, 0.344). Now each piece has one count, and
+  // each edge along several has their nodes (0.676, the 45-degree corner's patches).
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset 0.33", "webcut volume 2 with plane xplane offset 0.23",
+                                              "webcut volume all with plane yplane offset -0.4", "webcut volume all with plane zplane offset -0.45",
+                                              "webcut volume 1 with plane normal 0.707107 0.707107 0 point 0.09 0.39 0"});
+  EXPECT_GT(all_swept(cut, 0.25, 9).quality.min, 0.6);
 }
 
 TEST(SweepMesher, ATriangleWithANeighboursVertexOnItsSideIsATriangleNotAFourSidedFace) {
