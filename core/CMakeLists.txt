@@ -46,6 +46,6 @@ hexpen_library(hexpen_core
   sweep_mesher.cpp
   affine_fit.cpp
   mesh_export.cpp
-  PRIVATE hexpen_occt CGAL::CGAL CGAL::TBB_support Eigen3::Eigen ${EXODUS_LIBRARY} ${CMAKE_DL_LIBS}
+  PRIVATE hexpen_occt CGAL::CGAL CGAL::TBB_support Eigen3::Eigen ${EXODUS_LIBRARY} ${GLPK_LIBRARY} ${CMAKE_DL_LIBS}
 )
 set_source_files_properties(gmsh_runtime.cpp PROPERTIES COMPILE_DEFINITIONS "HEXPEN_GMSH_LIBRARY=\"${GMSH_SONAME}\"")

@@ -2,10 +2,12 @@
 
 #include <BRepAdaptor_Curve.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
+#include <glpk.h>
 
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 
@@ -122,6 +124,81 @@ std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& u
   return std::nullopt;
 }
 
+// The constraints listed in `use` as an integer program (GLPK's branch and cut): every count
+// even (twice an integer), at least its fewest; the sum over the curves of how far each count is
+// from its own rule, as a share of the rule, least. A constraint that cannot be met takes a
+// slack, each interval of it costing more than any count's distance from its rule, so that as
+// many as can be met are. Counts for every curve (the others at their rule) and how many
+// constraints took slack; nothing when GLPK finds no integer solution in its time.
+std::optional<std::pair<std::vector<int>, int>> solve(const Problem& p, const std::vector<int>& use) {
+  std::vector<int> counts(p.curves.size());
+  for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = p.curves[k].rule;
+  std::map<int, int> column;  // curve -> its count's column (twice it)
+  for (int c : use)
+    for (const auto* side : {&p.constraints[c].first, &p.constraints[c].second})
+      for (int k : *side) column.emplace(k, 0);
+  std::unique_ptr<glp_prob, void (*)(glp_prob*)> lp(glp_create_prob(), glp_delete_prob);
+  glp_set_obj_dir(lp.get(), GLP_MIN);
+  const int curves = int(column.size());
+  // Columns: per curve its half count (integer) then its distance from its rule; per constraint
+  // two slacks.
+  glp_add_cols(lp.get(), 2 * curves + 2 * int(use.size()));
+  double most = 0;  // the largest distance a count could have, for the slack's price
+  int j = 0;
+  for (auto& [k, col] : column) {
+    col = ++j;
+    const auto& curve = p.curves[k];
+    const int lo = std::max(1, (curve.fewest + 1) / 2), hi = std::max(lo, 8 * curve.rule / 2 + 4);
+    glp_set_col_kind(lp.get(), col, GLP_IV);
+    glp_set_col_bnds(lp.get(), col, GLP_DB, lo, hi);
+    glp_set_col_bnds(lp.get(), curves + col, GLP_LO, 0, 0);
+    glp_set_obj_coef(lp.get(), curves + col, 1.0);
+    most += double(2 * hi) / curve.rule;
+  }
+  for (std::size_t c = 0; c < use.size(); ++c)
+    for (int s = 0; s < 2; ++s) {
+      const int col = 2 * curves + 2 * int(c) + s + 1;
+      glp_set_col_bnds(lp.get(), col, GLP_LO, 0, 0);
+      glp_set_obj_coef(lp.get(), col, 1 + most);
+    }
+  // Rows: a curve's distance at least its count's over and under its rule, as shares of it.
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0};
+  int row = 0;
+  auto entry = [&](int r, int col, double value) { ia.push_back(r), ja.push_back(col), ar.push_back(value); };
+  glp_add_rows(lp.get(), 2 * curves + int(use.size()));
+  for (const auto& [k, col] : column) {
+    const double rule = p.curves[k].rule;
+    glp_set_row_bnds(lp.get(), ++row, GLP_LO, -1, 0);  // d - 2m / rule >= -1
+    entry(row, curves + col, 1), entry(row, col, -2 / rule);
+    glp_set_row_bnds(lp.get(), ++row, GLP_LO, 1, 0);  // d + 2m / rule >= 1
+    entry(row, curves + col, 1), entry(row, col, 2 / rule);
+  }
+  // Each constraint: its first side's counts less its second's, plus its slacks, nothing.
+  for (std::size_t c = 0; c < use.size(); ++c) {
+    std::map<int, double> coefficient;
+    for (int k : p.constraints[use[c]].first) coefficient[column[k]] += 2;
+    for (int k : p.constraints[use[c]].second) coefficient[column[k]] -= 2;
+    glp_set_row_bnds(lp.get(), ++row, GLP_FX, 0, 0);
+    for (const auto& [col, value] : coefficient)
+      if (value != 0) entry(row, col, value);
+    entry(row, 2 * curves + 2 * int(c) + 1, 1), entry(row, 2 * curves + 2 * int(c) + 2, -1);
+  }
+  glp_load_matrix(lp.get(), int(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_iocp parm;
+  glp_init_iocp(&parm);
+  parm.presolve = GLP_ON;
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.tm_lim = 10000;  // ms
+  if (glp_intopt(lp.get(), &parm) != 0) return std::nullopt;
+  if (const int status = glp_mip_status(lp.get()); status != GLP_OPT && status != GLP_FEAS) return std::nullopt;
+  for (const auto& [k, col] : column) counts[k] = 2 * int(std::lround(glp_mip_col_val(lp.get(), col)));
+  int unmet = 0;
+  for (std::size_t c = 0; c < use.size(); ++c)
+    unmet += glp_mip_col_val(lp.get(), 2 * curves + 2 * int(c) + 1) + glp_mip_col_val(lp.get(), 2 * curves + 2 * int(c) + 2) > 0.5;
+  return std::make_pair(std::move(counts), unmet);
+}
+
 }  // namespace
 
 int assign_intervals(Intervals& intervals, const std::vector<EqualIntervals>& constraints) {
@@ -144,6 +221,11 @@ int assign_intervals(Intervals& intervals, const std::vector<EqualIntervals>& co
   int left_out = 0;
   for (const auto& [group_root, use] : groups) {
     auto met = meet(p, use, intervals.size());
+    // Where the moves cannot meet them all (slabs 0.04 to 0.09 thick stacked at four levels on
+    // three sides of a cut, each at least 2 layers: 5 left out, 9 surfaces cracked), the integer
+    // program may.
+    if (!met)
+      if (auto solved = solve(p, use); solved && solved->second == 0) met = std::move(solved->first);
     if (!met) {
       // Some cannot be met together: keep each that can be with those kept before it.
       std::vector<int> kept;

@@ -84,6 +84,18 @@ TEST(IntervalAssignment, ConstraintsThatCannotHoldTogetherAreLeftOutWithoutRunni
   EXPECT_EQ(intervals.of(c), 4);
 }
 
+TEST(IntervalAssignment, WhatTheMovesCannotMeetTheIntegerProgramDoes) {
+  // A curve 2 long against five of 2, all at size 1: each 2 by its rule, the five at their
+  // fewest, so the one must take 10, five times its rule, past where the moves stop (four times,
+  // so that sets no count can meet do not run away). The integer program meets it.
+  Intervals intervals(1.0);
+  const auto one = line(2);
+  const std::vector<TopoDS_Edge> five{line(2), line(2), line(2), line(2), line(2)};
+  EXPECT_EQ(assign_intervals(intervals, {{{one}, five}}), 0);
+  EXPECT_EQ(intervals.of(one), 10);
+  for (const auto& e : five) EXPECT_EQ(intervals.of(e), 2);
+}
+
 TEST(IntervalAssignment, AGroupThatCannotBeMetLeavesTheOthersAlone) {
   // Two volumes far apart: one's constraints cannot all hold (a = b, a = b + c), the other's
   // (d = e) can, and is met as if alone.

@@ -1468,6 +1468,22 @@ TEST(SweepMesher, ALinkingFaceSplitAtOnePlaceAboveAndAnotherBelowIsCountedInPiec
   EXPECT_GT(all_swept(cut, 0.25, 9).quality.min, 0.6);
 }
 
+TEST(SweepMesher, ThinSlabsAtFourLevelsOnThreeSidesOfACutGetLayersThatMeet) {
+  // A 4 x 3 x 2 brick's corner cut off at 45 degrees and the rest cut at y = -0.07; the front
+  // cut at z = -0.55 and -0.46, the back at -0.51 (then at x = -0.38), the corner at -0.6. Every
+  // piece sweeps along z, and the levels, 0.04 to 0.09 apart at size 0.25, split each other's
+  // sides: each stretch at least 2 layers, the sides of each volume as many. The interval
+  // assignment's moves left 5 constraints out (9 nonconformal surfaces, 20 open edges); its
+  // integer program meets them all.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 0.707107 0.707107 0 point 1.33 -0.51 0",
+                                              "webcut volume 1 with plane yplane offset -0.07", "webcut volume 1 with plane zplane offset -0.55",
+                                              "webcut volume 1 with plane zplane offset -0.46", "webcut volume 3 with plane zplane offset -0.51",
+                                              "webcut volume 2 with plane zplane offset -0.6", "webcut volume 6 with plane xplane offset -0.38"});
+  const auto r = all_swept(cut, 0.25, 8);
+  EXPECT_EQ(r.unmet_interval_constraints, 0);
+  EXPECT_GT(r.quality.min, 0.6);
+}
+
 TEST(SweepMesher, ATriangleWithANeighboursVertexOnItsSideIsATriangleNotAFourSidedFace) {
   // A 4 x 3 x 2 brick's corner cut off at 45 degrees and the rest cut at x = -1.6, whose edge
   // meets the corner's slanted face halfway along it: the corner's ends are triangles with a
