@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/quad_smoothing.hpp"
+#include "core/transfinite.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -69,9 +70,7 @@ QuadMesh disk_layout(const WireNodes& wire, int start, int a, int b, double size
     for (int u = 1; u < a; ++u) {
       const double s = double(u) / a, t = double(v) / b;
       auto at = [&](int uu, int vv) { return rim[rim_index(uu, vv)]; };
-      const gp_XYZ p = (1 - s) * at(0, v) + s * at(a, v) + (1 - t) * at(u, 0) + t * at(u, b) -
-                       ((1 - s) * (1 - t) * at(0, 0) + s * (1 - t) * at(a, 0) +
-                        (1 - s) * t * at(0, b) + s * t * at(a, b));
+      const gp_XYZ p = transfinite(s, t, at(u, 0), at(u, b), at(0, v), at(a, v), at(0, 0), at(a, 0), at(0, b), at(a, b));
       inner[v * (a + 1) + u] = int(m.nodes.size());
       m.nodes.push_back({p.X(), p.Y(), p.Z()});
     }

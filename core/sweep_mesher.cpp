@@ -65,6 +65,7 @@
 #include "core/quad_smoothing.hpp"
 #include "core/ring_mesh.hpp"
 #include "core/submap.hpp"
+#include "core/transfinite.hpp"
 #include "core/tri_primitive.hpp"
 
 namespace hexpen::core {
@@ -738,8 +739,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
   for (int j = 0; j <= nj; ++j)
     for (int i = 0; i <= ni; ++i) {
       const double u = double(i) / ni, v = double(j) / nj;
-      gp_XYZ p = (1 - v) * bottom(i) + v * top(i) + (1 - u) * left(j) + u * right(j) -
-                 ((1 - u) * (1 - v) * bottom(0) + u * (1 - v) * bottom(ni) + (1 - u) * v * top(0) + u * v * top(ni));
+      gp_XYZ p = transfinite(u, v, bottom(i), top(i), left(j), right(j), bottom(0), bottom(ni), top(0), top(ni));
       if (i == 0) p = left(j);
       if (i == ni) p = right(j);
       if (j == 0) p = bottom(i);

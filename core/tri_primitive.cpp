@@ -13,6 +13,7 @@
 
 #include "core/face_normal.hpp"
 #include "core/quad_smoothing.hpp"
+#include "core/transfinite.hpp"
 
 namespace hexpen::core {
 namespace {
@@ -37,7 +38,7 @@ void map_patch(const std::vector<int>& bottom, const std::vector<int>& right, co
   const int ni = int(bottom.size()) - 1, nj = int(left.size()) - 1;
   std::vector<int> grid((ni + 1) * (nj + 1));
   auto at = [&](int i, int j) -> int& { return grid[j * (ni + 1) + i]; };
-  auto p = [&](int n, int c) { return m.nodes[n][c]; };
+  auto p = [&](int n) { return gp_XYZ(m.nodes[n][0], m.nodes[n][1], m.nodes[n][2]); };
   for (int j = 0; j <= nj; ++j)
     for (int i = 0; i <= ni; ++i) {
       if (j == 0) at(i, j) = bottom[i];
@@ -46,12 +47,8 @@ void map_patch(const std::vector<int>& bottom, const std::vector<int>& right, co
       else if (i == ni) at(i, j) = right[j];
       else {
         const double u = double(i) / ni, v = double(j) / nj;
-        MeshPoint q{};
-        for (int c = 0; c < 3; ++c)
-          q[c] = (1 - v) * p(bottom[i], c) + v * p(top[i], c) + (1 - u) * p(left[j], c) + u * p(right[j], c) -
-                 ((1 - u) * (1 - v) * p(bottom[0], c) + u * (1 - v) * p(bottom[ni], c) + (1 - u) * v * p(top[0], c) +
-                  u * v * p(top[ni], c));
-        m.nodes.push_back(q);
+        const gp_XYZ q = transfinite(u, v, p(bottom[i]), p(top[i]), p(left[j]), p(right[j]), p(bottom[0]), p(bottom[ni]), p(top[0]), p(top[ni]));
+        m.nodes.push_back({q.X(), q.Y(), q.Z()});
         at(i, j) = int(m.nodes.size()) - 1;
       }
     }
