@@ -133,7 +133,7 @@ std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& u
 std::optional<std::pair<std::vector<int>, int>> solve(const Problem& p, const std::vector<int>& use) {
   std::vector<int> counts(p.curves.size());
   for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = p.curves[k].rule;
-  std::map<int, int> column;  // curve -> its count's column (twice it)
+  std::map<int, int> column;  // curve -> the column of half its count
   for (int c : use)
     for (const auto* side : {&p.constraints[c].first, &p.constraints[c].second})
       for (int k : *side) column.emplace(k, 0);
