@@ -2698,7 +2698,9 @@ bool spacing_changes_within(const std::vector<gp_Pnt>& before, const std::vector
 // another (a neighbour's cut reaching one side of the face only) has their nodes, unevenly
 // spaced, not its own even ones (a slab swept along y over a block swept along x, the slab's
 // front edge split by a cut below it: the block's far edge under the slab takes the cut's
-// nodes, and so do its layers). Along the sweep, a linking face's two sides have their nodes
+// nodes, and so do its layers; a face whose levels are split at different places has had its
+// pieces' nodes since the interval assignment, core/level_pieces.hpp). Along the sweep, a
+// linking face's two sides have their nodes
 // at the same places too: a side split by a neighbour's vertex gives the other side its nodes,
 // rather than the layers between blending from one to the other, which a sweep across the face
 // could not meet (bench/random_cuts with up to seven cuts, seed 1 trial 119: 5 nonconformal
@@ -2739,98 +2741,6 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     }
     return placed_any;
   };
-  // A face whose edges at two levels are split at different places (a cut meeting it from above
-  // at one place, another from below at another) has no level whose nodes can be carried onto
-  // another: each lacks the other's vertex. Straight and along one line, the levels' vertices
-  // together split the line into stretches, each with the intervals the levels agree it has
-  // (counted from the line's start: as many at each level, by the interval constraint), its nodes
-  // from a level with both ends for vertices or as many nodes there, else even; each level that
-  // lacks a vertex then takes them. Returns whether it placed any.
-  auto merge_levels = [&](const std::vector<std::pair<double, std::vector<TopoDS_Edge>>>& levels) {
-    if (levels.size() < 2) return false;
-    gp_XYZ u;  // the line's direction
-    for (const auto& [level, edges] : levels)
-      for (const auto& e : edges) {
-        if (BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) return false;
-        gp_XYZ w = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ() - BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ();
-        if (w.Modulus() <= tolerance) return false;
-        w.Normalize();
-        if (u.Modulus() == 0) u = w;
-        else if (std::abs(std::abs(w.Dot(u)) - 1) > 1e-9) return false;
-      }
-    auto t_of = [&](const gp_Pnt& p) { return p.XYZ().Dot(u); };  // the same at every level (u is square to the sweep)
-    std::vector<std::vector<std::pair<double, int>>> marks(levels.size());  // (t, intervals before it) at each vertex
-    std::vector<std::vector<double>> node_ts(levels.size());
-    for (std::size_t k = 0; k < levels.size(); ++k) {
-      std::vector<std::pair<double, TopoDS_Edge>> by_start;
-      for (const auto& e : levels[k].second)
-        by_start.emplace_back(std::min(t_of(BRep_Tool::Pnt(TopExp::FirstVertex(e))), t_of(BRep_Tool::Pnt(TopExp::LastVertex(e)))), e);
-      std::sort(by_start.begin(), by_start.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      int before = 0;
-      for (const auto& [start, e] : by_start) {
-        const double end = std::max(t_of(BRep_Tool::Pnt(TopExp::FirstVertex(e))), t_of(BRep_Tool::Pnt(TopExp::LastVertex(e))));
-        if (marks[k].empty()) marks[k].emplace_back(start, 0);
-        else if (std::abs(marks[k].back().first - start) > tolerance) return false;  // not one run
-        before += intervals.of(e);
-        marks[k].emplace_back(end, before);
-        for (const auto& p : edge_nodes(e, intervals, TopExp::FirstVertex(e))) node_ts[k].push_back(t_of(p));
-      }
-      std::sort(node_ts[k].begin(), node_ts[k].end());
-      const auto& first = marks[0];
-      if (std::abs(marks[k].front().first - first.front().first) > tolerance || std::abs(marks[k].back().first - first.back().first) > tolerance ||
-          marks[k].back().second != first.back().second)
-        return false;
-    }
-    std::vector<std::pair<double, int>> all;
-    for (const auto& level_marks : marks)
-      for (const auto& m : level_marks) {
-        const auto same = std::find_if(all.begin(), all.end(), [&](const auto& a) { return std::abs(a.first - m.first) <= tolerance; });
-        if (same == all.end()) all.push_back(m);
-        else if (same->second != m.second) return false;  // the levels disagree
-      }
-    if (std::all_of(marks.begin(), marks.end(), [&](const auto& m) { return m.size() == all.size(); })) return false;  // nothing to merge
-    std::sort(all.begin(), all.end());
-    std::vector<double> ts{all.front().first};
-    for (std::size_t i = 0; i + 1 < all.size(); ++i) {
-      const auto [a, before] = all[i];
-      const auto [b, upto] = all[i + 1];
-      const int count = upto - before;
-      if (count < 1) return false;
-      // From a level with both ends for vertices, else one with as many nodes there.
-      std::vector<double> inside;
-      auto has_vertex = [&](std::size_t k, double t) {
-        return std::any_of(marks[k].begin(), marks[k].end(), [&](const auto& m) { return std::abs(m.first - t) <= tolerance; });
-      };
-      for (int pass = 0; pass < 2 && inside.empty(); ++pass)
-        for (std::size_t k = 0; k < levels.size() && inside.empty(); ++k) {
-          if (pass == 0 && !(has_vertex(k, a) && has_vertex(k, b))) continue;
-          std::vector<double> in;
-          for (double t : node_ts[k])
-            if (t > a + tolerance && t < b - tolerance) in.push_back(t);
-          if (int(in.size()) == count - 1) inside = std::move(in);
-        }
-      if (inside.empty())
-        for (int j = 1; j < count; ++j) inside.push_back(a + (b - a) * j / count);
-      ts.insert(ts.end(), inside.begin(), inside.end());
-      ts.push_back(b);
-    }
-    std::vector<std::pair<TopoDS_Edge, std::vector<gp_Pnt>>> merged;
-    for (std::size_t k = 0; k < levels.size(); ++k)
-      for (const auto& e : levels[k].second) {
-        if (marks[k].size() == all.size()) continue;  // a level with every vertex keeps its nodes
-        const gp_Pnt from = BRep_Tool::Pnt(TopExp::FirstVertex(e));
-        const double ta = t_of(from), tb = t_of(BRep_Tool::Pnt(TopExp::LastVertex(e)));
-        std::vector<gp_Pnt> nodes;  // from its first vertex
-        for (double t : ts)
-          if (t >= std::min(ta, tb) - tolerance && t <= std::max(ta, tb) + tolerance) nodes.push_back(from.Translated(gp_Vec(u * (t - ta))));
-        if (tb < ta) std::reverse(nodes.begin(), nodes.end());
-        if (int(nodes.size()) != intervals.of(e) + 1) return false;
-        merged.emplace_back(e, std::move(nodes));
-      }
-    bool placed_any = false;
-    for (auto& [e, nodes] : merged) placed_any |= place_if_newer(e, std::move(nodes));
-    return placed_any;
-  };
   // Two parallel sides (long_sides): each one's nodes onto the other, moved across.
   auto carry_between = [&](const std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>>& sides) {
     const bool one = carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
@@ -2848,7 +2758,6 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         if (ends.count(fx.Current().TShape().get())) continue;
         const TopoDS_Face face = TopoDS::Face(fx.Current());
         const auto levels = edges_by_level(face, plan.direction, tolerance);
-        placed_any |= merge_levels(levels);
         for (std::size_t from = 0; from < levels.size(); ++from)
           for (std::size_t to = 0; to < levels.size(); ++to)
             if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
