@@ -46,9 +46,9 @@ std::optional<PieceSpans> level_pieces(const std::vector<std::pair<double, std::
       else if (std::abs(std::abs(w.Dot(u)) - 1) > 1e-9 || (a - foot - u * (a - foot).Dot(u)).Modulus() > tolerance) return std::nullopt;
     }
   auto t_of = [&](const gp_XYZ& p) { return (flattened(p, d) - foot).Dot(u); };
-  // Each level one run along the line, all over the same stretch; its vertices' places.
+  // Each level one run along the line, all over the same stretch; how many vertices it has.
   double t0 = 0, t1 = 0;
-  std::vector<std::vector<double>> marks(levels.size());
+  std::vector<std::size_t> vertex_count(levels.size());
   for (std::size_t k = 0; k < levels.size(); ++k) {
     std::vector<std::pair<double, double>> spans;
     for (const auto& e : levels[k].second) {
@@ -60,8 +60,7 @@ std::optional<PieceSpans> level_pieces(const std::vector<std::pair<double, std::
       if (std::abs(spans[i].first - spans[i - 1].second) > tolerance) return std::nullopt;  // not one run
     if (k == 0) t0 = spans.front().first, t1 = spans.back().second;
     else if (std::abs(spans.front().first - t0) > tolerance || std::abs(spans.back().second - t1) > tolerance) return std::nullopt;
-    marks[k].push_back(spans.front().first);
-    for (const auto& s : spans) marks[k].push_back(s.second);
+    vertex_count[k] = spans.size() + 1;
   }
   // The breaks: the vertices on the line, within its stretch.
   std::vector<double> breaks{t0, t1};
@@ -73,7 +72,8 @@ std::optional<PieceSpans> level_pieces(const std::vector<std::pair<double, std::
   }
   std::sort(breaks.begin(), breaks.end());
   breaks.erase(std::unique(breaks.begin(), breaks.end(), [&](double a, double b) { return b - a <= tolerance; }), breaks.end());
-  if (std::all_of(marks.begin(), marks.end(), [&](const auto& m) { return m.size() == breaks.size(); })) return std::nullopt;
+  // (A level's vertices are among the breaks: as many means the same.)
+  if (std::all_of(vertex_count.begin(), vertex_count.end(), [&](std::size_t n) { return n == breaks.size(); })) return std::nullopt;
   // The pieces, at the first level: along its line from one of its points.
   const gp_XYZ base = point(TopExp::FirstVertex(levels[0].second[0]));
   auto at = [&](double t) { return gp_Pnt(base + u * (t - t_of(base))); };

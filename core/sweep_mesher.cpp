@@ -2551,8 +2551,10 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
     // Where the levels are split at different places, each edge as many as the pieces the
     // sweep's columns cut it into (core/level_pieces.hpp).
     if (!plan.axis && !plan.tapered && !plan.curved_target) {
+      TopTools_IndexedMapOfShape solid_vertices;
+      TopExp::MapShapes(solid, TopAbs_VERTEX, solid_vertices);
       std::vector<gp_Pnt> vertices;
-      for (TopExp_Explorer ex(solid, TopAbs_VERTEX); ex.More(); ex.Next()) vertices.push_back(BRep_Tool::Pnt(TopoDS::Vertex(ex.Current())));
+      for (int k = 1; k <= solid_vertices.Extent(); ++k) vertices.push_back(BRep_Tool::Pnt(TopoDS::Vertex(solid_vertices(k))));
       const double tolerance = 10 * level_tolerance(solid);
       std::vector<TopoDS_Edge> pieces;
       for (TopExp_Explorer ex(solid, TopAbs_FACE); ex.More(); ex.Next()) {
