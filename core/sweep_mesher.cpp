@@ -2810,6 +2810,37 @@ std::unordered_map<const TopoDS_TShape*, std::vector<std::size_t>> split_ends(co
   return of;
 }
 
+// A volume's nodes on the curves it shares, placed on them (Intervals::place) where they are not
+// the nodes the curves' counts and placed nodes give: a volume meshed later then takes them,
+// whatever it meets them with (a wing under a wall swept up onto the wall's foot and a fresh
+// piece beside it: the wall, swept across the foot, had laid its own row along the curve between
+// them, which the piece did not meet; i03o_m3 cut in 33, four volumes refused so).
+void place_meshed_nodes(const TopoDS_Shape& solid, const VolumeMesh& vm, const std::vector<MeshPoint>& nodes,
+                        const std::unordered_set<const TopoDS_TShape*>& shared_edges, Intervals& intervals, double tolerance) {
+  std::vector<int> on;  // the volume's nodes on its surfaces
+  for (const auto& [surface, list] : vm.sides)
+    for (const auto& s : list)
+      for (int node : hex_side_nodes(vm.hexes[s.hex], s.side)) on.push_back(node);
+  std::sort(on.begin(), on.end());
+  on.erase(std::unique(on.begin(), on.end()), on.end());
+  std::vector<gp_Pnt> points;
+  for (int node : on) points.emplace_back(nodes[node][0], nodes[node][1], nodes[node][2]);
+  TopTools_IndexedMapOfShape edges;
+  TopExp::MapShapes(solid, TopAbs_EDGE, edges);
+  for (int i = 1; i <= edges.Extent(); ++i) {
+    const TopoDS_Edge& e = TopoDS::Edge(edges(i));
+    if (!shared_edges.count(e.TShape().get())) continue;
+    auto along = points_along(e, points, tolerance);
+    if (along.size() < 2) continue;
+    const auto now = edge_nodes(e, intervals, TopExp::FirstVertex(e));
+    bool differs = now.size() != along.size();
+    for (std::size_t k = 0; k < along.size() && !differs; ++k) differs = along[k].Distance(now[k]) > tolerance;
+    if (!differs) continue;
+    intervals.set(e, int(along.size()) - 1);
+    intervals.place(e, std::move(along));
+  }
+}
+
 MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (model.empty()) throw ModelError("mesh: the model has no volumes");
   const auto start = std::chrono::steady_clock::now();
@@ -3017,6 +3048,7 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         TopExp::MapShapes(v.solid, TopAbs_FACE, bounding);
         for (int i = 1; i <= bounding.Extent(); ++i) ++surface_volumes[impl.ids.id(EntityKind::Surface, bounding(i))];
         r.mesh.blocks.push_back(std::move(block));
+        place_meshed_nodes(v.solid, vm, r.mesh.nodes, shared_edges, intervals, 10 * merger.tolerance());
       } else {
         report.verdict.scheme = "none";
       }

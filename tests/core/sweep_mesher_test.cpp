@@ -1494,6 +1494,36 @@ TEST(SweepMesher, ATriangleWithANeighboursVertexOnItsSideIsATriangleNotAFourSide
   EXPECT_GT(all_swept(cut, 0.25, 3).quality.min, 0.7);
 }
 
+TEST(SweepMesher, AVolumeMeetsTheNodesANeighbourLaidOnACurveWhateverItsCount) {
+  // A wall 20 high on a plate 8 thick (40 x 30), its front bulging in a quarter round (radius
+  // 6) at one end. The wall sweeps from its back onto its front and the round, and its layers
+  // lay their own count across the round's foot, not the curve's own rule; the plate, swept up
+  // onto the wall's foot and the bare top beside it, meshes that top fresh. Without the wall's
+  // nodes on the curve handed on, the plate's piece met them with the curve's own count and the
+  // plate was refused ("... does not meet the next piece's nodes").
+  // (The round about (40, 22), so that it meets the plate's side at an angle: tangent there, it
+  // would leave the bare top a cusp.)
+  const double radius = std::sqrt(40.0), low = 22 - radius;  // through (34, 20), meeting x = 40 at y = low
+  BRepBuilderAPI_MakeWire outline;
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 20, 0), gp_Pnt(34, 20, 0)).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(GC_MakeArcOfCircle(gp_Pnt(34, 20, 0), gp_Pnt(40 - radius * std::sqrt(0.5), 22 - radius * std::sqrt(0.5), 0),
+                                                         gp_Pnt(40, low, 0)).Value()).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(40, low, 0), gp_Pnt(40, 30, 0)).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(40, 30, 0), gp_Pnt(0, 30, 0)).Edge());
+  outline.Add(BRepBuilderAPI_MakeEdge(gp_Pnt(0, 30, 0), gp_Pnt(0, 20, 0)).Edge());
+  const TopoDS_Shape wall = BRepAlgoAPI_Cut(BRepPrimAPI_MakePrism(BRepBuilderAPI_MakeFace(outline.Wire()).Face(), gp_Vec(0, 0, 20)).Shape(),
+                                            BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(12, 19, 10), gp::DY()), 4, 12).Shape())
+                                .Shape();
+  const TopoDS_Shape plate = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, -8), gp_Pnt(40, 30, 0)).Shape();
+  TopoDS_Compound both;
+  BRep_Builder b;
+  b.MakeCompound(both);
+  b.Add(both, wall);
+  b.Add(both, plate);
+  const auto r = all_swept(imprinted_and_merged(both, "wall_on_plate.step"), 2.5, 2);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
   // A 4 x 3 x 2 brick cut upright at 45 degrees, both parts at z = -0.18, one lower part at
   // x = -0.03. The upper part on that side sweeps down onto the two lower parts' tops, its source
