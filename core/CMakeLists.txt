@@ -37,6 +37,7 @@ hexpen_library(hexpen_core
   gmsh_runtime.cpp
   mesh_import.cpp
   quad_smoothing.cpp
+  hex_smoothing.cpp
   submap.cpp
   ring_mesh.cpp
   disk_mesh.cpp

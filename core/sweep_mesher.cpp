@@ -58,6 +58,7 @@
 #include "core/disk_mesh.hpp"
 #include "core/distance_to_surface.hpp"
 #include "core/face_normal.hpp"
+#include "core/hex_smoothing.hpp"
 #include "core/level_pieces.hpp"
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
@@ -72,6 +73,7 @@ namespace hexpen::core {
 namespace {
 
 constexpr double kParallel = 1e-6;  // |normal . direction| below this: the face contains the direction
+constexpr double kSmoothUnder = 0.6;  // hexes under this scaled Jacobian get their nodes smoothed (core/hex_smoothing.hpp)
 
 std::string surface_name(const EntityIds& ids, const TopoDS_Shape& face) {
   return "surface " + std::to_string(ids.id(EntityKind::Surface, face));
@@ -2841,6 +2843,84 @@ void place_meshed_nodes(const TopoDS_Shape& solid, const VolumeMesh& vm, const s
   }
 }
 
+// How each node may move and stay on the model's surfaces (core/hex_smoothing.hpp): inside a
+// volume, anywhere; on one planar surface, within its plane; where two planar surfaces at an
+// angle meet, along their line; elsewhere (on a curved surface, where coplanar surfaces meet, at
+// a vertex) not at all. `sides`: each surface's hex sides, both volumes' on a surface between two.
+// (A hex of `poor` with a side on the mesh's boundary that no surface holds keeps that side's
+// nodes where they are: without its surface, a node on its edge would seem to lie on one plane.)
+std::vector<NodeFreedom> node_freedom(const Model::Impl& impl, const HexMesh& mesh, const std::map<int, std::vector<HexSide>>& sides,
+                                      const std::vector<int>& poor) {
+  std::map<int, std::optional<gp_Dir>> plane_normal;  // surface ID -> its plane's normal, none when curved
+  for (const auto& v : impl.volumes)
+    for (TopExp_Explorer ex(v.solid, TopAbs_FACE); ex.More(); ex.Next()) {
+      const BRepAdaptor_Surface surface(TopoDS::Face(ex.Current()));
+      plane_normal[impl.ids.id(EntityKind::Surface, ex.Current())] =
+          surface.GetType() == GeomAbs_Plane ? std::optional<gp_Dir>(surface.Plane().Axis().Direction()) : std::nullopt;
+    }
+  std::vector<std::vector<int>> on(mesh.nodes.size());  // node -> the surfaces it lies on
+  for (const auto& [surface, list] : sides)
+    for (const auto& side : list)
+      for (int node : hex_side_nodes(mesh.hexes[side.hex], side.side)) on[node].push_back(surface);
+  std::vector<bool> stays(mesh.nodes.size(), false);
+  {
+    std::vector<unsigned char> held(mesh.hexes.size(), 0);  // hex -> its sides a surface holds, one bit each
+    for (const auto& [surface, list] : sides)
+      for (const auto& side : list) held[side.hex] |= (1 << side.side);
+    std::unordered_map<int, std::vector<int>> hexes_at;  // node -> every hex using it, for the nodes of poor hexes
+    for (int h : poor)
+      for (int n : mesh.hexes[h]) hexes_at.try_emplace(n);
+    for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
+      for (int n : mesh.hexes[h])
+        if (const auto it = hexes_at.find(n); it != hexes_at.end()) it->second.push_back(int(h));
+    for (int h : poor)
+      for (int side = 0; side < 6; ++side) {
+        if (held[h] & (1 << side)) continue;
+        const auto q = hex_side_nodes(mesh.hexes[h], side);
+        bool shared = false;
+        for (int other : hexes_at[q[0]])
+          if (other != h && std::all_of(q.begin(), q.end(), [&](int n) {
+                return std::find(mesh.hexes[other].begin(), mesh.hexes[other].end(), n) != mesh.hexes[other].end();
+              }))
+            shared = true;
+        if (!shared)
+          for (int n : q) stays[n] = true;
+      }
+  }
+  auto unit = [](const gp_Dir& d) { return MeshPoint{d.X(), d.Y(), d.Z()}; };
+  std::vector<NodeFreedom> freedom(mesh.nodes.size());
+  for (std::size_t n = 0; n < on.size(); ++n) {
+    if (stays[n]) continue;
+    auto& surfaces = on[n];
+    std::sort(surfaces.begin(), surfaces.end());
+    surfaces.erase(std::unique(surfaces.begin(), surfaces.end()), surfaces.end());
+    if (surfaces.empty()) {
+      freedom[n] = {3, {MeshPoint{1, 0, 0}, MeshPoint{0, 1, 0}, MeshPoint{0, 0, 1}}};
+      continue;
+    }
+    std::vector<gp_Dir> normals;  // distinct up to sign
+    bool curved = false;
+    for (int s : surfaces) {
+      const auto it = plane_normal.find(s);
+      if (it == plane_normal.end() || !it->second) {
+        curved = true;
+        break;
+      }
+      if (std::none_of(normals.begin(), normals.end(), [&](const gp_Dir& m) { return m.IsParallel(*it->second, 1e-9); }))
+        normals.push_back(*it->second);
+    }
+    if (curved) continue;
+    if (normals.size() == 1 && surfaces.size() == 1) {
+      const gp_Dir& z = normals[0];
+      const gp_Dir x = std::abs(z.X()) < 0.9 ? gp_Dir(gp_Vec(z).Crossed(gp_Vec(1, 0, 0))) : gp_Dir(gp_Vec(z).Crossed(gp_Vec(0, 1, 0)));
+      freedom[n] = {2, {unit(x), unit(z.Crossed(x)), MeshPoint{}}};
+    } else if (normals.size() == 2) {
+      freedom[n] = {1, {unit(normals[0].Crossed(normals[1])), MeshPoint{}, MeshPoint{}}};
+    }
+  }
+  return freedom;
+}
+
 MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (model.empty()) throw ModelError("mesh: the model has no volumes");
   const auto start = std::chrono::steady_clock::now();
@@ -3054,6 +3134,22 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
       }
     }
     r.volumes[next] = std::move(report);
+  }
+  // Hexes under 0.6 smoothed, each node within its surfaces, never lowering the worst round it;
+  // then each volume's figures again.
+  std::vector<int> poor;
+  for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h)
+    if (r.scaled_jacobian[h] < kSmoothUnder) poor.push_back(int(h));
+  if (!poor.empty() && smooth_hexes(r.mesh.nodes, r.mesh.hexes, node_freedom(impl, r.mesh, sides, poor), kSmoothUnder) > 0) {
+    for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h) r.scaled_jacobian[h] = hex_scaled_jacobian(r.mesh, int(h));
+    for (const auto& block : r.mesh.blocks) {
+      std::vector<double> sj;
+      for (int h : block.hexes) sj.push_back(r.scaled_jacobian[h]);
+      const auto q = summarise_quality(sj);
+      for (auto& report : r.volumes)
+        if (report.verdict.volume_id == block.volume_id)
+          report.sj_min = q.min, report.sj_mean = q.mean, report.sj_histogram = q.histogram;
+    }
   }
   r.quality = summarise_quality(r.scaled_jacobian);
   drop_unused_nodes(r.mesh);

@@ -534,8 +534,9 @@ TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45De
   }
   EXPECT_EQ(onto_two, 1);
   expect_conformal_and_closed(r);
-  // measured at size 0.4: 18256 hexes, min 0.496, mean 0.920 (the foot not cut at the bore's
-  // thin end: 0.377 / 0.914; at size 0.35: 0.020 / 0.842)
+  // measured at size 0.4: 18256 hexes, min 0.49992, mean 0.920 (0.496 before the hexes were
+  // smoothed after the sweeps; the foot not cut at the bore's thin end: 0.377 / 0.914; at size
+  // 0.35: 0.020 / 0.842)
   EXPECT_GT(r.quality.min, 0.45);
   EXPECT_GT(r.quality.mean, 0.9);
 }
@@ -1522,6 +1523,22 @@ TEST(SweepMesher, AVolumeMeetsTheNodesANeighbourLaidOnACurveWhateverItsCount) {
   b.Add(both, plate);
   const auto r = all_swept(imprinted_and_merged(both, "wall_on_plate.step"), 2.5, 2);
   EXPECT_GT(r.quality.min, 0.5);
+}
+
+TEST(SweepMesher, HexesSweptBetweenTwoPlanesAt45DegreesAreSmoothedWithinTheirSurfaces) {
+  // A 4 x 3 x 2 brick cut by two parallel planes at 45 degrees, then at z = 0.27 and -0.31: the
+  // strip between the planes sweeps along z from a pentagon (corners of 45, 90 and 135 degrees),
+  // paved, its worst hexes 0.406 as swept. Smoothed after the sweeps, each node inside a volume
+  // anywhere and each on a planar surface within it, the worst is 0.600.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 0.707107 0.707107 0 point -0.2 0.27 0",
+                                              "webcut volume 2 with plane normal 0.707107 0.707107 0 point 1.02 0.38 0",
+                                              "webcut volume 1 with plane zplane offset 0.27", "webcut volume 3 with plane zplane offset -0.31"});
+  const auto r = all_swept(cut, 0.25, 5);
+  EXPECT_GT(r.quality.min, 0.55);
+  // Each volume's figures are its hexes' after the smoothing.
+  double worst = 1;
+  for (const auto& v : r.volumes) worst = std::min(worst, v.sj_min);
+  EXPECT_DOUBLE_EQ(worst, r.quality.min);
 }
 
 TEST(SweepMesher, ASplitSourceEdgeKeepsTheUnevenNodesCarriedOntoIt) {
