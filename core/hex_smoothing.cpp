@@ -30,6 +30,23 @@ int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, c
     }
     return worst;
   };
+  // Each node's neighbours along the hexes' edges, and its shortest edge before any move: the
+  // scaled Jacobian does not see an edge's length, and a node searched on would walk up to a
+  // neighbour (two nodes 3e-12 apart on i02o_m2's pocket floor, their hexes "0.695"). No edge
+  // of a moved node gets shorter than half that.
+  static constexpr int kEdgeNeighbours[8][3] = {{1, 3, 4}, {0, 2, 5}, {1, 3, 6}, {0, 2, 7}, {0, 5, 7}, {1, 4, 6}, {2, 5, 7}, {3, 4, 6}};
+  std::vector<std::vector<int>> along_edges(nodes.size());
+  for (const auto& hex : hexes)
+    for (int c = 0; c < 8; ++c)
+      for (int e : kEdgeNeighbours[c]) along_edges[hex[c]].push_back(hex[e]);
+  auto shortest_edge = [&](int k) {
+    double shortest = 1e300;
+    for (int j : along_edges[k]) shortest = std::min(shortest, std::hypot(nodes[j][0] - nodes[k][0], nodes[j][1] - nodes[k][1], nodes[j][2] - nodes[k][2]));
+    return shortest;
+  };
+  std::vector<double> least_edge(nodes.size(), 0);
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+    if (freedom[k].count > 0 && !along_edges[k].empty()) least_edge[k] = 0.5 * shortest_edge(int(k));
   int moves = 0;
   for (int pass = 0; pass < passes; ++pass) {
     std::vector<int> candidates;
@@ -56,7 +73,7 @@ int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, c
           for (double sign : {1.0, -1.0}) {
             const MeshPoint here = nodes[k];
             for (int c = 0; c < 3; ++c) nodes[k][c] = here[c] + sign * step * freedom[k].along[d][c];
-            const double worst = worst_around(k);
+            const double worst = shortest_edge(k) < least_edge[k] ? -2 : worst_around(k);
             if (worst > best + 1e-12) {
               best = worst, better = true;
             } else {

@@ -2,7 +2,8 @@
 // Smoothing of a hex mesh that never lowers its worst scaled Jacobian, after the sweeps: each node
 // of a hex under a threshold that may move searches the ways it may move (compass steps from a
 // third of its shortest edge, halved down to a thousandth of that) for the place where the worst
-// hex round it is best, and moves there only when that worst is better than before. A sweep's
+// hex round it is best, and moves there only when that worst is better than before and no hex
+// round it falls under what it was or under the threshold, whichever is lower. A sweep's
 // layers are placed column by column; this is what evens out a hex sheared between two columns
 // that its neighbours leave room for (i02o_m2's bore, swept onto the pocket's floor at 45
 // degrees: 0.496 -> 0.500).

@@ -74,6 +74,22 @@ TEST(SmoothHexes, ANodeOnAPlaneMovesOnlyWithinIt) {
   EXPECT_NEAR(b.nodes[kTopMiddle][1], 1, 0.01);
 }
 
+TEST(SmoothHexes, NoEdgeGetsShorterThanHalfWhatItWas) {
+  // A unit cube's corner over (0, 0, 0) raised to z = 3, free to move along z: its place is back
+  // at z = 1, but its edge down to (0, 0, 0) may not get shorter than half its 3. (The scaled
+  // Jacobian does not see an edge's length: searched on, a node may walk onto a neighbour.)
+  Block b = unit_block();
+  const int corner = 9;  // (0, 0, 1) of the lower left hex, over node 0
+  b.hexes.resize(1);
+  b.nodes[corner] = {0, 0, 3};
+  const double before = worst(b);
+  std::vector<NodeFreedom> freedom(b.nodes.size());
+  freedom[corner] = {1, {MeshPoint{0, 0, 1}, MeshPoint{}, MeshPoint{}}};
+  EXPECT_GT(smooth_hexes(b.nodes, b.hexes, freedom, 0.99), 0);
+  EXPECT_GT(worst(b), before);
+  EXPECT_NEAR(b.nodes[corner][2], 1.5, 0.01);
+}
+
 TEST(SmoothHexes, HexesOverTheThresholdAreLeftAlone) {
   // The centre pushed a little: every hex over 0.5, none moved at a threshold of 0.5.
   Block b = unit_block();
