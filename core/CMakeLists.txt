@@ -38,6 +38,7 @@ hexpen_library(hexpen_core
   mesh_import.cpp
   quad_smoothing.cpp
   hex_smoothing.cpp
+  quad_corners.cpp
   submap.cpp
   ring_mesh.cpp
   disk_mesh.cpp

@@ -69,12 +69,18 @@ void orient_planar_quads(const std::vector<MeshPoint>& nodes, std::vector<std::a
     if (turn(q) * total < 0) std::swap(q[1], q[3]);
 }
 
+std::vector<double> planar_quad_qualities(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                                          const MeshPoint& normal) {
+  const MeshPoint n = turning_normal(nodes, quads, normal);
+  std::vector<double> each;
+  for (const auto& q : quads) each.push_back(quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n));
+  return each;
+}
+
 QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                                 const MeshPoint& normal) {
-  const MeshPoint n = turning_normal(nodes, quads, normal);
   QuadQuality quality;
-  for (const auto& q : quads) {
-    const double sj = quad_scaled_jacobian({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, n);
+  for (const double sj : planar_quad_qualities(nodes, quads, normal)) {
     quality.min = std::min(quality.min, sj);
     quality.mean += sj / quads.size();
   }

@@ -26,7 +26,11 @@ struct QuadQuality {
   double min = 1, mean = 0;
 };
 
-// Worst and mean quad_scaled_jacobian, about `normal` or its opposite, whichever most quads turn about.
+// Each quad's quad_scaled_jacobian about `normal` or its opposite, whichever most quads turn about.
+std::vector<double> planar_quad_qualities(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
+                                          const MeshPoint& normal);
+
+// Worst and mean of those.
 QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                                 const MeshPoint& normal);
 

@@ -62,6 +62,7 @@
 #include "core/level_pieces.hpp"
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
+#include "core/quad_corners.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
 #include "core/ring_mesh.hpp"
@@ -817,6 +818,25 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   return m;
 }
 
+// A smoothed planar mesh whose worst quads are at boundary corners two quads split, those corners
+// given to one quad each (core/quad_corners.hpp) and smoothed again, if that lifts its worst quad.
+// (Only the mesh chosen among a face's candidates: raised so, a paved candidate would pass 0.5
+// and beat a submapped one on its mean, with a worse worst: a strip at a 45-degree corner 0.70 ->
+// 0.60.)
+QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
+  std::vector<bool> fixed(m.nodes.size(), false);
+  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto each = planar_quad_qualities(m.nodes, m.quads, normal);
+  if (each.empty()) return m;
+  const double before = *std::min_element(each.begin(), each.end());
+  std::vector<bool> worst;  // the quads within 0.02 of the worst
+  for (const double sj : each) worst.push_back(sj <= before + 0.02);
+  QuadMesh undivided = m;
+  if (undivide_corners(undivided.nodes, undivided.quads, fixed, worst) == 0) return m;
+  smooth_planar_quads(undivided.nodes, undivided.quads, fixed, normal);
+  return planar_quad_quality(undivided.nodes, undivided.quads, normal).min > before + 1e-9 ? undivided : m;
+}
+
 // A quad mesh of one planar face, smoothed: a structured grid when the face maps with quarter-turn
 // corners; the grid of a four-sided face with other corners, or a submapped one, when its worst
 // quad is over 0.9 (core/submap.hpp); else the best of that grid (a four-sided face with a 45
@@ -827,7 +847,9 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
 // split from a mesh twice as coarse and, when that one has a quad under 0.5, Gmsh's quads. The split one has fewer irregular nodes and mostly the better mean (the shared
 // nut 0.947 -> 0.963, mal_ecrou 0.940 -> 0.976, mal_tige 0.939 -> 0.970), but may still hold a
 // poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
-// then whose mean is, is kept.
+// then whose mean is, is kept; and where its worst quads are at corners the paving split
+// between two, with those corners undivided if that lifts its worst (i02o_m2's strip: 0.706 ->
+// 0.822, its hexes 0.49992 -> 0.547).
 QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const std::string& name,
                           const MeshPoint& normal, bool rings) {
   auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
@@ -904,7 +926,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
     if (score(candidates[k].second) > score(candidates[best].second)) best = k;
-  return std::move(candidates[best].first);
+  return with_corners_undivided(std::move(candidates[best].first), normal);
 }
 
 // Where lines meet a set of faces: each face's intersector made once, for every line asked of it.

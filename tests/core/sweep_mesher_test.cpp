@@ -534,10 +534,11 @@ TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45De
   }
   EXPECT_EQ(onto_two, 1);
   expect_conformal_and_closed(r);
-  // measured at size 0.4: 18256 hexes, min 0.49992, mean 0.920 (0.496 before the hexes were
-  // smoothed after the sweeps; the foot not cut at the bore's thin end: 0.377 / 0.914; at size
-  // 0.35: 0.020 / 0.842)
-  EXPECT_GT(r.quality.min, 0.45);
+  // measured at size 0.4: 18256 hexes, min 0.547, mean 0.920 (0.496 before the hexes were
+  // smoothed after the sweeps, 0.49992 before the strip's ends' square corners, each split
+  // between two quads by the paving, were given to one; the foot not cut at the bore's thin end:
+  // 0.377 / 0.914; at size 0.35: 0.020 / 0.842)
+  EXPECT_GT(r.quality.min, 0.5);
   EXPECT_GT(r.quality.mean, 0.9);
 }
 
