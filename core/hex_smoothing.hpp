@@ -6,7 +6,7 @@
 // round it falls under what it was or under the threshold, whichever is lower. A sweep's
 // layers are placed column by column; this is what evens out a hex sheared between two columns
 // that its neighbours leave room for (i02o_m2's bore, swept onto the pocket's floor at 45
-// degrees: 0.496 -> 0.500).
+// degrees: 0.496 -> 0.551).
 #include <array>
 #include <vector>
 

@@ -2869,8 +2869,9 @@ void place_meshed_nodes(const TopoDS_Shape& solid, const VolumeMesh& vm, const s
 // volume, anywhere; on one planar surface, within its plane; where two planar surfaces at an
 // angle meet, along their line; elsewhere (on a curved surface, where coplanar surfaces meet, at
 // a vertex) not at all. `sides`: each surface's hex sides, both volumes' on a surface between two.
-// (A hex of `poor` with a side on the mesh's boundary that no surface holds keeps that side's
-// nodes where they are: without its surface, a node on its edge would seem to lie on one plane.)
+// (A side on the mesh's boundary that no surface holds, of a hex of `poor` or one beside it,
+// keeps its nodes where they are: without its surface, a node on its edge would seem to lie on
+// one plane.)
 std::vector<NodeFreedom> node_freedom(const Model::Impl& impl, const HexMesh& mesh, const std::map<int, std::vector<HexSide>>& sides,
                                       const std::vector<int>& poor) {
   std::map<int, std::optional<gp_Dir>> plane_normal;  // surface ID -> its plane's normal, none when curved
@@ -2895,12 +2896,18 @@ std::vector<NodeFreedom> node_freedom(const Model::Impl& impl, const HexMesh& me
     for (std::size_t h = 0; h < mesh.hexes.size(); ++h)
       for (int n : mesh.hexes[h])
         if (const auto it = hexes_at.find(n); it != hexes_at.end()) it->second.push_back(int(h));
-    for (int h : poor)
+    std::vector<int> near;  // the poor hexes and every other hex at a node of theirs
+    for (const auto& [node, list] : hexes_at) near.insert(near.end(), list.begin(), list.end());
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (int h : near)
       for (int side = 0; side < 6; ++side) {
         if (held[h] & (1 << side)) continue;
         const auto q = hex_side_nodes(mesh.hexes[h], side);
+        const auto at = hexes_at.find(q[0]);
+        if (at == hexes_at.end()) continue;  // (no node of a poor hex: none of these moves)
         bool shared = false;
-        for (int other : hexes_at[q[0]])
+        for (int other : at->second)
           if (other != h && std::all_of(q.begin(), q.end(), [&](int n) {
                 return std::find(mesh.hexes[other].begin(), mesh.hexes[other].end(), n) != mesh.hexes[other].end();
               }))
