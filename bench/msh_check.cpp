@@ -2,10 +2,14 @@
 // and evaluates the elements' Jacobians with its own shape functions; nothing of hexpen's is
 // linked. Prints one JSON object:
 //   {"hexes", "nodes", "other_elements", "coincident_nodes", "faces_used_more_than_twice",
-//    "boundary_faces", "boundary_edges_not_on_two", "sj_min", "sj_mean", "inverted"}
+//    "boundary_faces", "boundary_edges_not_on_two", "sj_min", "sj_mean", "inverted",
+//    "edge_ratio_min", "thin_hexes"}
 // where a hex's scaled Jacobian is the least, over its eight corners and its centre, of the
 // Jacobian's determinant over the product of its columns' lengths (Verdict's definition, which
-// hexpen's `--json` reports), and "inverted" counts hexes at or below zero.
+// hexpen's `--json` reports), and "inverted" counts hexes at or below zero. "edge_ratio_min" is
+// the least, over the hexes, of a hex's shortest edge over its longest, and "thin_hexes" counts
+// those under a hundredth: the scaled Jacobian does not see an edge's length, so a row of
+// hexes squeezed into a ribbon rates as well as cubes.
 // Exit status 0 when the file was read, 1 when not.
 #include <gmsh.h>
 
@@ -112,12 +116,29 @@ int main(int argc, char** argv) {
     }
     worst = std::min(worst, q), sum += q, inverted += q <= 0;
   }
+  // Each hex's shortest edge over its longest.
+  std::map<std::size_t, std::size_t> index;  // node tag -> its place in `coords`
+  for (std::size_t i = 0; i < tags.size(); ++i) index[tags[i]] = i;
+  constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double least_ratio = 1;
+  std::size_t thin = 0;
+  for (std::size_t h = 0; h < hexes.size(); ++h) {
+    double shortest = 1e300, longest = 0;
+    for (const auto& e : kEdges) {
+      const double* a = &coords[3 * index[nodes[8 * h + e[0]]]];
+      const double* b = &coords[3 * index[nodes[8 * h + e[1]]]];
+      const double l = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      shortest = std::min(shortest, l), longest = std::max(longest, l);
+    }
+    const double ratio = longest > 0 ? shortest / longest : 0;
+    least_ratio = std::min(least_ratio, ratio), thin += ratio < 0.01;
+  }
   std::printf(
       "{\"hexes\": %zu, \"nodes\": %zu, \"other_elements\": %zu, \"coincident_nodes\": %zu, "
       "\"faces_used_more_than_twice\": %zu, \"boundary_faces\": %zu, \"boundary_edges_not_on_two\": %zu, "
-      "\"sj_min\": %.6f, \"sj_mean\": %.6f, \"inverted\": %zu}\n",
+      "\"sj_min\": %.6f, \"sj_mean\": %.6f, \"inverted\": %zu, \"edge_ratio_min\": %.6f, \"thin_hexes\": %zu}\n",
       hexes.size(), tags.size(), other, coincident, over, boundary, open_edges, hexes.empty() ? 0.0 : worst,
-      hexes.empty() ? 0.0 : sum / double(hexes.size()), inverted);
+      hexes.empty() ? 0.0 : sum / double(hexes.size()), inverted, hexes.empty() ? 0.0 : least_ratio, thin);
   gmsh::finalize();
   return 0;
 }

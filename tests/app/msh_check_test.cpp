@@ -52,6 +52,23 @@ TEST(MshCheck, CountsCoincidentNodesOverusedFacesOpenEdgesAndInvertedHexes) {
   EXPECT_DOUBLE_EQ(c["sj_min"].get<double>(), -1);
 }
 
+TEST(MshCheck, CountsAHexWithAnEdgeUnderAHundredthOfItsLongestAsThin) {
+  // A box 1 x 1 x 0.005: a perfect scaled Jacobian, and an edge 0.005 of its longest.
+  const auto thin = std::filesystem::temp_directory_path() / "hexpen_msh_check_thin.msh";
+  std::ofstream(thin) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 8 1 8\n3 1 0 8\n1\n2\n3\n4\n5\n6\n7\n8\n"
+                         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 0.005\n1 0 0.005\n1 1 0.005\n0 1 0.005\n$EndNodes\n"
+                         "$Elements\n1 1 1 1\n3 1 5 1\n1 1 2 3 4 5 6 7 8\n$EndElements\n";
+  const auto c = check(thin.string());
+  EXPECT_DOUBLE_EQ(c["sj_min"].get<double>(), 1);
+  EXPECT_NEAR(c["edge_ratio_min"].get<double>(), 0.005, 1e-6);
+  EXPECT_EQ(c["thin_hexes"], 1);
+  // The unit cubes of the file with every fault are not thin.
+  const auto cubes = check(std::string(HEXPEN_SOURCE_DIR) + "/tests/app/fixtures/three_hexes_one_overlapping.msh");
+  EXPECT_EQ(cubes["thin_hexes"], 0);
+  EXPECT_DOUBLE_EQ(cubes["edge_ratio_min"].get<double>(), 1);
+  std::filesystem::remove(thin);
+}
+
 TEST(MshCheck, AFileGmshCannotReadFailsAndSaysSo) {
   const auto bad = std::filesystem::temp_directory_path() / "hexpen_msh_check_bad.msh";
   std::ofstream(bad) << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Nodes\n1 2\n";
