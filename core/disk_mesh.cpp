@@ -129,8 +129,7 @@ std::optional<QuadMesh> disk_face_mesh(const TopoDS_Face& face, double size, con
       best = std::move(m), best_quality = q;
   }
   if (!best) return std::nullopt;
-  std::vector<bool> fixed(best->nodes.size(), false);
-  for (const auto& seg : best->boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto fixed = boundary_nodes(*best);
   smooth_planar_quads(best->nodes, best->quads, fixed, normal);
   return best;
 }

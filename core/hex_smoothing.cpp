@@ -8,7 +8,7 @@
 namespace hexpen::core {
 
 int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, const std::vector<NodeFreedom>& freedom,
-                 double threshold, int passes) {
+                 double threshold, std::vector<double>& q, int passes) {
   std::vector<std::vector<int>> around(nodes.size());  // node -> the hexes using it
   for (std::size_t h = 0; h < hexes.size(); ++h)
     for (int k : hexes[h]) around[k].push_back(int(h));
@@ -17,8 +17,6 @@ int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, c
     for (int c = 0; c < 8; ++c) corners[c] = nodes[hexes[h][c]];
     return hex_scaled_jacobian(corners);
   };
-  std::vector<double> q(hexes.size());
-  for (std::size_t h = 0; h < hexes.size(); ++h) q[h] = quality(int(h));
   // The worst hex round node k, or -2 where a hex at or over the threshold would fall under it
   // (a node between a poor hex and good ones lifts the poor one only so far).
   auto worst_around = [&](int k) {

@@ -22,8 +22,10 @@ struct NodeFreedom {
 };
 
 // Moves nodes of hexes whose scaled Jacobian is under `threshold`, each within its freedom, for
-// up to `passes` passes (fewer when one moves none). Returns the number of moves made.
+// up to `passes` passes (fewer when one moves none). `quality`: each hex's scaled Jacobian
+// (hex_scaled_jacobian, core/hex_quality.hpp), kept current as nodes move. Returns the number of
+// moves made.
 int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, const std::vector<NodeFreedom>& freedom,
-                 double threshold, int passes = 8);
+                 double threshold, std::vector<double>& quality, int passes = 8);
 
 }  // namespace hexpen::core

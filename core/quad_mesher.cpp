@@ -200,6 +200,12 @@ std::vector<gp_Pnt> edge_points(const TopoDS_Edge& e, int intervals, const TopoD
   return pts;
 }
 
+std::vector<bool> boundary_nodes(const QuadMesh& m) {
+  std::vector<bool> on(m.nodes.size(), false);
+  for (const auto& seg : m.boundary) on[seg.a] = on[seg.b] = true;
+  return on;
+}
+
 std::vector<gp_Pnt> edge_nodes(const TopoDS_Edge& e, const Intervals& intervals, const TopoDS_Vertex& from) {
   const auto* placed = intervals.nodes(e);
   if (!placed || int(placed->size()) != intervals.of(e) + 1) return edge_points(e, intervals.of(e), from);

@@ -30,6 +30,10 @@ struct QuadMesh {
   bool subdivided = false;  // made at twice the size and split, see quad_mesh_face
 };
 
+// Whether each node of `m` lies on its boundary (an end of a boundary segment): the nodes a
+// smoothing keeps fixed.
+std::vector<bool> boundary_nodes(const QuadMesh& m);
+
 // Intervals of a straight run of `length` for target element size `size`: even (so any face's
 // boundary has an even count, which an all-quad mesh needs) and at least 2.
 int edge_intervals(double length, double size);

@@ -812,8 +812,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // A planar face's quads turned to `normal` and smoothed, its boundary nodes fixed.
 QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
   orient_planar_quads(m.nodes, m.quads, normal);
-  std::vector<bool> fixed(m.nodes.size(), false);
-  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto fixed = boundary_nodes(m);
   smooth_planar_quads(m.nodes, m.quads, fixed, normal);
   return m;
 }
@@ -824,8 +823,7 @@ QuadMesh smoothed_planar(QuadMesh m, const MeshPoint& normal) {
 // and beat a submapped one on its mean, with a worse worst: a strip at a 45-degree corner 0.70 ->
 // 0.60.)
 QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
-  std::vector<bool> fixed(m.nodes.size(), false);
-  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto fixed = boundary_nodes(m);
   const auto each = planar_quad_qualities(m.nodes, m.quads, normal);
   if (each.empty()) return m;
   const double before = *std::min_element(each.begin(), each.end());
@@ -1816,8 +1814,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   const bool ends_fresh = none_meshed(plan.sources) && none_meshed(plan.targets);
   SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
-  std::vector<bool> fixed(source.nodes.size(), false);
-  for (const auto& seg : source.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto fixed = boundary_nodes(source);
   // Onto a slanted plane, the hexes' corners at that end are the dropped quads' times the slant's
   // cosine. Where one falls under 0.5 so, the source's quads are smoothed again for their images
   // there too (i02o_m2's bore onto the pocket's floor at 45 degrees: 0.377 -> 0.496), unless
@@ -3169,8 +3166,8 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   std::vector<int> poor;
   for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h)
     if (r.scaled_jacobian[h] < kSmoothUnder) poor.push_back(int(h));
-  if (!poor.empty() && smooth_hexes(r.mesh.nodes, r.mesh.hexes, node_freedom(impl, r.mesh, sides, poor), kSmoothUnder) > 0) {
-    for (std::size_t h = 0; h < r.mesh.hexes.size(); ++h) r.scaled_jacobian[h] = hex_scaled_jacobian(r.mesh, int(h));
+  if (!poor.empty() &&
+      smooth_hexes(r.mesh.nodes, r.mesh.hexes, node_freedom(impl, r.mesh, sides, poor), kSmoothUnder, r.scaled_jacobian) > 0) {
     for (const auto& block : r.mesh.blocks) {
       std::vector<double> sj;
       for (int h : block.hexes) sj.push_back(r.scaled_jacobian[h]);

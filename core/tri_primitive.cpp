@@ -119,8 +119,7 @@ std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const I
   map_patch(part(side[2], 0, n0 - x), RO, QO, reversed(part(side[1], y, n1)), m);   // C
   const MeshPoint along{normal->X(), normal->Y(), normal->Z()};
   orient_planar_quads(m.nodes, m.quads, along);
-  std::vector<bool> fixed(m.nodes.size(), false);
-  for (const auto& seg : m.boundary) fixed[seg.a] = fixed[seg.b] = true;
+  const auto fixed = boundary_nodes(m);
   smooth_planar_quads(m.nodes, m.quads, fixed, along);
   return m;
 }

@@ -29,14 +29,28 @@ Block unit_block() {
   return b;
 }
 
-double worst(const Block& b) {
-  double m = 1;
-  for (std::size_t h = 0; h < b.hexes.size(); ++h) {
+// Each hex's scaled Jacobian, as smooth_hexes keeps them.
+std::vector<double> qualities(const Block& b) {
+  std::vector<double> q;
+  for (const auto& h : b.hexes) {
     std::array<MeshPoint, 8> c;
-    for (int i = 0; i < 8; ++i) c[i] = b.nodes[b.hexes[h][i]];
-    m = std::min(m, hex_scaled_jacobian(c));
+    for (int i = 0; i < 8; ++i) c[i] = b.nodes[h[i]];
+    q.push_back(hex_scaled_jacobian(c));
   }
-  return m;
+  return q;
+}
+
+double worst(const Block& b) {
+  const auto q = qualities(b);
+  return std::min(1.0, *std::min_element(q.begin(), q.end()));
+}
+
+// smooth_hexes on the block, its qualities from its nodes as they are.
+int smooth(Block& b, const std::vector<NodeFreedom>& freedom, double threshold) {
+  auto q = qualities(b);
+  const int moves = smooth_hexes(b.nodes, b.hexes, freedom, threshold, q);
+  EXPECT_EQ(q, qualities(b));  // kept current
+  return moves;
 }
 
 constexpr int kCentre = 13, kTopMiddle = 22;  // (1, 1, 1) and (1, 1, 2)
@@ -47,7 +61,7 @@ TEST(SmoothHexes, MovesAFreeNodeBackTowardsTheCentreAndNeverLowersTheWorst) {
   const double before = worst(b);
   std::vector<NodeFreedom> freedom(b.nodes.size());
   freedom[kCentre] = {3, {MeshPoint{1, 0, 0}, MeshPoint{0, 1, 0}, MeshPoint{0, 0, 1}}};
-  EXPECT_GT(smooth_hexes(b.nodes, b.hexes, freedom, 0.99), 0);
+  EXPECT_GT(smooth(b, freedom, 0.99), 0);
   EXPECT_GT(worst(b), before + 0.2);
   EXPECT_GT(worst(b), 0.99);
 }
@@ -56,7 +70,7 @@ TEST(SmoothHexes, ANodeThatMayNotMoveStays) {
   Block b = unit_block();
   b.nodes[kCentre] = {1.6, 1.5, 1.3};
   const auto before = b.nodes;
-  EXPECT_EQ(smooth_hexes(b.nodes, b.hexes, std::vector<NodeFreedom>(b.nodes.size()), 0.99), 0);
+  EXPECT_EQ(smooth(b, std::vector<NodeFreedom>(b.nodes.size()), 0.99), 0);
   EXPECT_EQ(b.nodes, before);
 }
 
@@ -67,7 +81,7 @@ TEST(SmoothHexes, ANodeOnAPlaneMovesOnlyWithinIt) {
   const double before = worst(b);
   std::vector<NodeFreedom> freedom(b.nodes.size());
   freedom[kTopMiddle] = {2, {MeshPoint{1, 0, 0}, MeshPoint{0, 1, 0}, MeshPoint{}}};
-  smooth_hexes(b.nodes, b.hexes, freedom, 0.99);
+  smooth(b, freedom, 0.99);
   EXPECT_DOUBLE_EQ(b.nodes[kTopMiddle][2], 2);
   EXPECT_GT(worst(b), before);
   EXPECT_NEAR(b.nodes[kTopMiddle][0], 1, 0.01);
@@ -85,7 +99,7 @@ TEST(SmoothHexes, NoEdgeGetsShorterThanHalfWhatItWas) {
   const double before = worst(b);
   std::vector<NodeFreedom> freedom(b.nodes.size());
   freedom[corner] = {1, {MeshPoint{0, 0, 1}, MeshPoint{}, MeshPoint{}}};
-  EXPECT_GT(smooth_hexes(b.nodes, b.hexes, freedom, 0.99), 0);
+  EXPECT_GT(smooth(b, freedom, 0.99), 0);
   EXPECT_GT(worst(b), before);
   EXPECT_NEAR(b.nodes[corner][2], 1.5, 0.01);
 }
@@ -97,7 +111,7 @@ TEST(SmoothHexes, HexesOverTheThresholdAreLeftAlone) {
   ASSERT_GT(worst(b), 0.5);
   std::vector<NodeFreedom> freedom(b.nodes.size());
   freedom[kCentre] = {3, {MeshPoint{1, 0, 0}, MeshPoint{0, 1, 0}, MeshPoint{0, 0, 1}}};
-  EXPECT_EQ(smooth_hexes(b.nodes, b.hexes, freedom, 0.5), 0);
+  EXPECT_EQ(smooth(b, freedom, 0.5), 0);
 }
 
 }  // namespace
