@@ -42,6 +42,23 @@ constexpr double kSquareEnough = 0.99;  // worst corner sine above which a node 
 // 0.787 -> 0.850, mal_vis 0.769 -> 0.846, the pump cover 0.764 -> 0.844) for a mean 0.002 lower
 // at most; lifting the worst everywhere (1) lowers the means by up to 0.012.
 constexpr double kLiftFirst = 0.85;
+// A quad's shortest edge over its longest, under which no move may make it thinner: kThinFloor, or
+// kThinShare of what it was before smoothing where that is less (a strip narrower than the size
+// is thin from the start, and squaring its corners thins it a little). The corner sines cannot
+// see a quad's length: smoothing squeezed rows of quads round i06o_m6's bores into ribbons of
+// square corners, their hexes rated 1 with an edge a thousandth of the others (bench/mesh_quality's
+// "thin" column: 945 such hexes, 0 with the floor; the hex-weighted mean 0.9564 -> 0.9562).
+constexpr double kThinFloor = 0.02, kThinShare = 0.5;
+
+double edge_ratio(const std::array<MeshPoint, 4>& q) {
+  double shortest = INFINITY, longest = 0;
+  for (int i = 0; i < 4; ++i) {
+    const auto &a = q[i], &b = q[(i + 1) % 4];
+    const double l = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
+    shortest = std::min(shortest, l), longest = std::max(longest, l);
+  }
+  return longest > 0 ? shortest / longest : 0;
+}
 
 // `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
 MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
@@ -131,8 +148,23 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   // where a move squares a quad's other corners, so a node beside a fair quad had nothing to
   // gain; the mean pulls all four corners square (with kLiftFirst, bench/mesh_quality's mean
   // over its 14 cases 0.9552 -> 0.9573, i01o_m1 0.948 -> 0.951 and its worst 0.523 -> 0.607).
+  // Each quad's edge_ratio, and whether it is turned over (those may pass through anything on
+  // their way back), as of the last accepted move.
+  std::vector<double> ratio(quads.size());
+  std::vector<char> turned(quads.size());
+  auto refresh = [&](int qi) {
+    const auto& q = quads[qi];
+    const std::array<MeshPoint, 4> corners{nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]};
+    ratio[qi] = edge_ratio(corners);
+    const auto sines = corner_sines(corners, n);
+    turned[qi] = *std::min_element(sines.begin(), sines.end()) <= 0;
+  };
+  for (int qi = 0; qi < int(quads.size()); ++qi) refresh(qi);
+  std::vector<double> floor_of(quads.size());
+  for (int qi = 0; qi < int(quads.size()); ++qi) floor_of[qi] = std::min(kThinFloor, kThinShare * ratio[qi]);
   struct Score {
     double worst, sum;
+    bool thinned = false;  // some quad around is made thinner than it was, and under its floor
   };
   // Scoring stops at the first quad whose least sine falls under `floor` (the place cannot be
   // better then), leaving the worst under it.
@@ -151,6 +183,13 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       }
       s.worst = std::min(s.worst, least);
       if (least < floor) break;
+      if (!turned[qi]) {
+        const double r = edge_ratio(corners);
+        if (r < floor_of[qi] && r < ratio[qi] - 1e-12) {
+          s.thinned = true;
+          break;
+        }
+      }
       s.sum += (least + mean) / 2;
     }
     return s;
@@ -167,8 +206,10 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   // from the same places the search finds the same place, so skipping it changes nothing.
   std::vector<char> stale(nodes.size(), 1);
   auto moved_at = [&](int i) {
-    for (int qi : around[i])
+    for (int qi : around[i]) {
       for (int j : quads[qi]) stale[j] = 1;
+      refresh(qi);
+    }
   };
   for (int pass = 0; pass < passes; ++pass) {
     int moved = 0;
@@ -195,7 +236,7 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       // A place is better, never lowering the worst quad around the node, when it lifts that
       // quad while it is under kLiftFirst, else when it raises their quality together.
       auto better = [&](const Score& a, const Score& b) {
-        if (a.worst < worst_before) return false;
+        if (a.worst < worst_before || a.thinned) return false;
         if (b.worst < lift_first && std::abs(a.worst - b.worst) > 1e-12) return a.worst > b.worst;
         return a.sum > b.sum + 1e-12;
       };

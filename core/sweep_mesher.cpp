@@ -848,8 +848,13 @@ QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
 // then whose mean is, is kept; and where its worst quads are at corners the paving split
 // between two, with those corners undivided if that lifts its worst (i02o_m2's strip: 0.706 ->
 // 0.822, its hexes 0.49992 -> 0.547).
+// With `ring_first` (a tapered sweep's source), the ring round a single hole is kept whenever its
+// worst quad passes 0.5: its rows stay rows as the sweep moves the hole's wall, where the
+// blended moves of a paved mesh's inner nodes tangle them (a hole widening to twice its radius
+// through a slab, as i02o_m2's countersink: 0.618 swept from the ring, 0.179 and 0.366 from the
+// paved meshes, which the face alone rates better).
 QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, const std::string& name,
-                          const MeshPoint& normal, bool rings) {
+                          const MeshPoint& normal, bool rings, bool ring_first = false) {
   auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
   auto grid = structured_face_mesh(face, intervals);
   if (grid && submap_sides(face)) return smoothed(std::move(*grid));
@@ -916,6 +921,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
       // Gmsh failed on it: the first stands.
     }
   }
+  if (ring_first && ring && ring->second.min >= 0.5) return with_corners_undivided(std::move(ring->first), normal);
   if (submap) candidates.push_back(std::move(*submap));
   if (auto m = tri_primitive_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*m)));
   for (auto* c : {&ring, &disk})
@@ -1187,7 +1193,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     else if (at != meshed.end())
       out.mesh = reused_mesh(at->second, source, -up);
     else
-      out.mesh = planar_face_mesh(source, intervals, name, normal, rings);
+      out.mesh = planar_face_mesh(source, intervals, name, normal, rings, plan.tapered);
     orient_planar_quads(out.mesh.nodes, out.mesh.quads, normal);
     out.source_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, source));
     out.target_surface.assign(out.mesh.quads.size(), ids.id(EntityKind::Surface, target));

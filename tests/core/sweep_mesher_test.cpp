@@ -124,6 +124,23 @@ void expect_conformal_and_closed(const MeshResult& r) {
   for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
 }
 
+// The least, over the hexes, of a hex's shortest edge over its longest (as bench/msh_check's
+// "edge_ratio_min"): the scaled Jacobian rates a 1 x 1 x 0.001 box 1.
+double least_edge_ratio(const HexMesh& mesh) {
+  constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double least = 1;
+  for (const auto& h : mesh.hexes) {
+    double shortest = INFINITY, longest = 0;
+    for (const auto& e : kEdges) {
+      const auto &a = mesh.nodes[h[e[0]]], &b = mesh.nodes[h[e[1]]];
+      const double l = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
+      shortest = std::min(shortest, l), longest = std::max(longest, l);
+    }
+    least = std::min(least, shortest / longest);
+  }
+  return least;
+}
+
 // `model` meshed at `size`: `volumes` volumes, each swept or mapped, meeting conformally in a
 // closed mesh.
 MeshResult all_swept(const Model& model, double size, std::size_t volumes) {
@@ -509,9 +526,12 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   ASSERT_EQ(r.volumes.size(), 9u);
   for (const auto& v : r.volumes) ASSERT_TRUE(v.verdict.sweepable) << v.verdict.reason;
   expect_conformal_and_closed(r);
-  // measured at size 3: 11624 hexes, min 0.340, mean 0.962; at 2 (bench/mesh_quality) 0.340, 0.957
+  // measured at size 3: 11624 hexes, min 0.340, mean 0.962; at 2 (bench/mesh_quality) 0.340, 0.958
   EXPECT_GT(r.quality.min, 0.25);
   EXPECT_GT(r.quality.mean, 0.94);
+  // No ribbons: the face smoothing, by corner sines alone, squeezed rows of quads round the feet's
+  // bores to a least edge ratio of 0.0035 (68 hexes under 0.01); with its floor, 0.020.
+  EXPECT_GT(least_edge_ratio(r.mesh), 0.01);
 }
 
 TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45Degrees) {
