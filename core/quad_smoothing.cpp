@@ -8,13 +8,18 @@ namespace hexpen::core {
 namespace {
 
 // The sines of the quad's corner angles about `n` (corner i between its edges to corners i - 1 and
-// i + 1), negative where a corner turns the wrong way, 0 where one of its edges has no length.
-std::array<double, 4> corner_sines(const std::array<MeshPoint, 4>& q, const MeshPoint& n) {
+// i + 1), negative where a corner turns the wrong way, 0 where one of its edges has no length;
+// and, given `edge_ratio`, its shortest edge over its longest there.
+std::array<double, 4> corner_sines(const std::array<MeshPoint, 4>& q, const MeshPoint& n, double* edge_ratio = nullptr) {
   // Edge i runs from corner i to corner i + 1; corner i's sine is edge i-1 reversed across edge i.
   double e[4][3], length[4];
   for (int i = 0; i < 4; ++i) {
     for (int c = 0; c < 3; ++c) e[i][c] = q[(i + 1) % 4][c] - q[i][c];
     length[i] = std::sqrt(e[i][0] * e[i][0] + e[i][1] * e[i][1] + e[i][2] * e[i][2]);
+  }
+  if (edge_ratio) {
+    const auto [shortest, longest] = std::minmax({length[0], length[1], length[2], length[3]});
+    *edge_ratio = longest > 0 ? shortest / longest : 0;
   }
   std::array<double, 4> sines{};
   for (int i = 0; i < 4; ++i) {
@@ -49,16 +54,6 @@ constexpr double kLiftFirst = 0.85;
 // square corners, their hexes rated 1 with an edge a thousandth of the others (bench/mesh_quality's
 // "thin" column: 945 such hexes, 0 with the floor; the hex-weighted mean 0.9564 -> 0.9562).
 constexpr double kThinFloor = 0.02, kThinShare = 0.5;
-
-double edge_ratio(const std::array<MeshPoint, 4>& q) {
-  double shortest = INFINITY, longest = 0;
-  for (int i = 0; i < 4; ++i) {
-    const auto &a = q[i], &b = q[(i + 1) % 4];
-    const double l = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) + (b[2] - a[2]) * (b[2] - a[2]));
-    shortest = std::min(shortest, l), longest = std::max(longest, l);
-  }
-  return longest > 0 ? shortest / longest : 0;
-}
 
 // `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
 MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
@@ -148,15 +143,14 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
   // where a move squares a quad's other corners, so a node beside a fair quad had nothing to
   // gain; the mean pulls all four corners square (with kLiftFirst, bench/mesh_quality's mean
   // over its 14 cases 0.9552 -> 0.9573, i01o_m1 0.948 -> 0.951 and its worst 0.523 -> 0.607).
-  // Each quad's edge_ratio, and whether it is turned over (those may pass through anything on
+  // Each quad's shortest edge over its longest, and whether it is turned over (those may pass through anything on
   // their way back), as of the last accepted move.
   std::vector<double> ratio(quads.size());
   std::vector<char> turned(quads.size());
   auto refresh = [&](int qi) {
     const auto& q = quads[qi];
     const std::array<MeshPoint, 4> corners{nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]};
-    ratio[qi] = edge_ratio(corners);
-    const auto sines = corner_sines(corners, n);
+    const auto sines = corner_sines(corners, n, &ratio[qi]);
     turned[qi] = *std::min_element(sines.begin(), sines.end()) <= 0;
   };
   for (int qi = 0; qi < int(quads.size()); ++qi) refresh(qi);
@@ -173,7 +167,8 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
     for (int qi : around[node]) {
       const auto& q = quads[qi];
       const std::array<MeshPoint, 4> corners{nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]};
-      const auto sines = corner_sines(corners, n);
+      double r = 0;  // shortest edge over longest
+      const auto sines = corner_sines(corners, n, &r);
       double least = std::min(1.0, *std::min_element(sines.begin(), sines.end()));
       double mean = (sines[0] + sines[1] + sines[2] + sines[3]) / 4;
       if (dropped) {
@@ -183,12 +178,9 @@ int smooth_planar_quads(std::vector<MeshPoint>& nodes, const std::vector<std::ar
       }
       s.worst = std::min(s.worst, least);
       if (least < floor) break;
-      if (!turned[qi]) {
-        const double r = edge_ratio(corners);
-        if (r < floor_of[qi] && r < ratio[qi] - 1e-12) {
-          s.thinned = true;
-          break;
-        }
+      if (!turned[qi] && r < floor_of[qi] && r < ratio[qi] - 1e-12) {
+        s.thinned = true;
+        break;
       }
       s.sum += (least + mean) / 2;
     }
