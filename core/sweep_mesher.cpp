@@ -710,33 +710,56 @@ std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& sol
   return back;
 }
 
-// A structured grid on a planar face of four edges whose opposite edges have equal intervals
-// (transfinite interpolation of the boundary), or nothing.
+// A structured grid on a planar face of four sides whose opposite sides have equal intervals
+// (transfinite interpolation of the boundary), or nothing. A side is an edge, or edges joined
+// where the outline runs on within kFlatTurn (a neighbour's vertex imprinted on it: a strip at
+// 45 degrees split on one side, its other side given as many intervals and the split side's
+// nodes, maps in parallelograms; paved, 0.016).
 std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
   TopTools_IndexedMapOfShape wires;
   TopExp::MapShapes(face, TopAbs_WIRE, wires);
   if (wires.Extent() != 1 || !planar_outward_normal(face)) return std::nullopt;
-  std::vector<TopoDS_Edge> edges;
-  std::vector<TopoDS_Vertex> starts;
+  // The outline's nodes round the wire, each segment's edge, and where each edge starts.
+  std::vector<gp_Pnt> outline;
+  std::vector<TopoDS_Edge> segment_edge;
+  std::vector<int> joints;
   for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {
-    edges.push_back(w.Current());
-    starts.push_back(w.CurrentVertex());
+    const auto points = edge_nodes(w.Current(), intervals, w.CurrentVertex());
+    if (points.size() < 2) return std::nullopt;
+    joints.push_back(int(outline.size()));
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) outline.push_back(points[i]), segment_edge.push_back(w.Current());
   }
-  if (edges.size() != 4) return std::nullopt;
-  std::array<int, 4> n;
-  std::array<std::vector<gp_Pnt>, 4> side;
-  for (int i = 0; i < 4; ++i) {
-    n[i] = intervals.of(edges[i]);
-    side[i] = edge_nodes(edges[i], intervals, starts[i]);
-    if (side[i].empty()) return std::nullopt;
+  const int count = int(outline.size());
+  std::vector<int> corners;
+  if (joints.size() == 4) {
+    corners = joints;
+  } else {
+    auto direction = [&](int from, int to) {
+      const gp_Vec v(outline[from], outline[to]);
+      return v.Magnitude() > 0 ? v.Normalized() : v;
+    };
+    for (int j : joints)
+      if (direction((j + count - 1) % count, j).Dot(direction(j, (j + 1) % count)) <= std::cos(kFlatTurn)) corners.push_back(j);
+    // Straight edges only: the pump cover's quarter section, its arcs joined at flat vertices,
+    // mapped with the nodes along its sides spaced unlike each other's (0.844 / 0.943 -> 0.586 /
+    // 0.822, 100 hexes under a hundredth in edge ratio).
+    for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More() && corners.size() == 4; ex.Next())
+      if (BRepAdaptor_Curve(TopoDS::Edge(ex.Current())).GetType() != GeomAbs_Line) corners.clear();
   }
-  if (n[0] != n[2] || n[1] != n[3]) return std::nullopt;
-  const int ni = n[0], nj = n[1];
+  if (corners.size() != 4) return std::nullopt;
+  std::array<std::vector<int>, 4> side;  // outline indices along each side, corner to corner
+  for (int k = 0; k < 4; ++k)
+    for (int i = corners[k];; i = (i + 1) % count) {
+      side[k].push_back(i);
+      if (i == corners[(k + 1) % 4]) break;
+    }
+  const int ni = int(side[0].size()) - 1, nj = int(side[1].size()) - 1;
+  if (int(side[2].size()) - 1 != ni || int(side[3].size()) - 1 != nj) return std::nullopt;
   // Sides in grid terms: bottom = side 0 (i), right = side 1 (j), top = side 2 reversed, left = side 3 reversed.
-  auto bottom = [&](int i) { return side[0][i].XYZ(); };
-  auto right = [&](int j) { return side[1][j].XYZ(); };
-  auto top = [&](int i) { return side[2][ni - i].XYZ(); };
-  auto left = [&](int j) { return side[3][nj - j].XYZ(); };
+  auto bottom = [&](int i) { return outline[side[0][i]].XYZ(); };
+  auto right = [&](int j) { return outline[side[1][j]].XYZ(); };
+  auto top = [&](int i) { return outline[side[2][ni - i]].XYZ(); };
+  auto left = [&](int j) { return outline[side[3][nj - j]].XYZ(); };
   QuadMesh m;
   auto at = [&](int i, int j) { return j * (ni + 1) + i; };
   for (int j = 0; j <= nj; ++j)
@@ -751,10 +774,12 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
     }
   for (int j = 0; j < nj; ++j)
     for (int i = 0; i < ni; ++i) m.quads.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
-  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i, 0), at(i + 1, 0), edges[0]});
-  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(ni, j), at(ni, j + 1), edges[1]});
-  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i + 1, nj), at(i, nj), edges[2]});
-  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(0, j + 1), at(0, j), edges[3]});
+  // Each boundary segment with the edge of the outline's segment it is (side k's segment from
+  // its node s to s + 1).
+  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i, 0), at(i + 1, 0), segment_edge[side[0][i]]});
+  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(ni, j), at(ni, j + 1), segment_edge[side[1][j]]});
+  for (int i = 0; i < ni; ++i) m.boundary.push_back({at(i + 1, nj), at(i, nj), segment_edge[side[2][ni - i - 1]]});
+  for (int j = 0; j < nj; ++j) m.boundary.push_back({at(0, j + 1), at(0, j), segment_edge[side[3][nj - j - 1]]});
   return m;
 }
 
@@ -2563,6 +2588,33 @@ std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const To
 // turn's inner arc), and a source face that submaps as many each way as the opposite way.
 // (A curved target's sides are made equal too, for when one bounds a neighbour.) Many-to-one
 // sweeps split their source by the targets' outlines, whose parts keep their own counts.
+// A face's straight edges along its longest one (or along `along`), by the line they lie on
+// (each line's foot on the plane square to them through the origin): a strip's two long sides,
+// each perhaps split.
+std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance, const gp_XYZ* along = nullptr) {
+  std::vector<TopoDS_Edge> lines;
+  TopoDS_Edge longest;
+  double most = 0;
+  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
+    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
+    if (BRep_Tool::Degenerated(e) || BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) continue;
+    lines.push_back(e);
+    if (const double l = BRep_Tool::Pnt(TopExp::FirstVertex(e)).Distance(BRep_Tool::Pnt(TopExp::LastVertex(e))); l > most) most = l, longest = e;
+  }
+  std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;
+  if (lines.empty()) return sides;
+  const gp_XYZ d = along ? *along : gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(longest)), BRep_Tool::Pnt(TopExp::LastVertex(longest))).Normalized().XYZ();
+  for (const auto& e : lines) {
+    const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
+    const gp_XYZ foot = a - d * a.Dot(d);
+    if ((b - d * b.Dot(d) - foot).Modulus() > tolerance) continue;  // not along the longest
+    auto at = std::find_if(sides.begin(), sides.end(), [&](const auto& s) { return (s.first - foot).Modulus() <= tolerance; });
+    if (at == sides.end()) at = sides.insert(sides.end(), {foot, {}});
+    if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
+  }
+  return sides;
+}
+
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
   std::vector<std::tuple<TopoDS_Edge, std::vector<TopoDS_Edge>, double>> split_edges;  // their edges along more than one piece (and the tolerance)
@@ -2659,6 +2711,17 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
           constraints.push_back({levels->first, levels->second});
     }
   }
+  // Any face narrower than the size: its two long sides as many intervals, so that each can take
+  // the other's nodes (place_carried_nodes) and the face meshes in one row.
+  {
+    std::unordered_set<const TopoDS_TShape*> seen;
+    for (const auto& v : impl.volumes)
+      for (TopExp_Explorer fx(v.solid, TopAbs_FACE); fx.More(); fx.Next()) {
+        if (!seen.insert(fx.Current().TShape().get()).second) continue;
+        const auto sides = long_sides(TopoDS::Face(fx.Current()), 10 * level_tolerance(v.solid));
+        if (sides.size() == 2 && (sides[1].first - sides[0].first).Modulus() < size) constraints.push_back({sides[0].second, sides[1].second});
+      }
+  }
   Intervals intervals(size);
   unmet = assign_intervals(intervals, constraints);
   // An edge along several pieces has their nodes, not its own even ones: the sweep's columns
@@ -2671,33 +2734,6 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   }
 
   return intervals;
-}
-
-// A face's straight edges along its longest one (or along `along`), by the line they lie on
-// (each line's foot on the plane square to them through the origin): a strip's two long sides,
-// each perhaps split.
-std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance, const gp_XYZ* along = nullptr) {
-  std::vector<TopoDS_Edge> lines;
-  TopoDS_Edge longest;
-  double most = 0;
-  for (TopExp_Explorer ex(face, TopAbs_EDGE); ex.More(); ex.Next()) {
-    const TopoDS_Edge e = TopoDS::Edge(ex.Current());
-    if (BRep_Tool::Degenerated(e) || BRepAdaptor_Curve(e).GetType() != GeomAbs_Line) continue;
-    lines.push_back(e);
-    if (const double l = BRep_Tool::Pnt(TopExp::FirstVertex(e)).Distance(BRep_Tool::Pnt(TopExp::LastVertex(e))); l > most) most = l, longest = e;
-  }
-  std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> sides;
-  if (lines.empty()) return sides;
-  const gp_XYZ d = along ? *along : gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(longest)), BRep_Tool::Pnt(TopExp::LastVertex(longest))).Normalized().XYZ();
-  for (const auto& e : lines) {
-    const gp_XYZ a = BRep_Tool::Pnt(TopExp::FirstVertex(e)).XYZ(), b = BRep_Tool::Pnt(TopExp::LastVertex(e)).XYZ();
-    const gp_XYZ foot = a - d * a.Dot(d);
-    if ((b - d * b.Dot(d) - foot).Modulus() > tolerance) continue;  // not along the longest
-    auto at = std::find_if(sides.begin(), sides.end(), [&](const auto& s) { return (s.first - foot).Modulus() <= tolerance; });
-    if (at == sides.end()) at = sides.insert(sides.end(), {foot, {}});
-    if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
-  }
-  return sides;
 }
 
 // Where the spacing of `nodes` (in order along a curve) changes: the nodes between two segments
@@ -2736,7 +2772,8 @@ bool spacing_changes_within(const std::vector<gp_Pnt>& before, const std::vector
 // surfaces). So do any face's two long sides where it is narrower than the size: a slab thinner
 // than the size, one face split by a neighbour's cut, the other not, would shear its hexes from
 // the split side's nodes to the other's evenly spaced ones (seed 3 trial 48, a slab 0.03 thick
-// at size 0.25: 0.225); the other side takes them, and the volume beyond it spreads the
+// at size 0.25: 0.225); the other side takes them, at the same shares of its length (the
+// interval assignment gives the two sides as many), and the volume beyond it spreads the
 // difference over its own height. Repeated while it places more: a placed edge
 // carries its nodes across the next sweep's faces. An edge keeps the nodes carried onto it
 // unless later ones keep every change of their spacing and add more (the demo's block cut thin
@@ -2770,10 +2807,41 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     }
     return placed_any;
   };
-  // Two parallel sides (long_sides): each one's nodes onto the other, moved across.
+  // Two parallel sides (long_sides): each one's nodes onto the other at the same shares of its
+  // length (moved straight across where their ends are square: a strip whose ends are at 45
+  // degrees to it has its sides' ends apart along it, and no node moved across lands on the
+  // other's end).
   auto carry_between = [&](const std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>>& sides) {
-    const bool one = carry(sides[0].second, gp_Vec(sides[1].first - sides[0].first), sides[1].second);
-    const bool other = carry(sides[1].second, gp_Vec(sides[0].first - sides[1].first), sides[0].second);
+    const TopoDS_Edge& e = sides[0].second.front();
+    const gp_XYZ d = gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(e)), BRep_Tool::Pnt(TopExp::LastVertex(e))).Normalized().XYZ();
+    auto extent = [&](const std::vector<TopoDS_Edge>& edges) {  // the side's least and greatest reach along d
+      std::pair<double, double> r{INFINITY, -INFINITY};
+      for (const auto& x : edges)
+        for (const TopoDS_Vertex& v : {TopExp::FirstVertex(x), TopExp::LastVertex(x)}) {
+          const double a = BRep_Tool::Pnt(v).XYZ().Dot(d);
+          r = {std::min(r.first, a), std::max(r.second, a)};
+        }
+      return r;
+    };
+    auto onto = [&](const auto& from, const auto& to) {
+      const auto [a0, a1] = extent(from.second);
+      const auto [b0, b1] = extent(to.second);
+      std::vector<gp_Pnt> carried;
+      for (const auto& x : from.second)
+        for (const auto& p : edge_nodes(x, intervals, TopExp::FirstVertex(x))) {
+          const double share = (p.XYZ().Dot(d) - a0) / (a1 - a0);
+          const gp_Pnt q(to.first + d * (b0 + share * (b1 - b0)));
+          if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
+        }
+      bool placed_any = false;
+      for (const auto& x : to.second) {
+        auto nodes = points_along(x, carried, tolerance);
+        if (int(nodes.size()) == intervals.of(x) + 1) placed_any |= place_if_newer(x, std::move(nodes));
+      }
+      return placed_any;
+    };
+    const bool one = onto(sides[0], sides[1]);
+    const bool other = onto(sides[1], sides[0]);
     return one || other;
   };
   for (int pass = 0; pass < 4; ++pass) {

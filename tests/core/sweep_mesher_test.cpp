@@ -1681,6 +1681,26 @@ TEST(SweepMesher, AStripThinnerThanTheSizeHasItsSplitSidesNodesOnItsOtherSide) {
   EXPECT_GT(all_swept(cut, 0.25, 4).quality.min, 0.9);
 }
 
+TEST(SweepMesher, AStripAt45DegreesSplitOnOneSideMapsInParallelograms) {
+  // A 4 x 3 x 2 brick cut along z at x + y = 1.05 and 1.04: a strip 0.007 wide at 45 degrees, its
+  // ends square to x and y. The part beyond it is cut at x = 1.2, which splits the strip's side
+  // there and not its other side. The strip's sides now take as many intervals and the split
+  // side's nodes, and it maps in one band of parallelograms (0.707). Before, its sides had 10
+  // and 8 and it was paved: a quad lay along it with two corners inside it, 0.016.
+  Session s;
+  s.execute("brick x 4 y 3 z 2");
+  s.execute("webcut volume all with plane normal 0.707107 0.707107 0 point 0 1.05 0");
+  s.execute("webcut volume all with plane normal 0.707107 0.707107 0 point 0.42 0.62 0");
+  int beyond = 0;
+  for (const auto& v : s.model().volumes())
+    if (v.centroid[0] + v.centroid[1] > 1.05) beyond = v.id;
+  ASSERT_GT(beyond, 0);
+  cut_and_merge(s, {"webcut volume " + std::to_string(beyond) + " with plane xplane offset 1.2"});
+  const auto r = all_swept(s.model(), 0.25, 4);
+  std::printf("strip at 45 degrees: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.7);
+}
+
 TEST(SweepMesher, ASplitSourcesOutlineNodesTakeTheirOwnSidesShares) {
   // A 4 x 3 x 2 brick cut at y = 0.25, x = 0.47 and 0.28 (front and back), z = -0.37 throughout,
   // one back block at z = -0.23 and another at z = -0.42. The lower back block beyond x = 0.28
