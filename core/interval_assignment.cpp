@@ -129,7 +129,8 @@ std::optional<std::vector<int>> meet(const Problem& p, const std::vector<int>& u
 // from its own rule, as a share of the rule, least. A constraint that cannot be met takes a
 // slack, each interval of it costing more than any count's distance from its rule, so that as
 // many as can be met are. Counts for every curve (the others at their rule) and how many
-// constraints took slack; nothing when GLPK finds no integer solution in its time.
+// constraints took slack; nothing when GLPK finds no integer solution in its time (the best it
+// found when its time runs out otherwise).
 std::optional<std::pair<std::vector<int>, int>> solve(const Problem& p, const std::vector<int>& use) {
   std::vector<int> counts(p.curves.size());
   for (std::size_t k = 0; k < counts.size(); ++k) counts[k] = p.curves[k].rule;
@@ -190,7 +191,8 @@ std::optional<std::pair<std::vector<int>, int>> solve(const Problem& p, const st
   parm.presolve = GLP_ON;
   parm.msg_lev = GLP_MSG_OFF;
   parm.tm_lim = 10000;  // ms
-  if (glp_intopt(lp.get(), &parm) != 0) return std::nullopt;
+  // Out of time, the best integer solution found so far (if any: the status says) still holds.
+  if (const int ret = glp_intopt(lp.get(), &parm); ret != 0 && ret != GLP_ETMLIM) return std::nullopt;
   if (const int status = glp_mip_status(lp.get()); status != GLP_OPT && status != GLP_FEAS) return std::nullopt;
   for (const auto& [k, col] : column) counts[k] = 2 * int(std::lround(glp_mip_col_val(lp.get(), col)));
   int unmet = 0;
