@@ -2582,12 +2582,6 @@ std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const To
   return levels;
 }
 
-// The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
-// sides as many intervals as one another; for a sweep from one face to one, each linking face
-// as many along its target edges as along its source edges (a tapered sweep's smaller end, a
-// turn's inner arc), and a source face that submaps as many each way as the opposite way.
-// (A curved target's sides are made equal too, for when one bounds a neighbour.) Many-to-one
-// sweeps split their source by the targets' outlines, whose parts keep their own counts.
 // A face's straight edges along its longest one (or along `along`), by the line they lie on
 // (each line's foot on the plane square to them through the origin): a strip's two long sides,
 // each perhaps split.
@@ -2615,6 +2609,12 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
   return sides;
 }
 
+// The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
+// sides as many intervals as one another; for a sweep from one face to one, each linking face
+// as many along its target edges as along its source edges (a tapered sweep's smaller end, a
+// turn's inner arc), a source face that submaps as many each way as the opposite way, and any
+// face narrower than the size as many on its two long sides. (A curved target's sides are made equal too, for when one bounds a neighbour.) Many-to-one
+// sweeps split their source by the targets' outlines, whose parts keep their own counts.
 Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>& plans, double size, int& unmet) {
   std::vector<EqualIntervals> constraints;
   std::vector<std::tuple<TopoDS_Edge, std::vector<TopoDS_Edge>, double>> split_edges;  // their edges along more than one piece (and the tolerance)
