@@ -8,6 +8,7 @@
 
 #include "app/cli.hpp"
 #include "core/cad_io.hpp"
+#include "core/hex_quality.hpp"
 #include "core/mesh_export.hpp"
 #include "core/session.hpp"
 #include "core/sweep_mesher.hpp"
@@ -52,11 +53,13 @@ void mesh(const MeshCommandOptions& opt) {
     if (!v.verdict.sweepable) unmeshed.push_back({{"id", v.verdict.volume_id}, {"reason", v.verdict.reason}});
   }
   const auto& q = r.quality;
+  const auto edges = core::summarise_edge_ratios(r.mesh);
   if (opt.json) {
     std::cout << nlohmann::json{{"hexes", r.mesh.hexes.size()}, {"nodes", r.mesh.nodes.size()}, {"size", r.size},
                                 {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min}, {"sj_mean", q.mean},
                                 {"sj_below_0_2", q.below_0_2}, {"sj_below_0_5", q.below_0_5},
-                                {"sj_histogram", q.histogram}, {"nonconformal_surfaces", r.nonconformal_surfaces},
+                                {"sj_histogram", q.histogram}, {"edge_ratio_min", edges.min}, {"thin_hexes", edges.thin},
+                                {"nonconformal_surfaces", r.nonconformal_surfaces},
                                 {"nonconformal_surface_ids", r.nonconformal_surface_ids}, {"open_edges", r.open_edges},
                                 {"unmet_interval_constraints", r.unmet_interval_constraints}, {"out", opt.out},
                                 {"seconds", seconds}}
@@ -68,7 +71,8 @@ void mesh(const MeshCommandOptions& opt) {
                 << v.sj_min << " mean " << v.sj_mean << (v.verdict.sweepable ? "" : "\t" + v.verdict.reason) << "\n";
     std::cout << r.mesh.hexes.size() << " hexes, " << r.mesh.nodes.size() << " nodes, size " << r.size
               << ", scaled Jacobian min " << q.min << " mean " << q.mean << ", below 0.2: " << q.below_0_2
-              << ", below 0.5: " << q.below_0_5 << ", nonconformal surfaces " << r.nonconformal_surfaces
+              << ", below 0.5: " << q.below_0_5 << ", least edge ratio " << edges.min << " (" << edges.thin
+              << " thin), nonconformal surfaces " << r.nonconformal_surfaces
               << ", open edges " << r.open_edges << ", unmet interval constraints " << r.unmet_interval_constraints << ", "
               << seconds << " s -> " << opt.out << "\n";
   }

@@ -70,4 +70,25 @@ QualitySummary summarise_quality(const std::vector<double>& sj) {
   return q;
 }
 
+double hex_edge_ratio(const std::array<MeshPoint, 8>& p) {
+  constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  double shortest = INFINITY, longest = 0;
+  for (const auto& e : kEdges) {
+    const double l = norm(sub(p[e[1]], p[e[0]]));
+    shortest = std::min(shortest, l), longest = std::max(longest, l);
+  }
+  return longest > 0 ? shortest / longest : 0;
+}
+
+EdgeRatioSummary summarise_edge_ratios(const HexMesh& mesh) {
+  EdgeRatioSummary s;
+  for (const auto& h : mesh.hexes) {
+    std::array<MeshPoint, 8> corners;
+    for (int i = 0; i < 8; ++i) corners[i] = mesh.nodes[h[i]];
+    const double r = hex_edge_ratio(corners);
+    s.min = std::min(s.min, r), s.thin += r < kThinEdgeRatio;
+  }
+  return s;
+}
+
 }  // namespace hexpen::core

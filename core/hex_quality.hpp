@@ -21,4 +21,18 @@ struct QualitySummary {
 
 QualitySummary summarise_quality(const std::vector<double>& scaled_jacobians);
 
+// A hex's shortest edge over its longest (of its 12): what the scaled Jacobian does not see (a
+// box 1 x 1 x 0.005 rates 1 and is no use to an FE solver); 0 when every edge vanishes.
+double hex_edge_ratio(const std::array<MeshPoint, 8>& corners);
+
+// A hex is thin when its edge ratio is under this (as bench/msh_check counts them).
+constexpr double kThinEdgeRatio = 0.01;
+
+struct EdgeRatioSummary {
+  double min = 1;          // the least edge ratio, 1 for no hexes
+  std::size_t thin = 0;    // hexes under kThinEdgeRatio
+};
+
+EdgeRatioSummary summarise_edge_ratios(const HexMesh& mesh);
+
 }  // namespace hexpen::core

@@ -241,6 +241,9 @@ TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"hexes", "nodes", "volumes", "sj_min", "sj_mean", "sj_below_0_2", "sj_below_0_5", "seconds"})
     EXPECT_TRUE(j.contains(key)) << key;
+  // And what the scaled Jacobian does not see: the least edge ratio, and no hex under 0.01.
+  EXPECT_GT(j["edge_ratio_min"].get<double>(), 0.01);
+  EXPECT_EQ(j["thin_hexes"], 0);
   EXPECT_EQ(j["volumes"].size(), 2u);
   int binned = 0;
   for (const auto& v : j["volumes"]) {

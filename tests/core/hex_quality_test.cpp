@@ -49,5 +49,24 @@ TEST(QualitySummary, GivesMinMeanSharesAndHistogram) {
   EXPECT_EQ(summarise_quality({}).hexes, 0u);
 }
 
+TEST(HexEdgeRatio, IsTheShortestEdgeOverTheLongest) {
+  EXPECT_DOUBLE_EQ(hex_edge_ratio(unit_cube()), 1);
+  auto slab = unit_cube();
+  for (auto& p : slab) p[2] *= 0.005;  // 1 x 1 x 0.005: a scaled Jacobian of 1, and thin
+  EXPECT_DOUBLE_EQ(hex_scaled_jacobian(slab), 1);
+  EXPECT_DOUBLE_EQ(hex_edge_ratio(slab), 0.005);
+}
+
+TEST(EdgeRatioSummary, GivesTheLeastAndCountsTheThin) {
+  HexMesh mesh;
+  for (const auto& p : unit_cube()) mesh.nodes.push_back(p);
+  for (const auto& p : unit_cube()) mesh.nodes.push_back({p[0] + 2, p[1], 0.005 * p[2]});
+  mesh.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}, {8, 9, 10, 11, 12, 13, 14, 15}};
+  const auto s = summarise_edge_ratios(mesh);
+  EXPECT_DOUBLE_EQ(s.min, 0.005);
+  EXPECT_EQ(s.thin, 1u);
+  EXPECT_DOUBLE_EQ(summarise_edge_ratios(HexMesh{}).min, 1);
+}
+
 }  // namespace
 }  // namespace hexpen::core

@@ -37,6 +37,7 @@
 #include <TopExp_Explorer.hxx>
 
 #include "core/cad_io.hpp"
+#include "core/hex_quality.hpp"
 #include "core/mesh_export.hpp"
 #include "core/mesh_import.hpp"
 #include "core/model_impl.hpp"
@@ -122,23 +123,6 @@ void expect_conformal_and_closed(const MeshResult& r) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);
   EXPECT_EQ(r.open_edges, 0);
   for (const auto& [face, uses] : hex_face_uses(r.mesh)) ASSERT_LE(uses, 2);
-}
-
-// The least, over the hexes, of a hex's shortest edge over its longest (as bench/msh_check's
-// "edge_ratio_min"): the scaled Jacobian rates a 1 x 1 x 0.001 box 1.
-double least_edge_ratio(const HexMesh& mesh) {
-  constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  double least = 1;
-  for (const auto& h : mesh.hexes) {
-    double shortest = INFINITY, longest = 0;
-    for (const auto& e : kEdges) {
-      const auto &a = mesh.nodes[h[e[0]]], &b = mesh.nodes[h[e[1]]];
-      const double l = std::hypot(a[0] - b[0], a[1] - b[1], a[2] - b[2]);
-      shortest = std::min(shortest, l), longest = std::max(longest, l);
-    }
-    least = std::min(least, shortest / longest);
-  }
-  return least;
 }
 
 // `model` meshed at `size`: `volumes` volumes, each swept or mapped, meeting conformally in a
@@ -531,7 +515,7 @@ TEST(SweepMesher, MeshesTheHexMeBracketCutAtItsFeetAndItsRib) {
   EXPECT_GT(r.quality.mean, 0.94);
   // No ribbons: the face smoothing, by corner sines alone, squeezed rows of quads round the feet's
   // bores to a least edge ratio of 0.0035 (68 hexes under 0.01); with its floor, 0.020.
-  EXPECT_GT(least_edge_ratio(r.mesh), 0.01);
+  EXPECT_GT(summarise_edge_ratios(r.mesh).min, kThinEdgeRatio);
 }
 
 TEST(SweepMesher, MeshesTheHexMeStripWithAPocketAGussetAndAHoleThroughThemAt45Degrees) {
