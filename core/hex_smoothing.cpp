@@ -57,11 +57,8 @@ int smooth_hexes(std::vector<MeshPoint>& nodes, const std::vector<Hex>& hexes, c
     int moved = 0;
     for (int k : candidates) {
       const MeshPoint start = nodes[k];
-      double shortest = 1e300;
-      for (int h : around[k])
-        for (int j : hexes[h])
-          if (j != k)
-            shortest = std::min(shortest, std::hypot(nodes[j][0] - start[0], nodes[j][1] - start[1], nodes[j][2] - start[2]));
+      // The search's first step: a third of the node's shortest edge now.
+      const double shortest = shortest_edge(k);
       if (!(shortest > 0) || shortest == 1e300) continue;
       double best = worst_around(k);
       const double first_step = shortest / 3;
