@@ -44,6 +44,7 @@
 #include <TopoDS_Compound.hxx>
 
 #include <algorithm>
+#include <functional>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -58,6 +59,7 @@
 #include "core/disk_mesh.hpp"
 #include "core/distance_to_surface.hpp"
 #include "core/face_normal.hpp"
+#include "core/face_outline.hpp"
 #include "core/hex_smoothing.hpp"
 #include "core/level_pieces.hpp"
 #include "core/model_impl.hpp"
@@ -716,30 +718,13 @@ std::optional<SweepPlan> reversed(const SweepPlan& plan, const TopoDS_Shape& sol
 // 45 degrees split on one side, its other side given as many intervals and the split side's
 // nodes, maps in parallelograms; paved, 0.016).
 std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
-  TopTools_IndexedMapOfShape wires;
-  TopExp::MapShapes(face, TopAbs_WIRE, wires);
-  if (wires.Extent() != 1 || !planar_outward_normal(face)) return std::nullopt;
-  // The outline's nodes round the wire, each segment's edge, and where each edge starts.
-  std::vector<gp_Pnt> outline;
-  std::vector<TopoDS_Edge> segment_edge;
-  std::vector<int> joints;
-  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {
-    const auto points = edge_nodes(w.Current(), intervals, w.CurrentVertex());
-    if (points.size() < 2) return std::nullopt;
-    joints.push_back(int(outline.size()));
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) outline.push_back(points[i]), segment_edge.push_back(w.Current());
-  }
-  const int count = int(outline.size());
-  std::vector<int> corners;
-  if (joints.size() == 4) {
-    corners = joints;
-  } else {
-    auto direction = [&](int from, int to) {
-      const gp_Vec v(outline[from], outline[to]);
-      return v.Magnitude() > 0 ? v.Normalized() : v;
-    };
-    for (int j : joints)
-      if (direction((j + count - 1) % count, j).Dot(direction(j, (j + 1) % count)) <= std::cos(kFlatTurn)) corners.push_back(j);
+  const auto found = planar_outward_normal(face) ? face_outline(face, intervals) : std::nullopt;
+  if (!found) return std::nullopt;
+  const auto& outline = found->points;
+  const auto& segment_edge = found->segment_edge;
+  std::vector<int> corners = found->joints;
+  if (corners.size() != 4) {
+    corners = outline_corners(*found);
     // Straight edges only: the pump cover's quarter section, its arcs joined at flat vertices,
     // mapped with the nodes along its sides spaced unlike each other's (0.844 / 0.943 -> 0.586 /
     // 0.822, 100 hexes under a hundredth in edge ratio).
@@ -747,12 +732,7 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
       if (BRepAdaptor_Curve(TopoDS::Edge(ex.Current())).GetType() != GeomAbs_Line) corners.clear();
   }
   if (corners.size() != 4) return std::nullopt;
-  std::array<std::vector<int>, 4> side;  // outline indices along each side, corner to corner
-  for (int k = 0; k < 4; ++k)
-    for (int i = corners[k];; i = (i + 1) % count) {
-      side[k].push_back(i);
-      if (i == corners[(k + 1) % 4]) break;
-    }
+  const auto side = outline_sides(*found, corners);  // outline indices along each side, corner to corner
   const int ni = int(side[0].size()) - 1, nj = int(side[1].size()) - 1;
   if (int(side[2].size()) - 1 != ni || int(side[3].size()) - 1 != nj) return std::nullopt;
   // Sides in grid terms: bottom = side 0 (i), right = side 1 (j), top = side 2 reversed, left = side 3 reversed.
@@ -2582,10 +2562,12 @@ std::vector<std::pair<double, std::vector<TopoDS_Edge>>> edges_by_level(const To
   return levels;
 }
 
+using LongSides = std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>>;
+
 // A face's straight edges along its longest one (or along `along`), by the line they lie on
 // (each line's foot on the plane square to them through the origin): a strip's two long sides,
 // each perhaps split.
-std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS_Face& face, double tolerance, const gp_XYZ* along = nullptr) {
+LongSides long_sides(const TopoDS_Face& face, double tolerance, const gp_XYZ* along = nullptr) {
   std::vector<TopoDS_Edge> lines;
   TopoDS_Edge longest;
   double most = 0;
@@ -2607,6 +2589,21 @@ std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>> long_sides(const TopoDS
     if (std::none_of(at->second.begin(), at->second.end(), [&](const TopoDS_Edge& x) { return x.IsSame(e); })) at->second.push_back(e);
   }
   return sides;
+}
+
+// The two long sides of each face of the model narrower than `size` (each face once), found
+// with `tolerance_of` the volume's solid.
+std::vector<LongSides> narrow_faces_sides(const Model::Impl& impl, double size,
+                                          const std::function<double(const TopoDS_Shape&)>& tolerance_of) {
+  std::vector<LongSides> narrow;
+  std::unordered_set<const TopoDS_TShape*> seen;
+  for (const auto& v : impl.volumes)
+    for (TopExp_Explorer fx(v.solid, TopAbs_FACE); fx.More(); fx.Next()) {
+      if (!seen.insert(fx.Current().TShape().get()).second) continue;
+      auto sides = long_sides(TopoDS::Face(fx.Current()), tolerance_of(v.solid));
+      if (sides.size() == 2 && (sides[1].first - sides[0].first).Modulus() < size) narrow.push_back(std::move(sides));
+    }
+  return narrow;
 }
 
 // The interval assignment over the merged model (core/interval_assignment.hpp): each sweep's
@@ -2713,15 +2710,8 @@ Intervals model_intervals(const Model::Impl& impl, const std::vector<SweepPlan>&
   }
   // Any face narrower than the size: its two long sides as many intervals, so that each can take
   // the other's nodes (place_carried_nodes) and the face meshes in one row.
-  {
-    std::unordered_set<const TopoDS_TShape*> seen;
-    for (const auto& v : impl.volumes)
-      for (TopExp_Explorer fx(v.solid, TopAbs_FACE); fx.More(); fx.Next()) {
-        if (!seen.insert(fx.Current().TShape().get()).second) continue;
-        const auto sides = long_sides(TopoDS::Face(fx.Current()), 10 * level_tolerance(v.solid));
-        if (sides.size() == 2 && (sides[1].first - sides[0].first).Modulus() < size) constraints.push_back({sides[0].second, sides[1].second});
-      }
-  }
+  for (const auto& sides : narrow_faces_sides(impl, size, [](const TopoDS_Shape& solid) { return 10 * level_tolerance(solid); }))
+    constraints.push_back({sides[0].second, sides[1].second});
   Intervals intervals(size);
   unmet = assign_intervals(intervals, constraints);
   // An edge along several pieces has their nodes, not its own even ones: the sweep's columns
@@ -2791,13 +2781,14 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     if (differs) intervals.place(e, std::move(nodes));
     return differs;
   };
-  // The nodes of `from` moved by `move` onto each edge of `onto` they lie along from end to end,
+  // The nodes of `from`, each `moved`, onto each edge of `onto` they lie along from end to end,
   // where they are as many as its nodes and not evenly spaced. Returns whether it placed any.
-  auto carry = [&](const std::vector<TopoDS_Edge>& from, const gp_Vec& move, const std::vector<TopoDS_Edge>& onto) {
+  auto carry = [&](const std::vector<TopoDS_Edge>& from, const std::function<gp_Pnt(const gp_Pnt&)>& moved,
+                   const std::vector<TopoDS_Edge>& onto) {
     std::vector<gp_Pnt> carried;
     for (const auto& e : from)
       for (const auto& p : edge_nodes(e, intervals, TopExp::FirstVertex(e))) {
-        const gp_Pnt q = p.Translated(move);
+        const gp_Pnt q = moved(p);
         if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
       }
     bool placed_any = false;
@@ -2811,7 +2802,7 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
   // length (moved straight across where their ends are square: a strip whose ends are at 45
   // degrees to it has its sides' ends apart along it, and no node moved across lands on the
   // other's end).
-  auto carry_between = [&](const std::vector<std::pair<gp_XYZ, std::vector<TopoDS_Edge>>>& sides) {
+  auto carry_between = [&](const LongSides& sides) {
     const TopoDS_Edge& e = sides[0].second.front();
     const gp_XYZ d = gp_Vec(BRep_Tool::Pnt(TopExp::FirstVertex(e)), BRep_Tool::Pnt(TopExp::LastVertex(e))).Normalized().XYZ();
     auto extent = [&](const std::vector<TopoDS_Edge>& edges) {  // the side's least and greatest reach along d
@@ -2826,24 +2817,14 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
     auto onto = [&](const auto& from, const auto& to) {
       const auto [a0, a1] = extent(from.second);
       const auto [b0, b1] = extent(to.second);
-      std::vector<gp_Pnt> carried;
-      for (const auto& x : from.second)
-        for (const auto& p : edge_nodes(x, intervals, TopExp::FirstVertex(x))) {
-          const double share = (p.XYZ().Dot(d) - a0) / (a1 - a0);
-          const gp_Pnt q(to.first + d * (b0 + share * (b1 - b0)));
-          if (std::none_of(carried.begin(), carried.end(), [&](const gp_Pnt& c) { return c.Distance(q) <= tolerance; })) carried.push_back(q);
-        }
-      bool placed_any = false;
-      for (const auto& x : to.second) {
-        auto nodes = points_along(x, carried, tolerance);
-        if (int(nodes.size()) == intervals.of(x) + 1) placed_any |= place_if_newer(x, std::move(nodes));
-      }
-      return placed_any;
+      const auto at_share = [&](const gp_Pnt& p) { return gp_Pnt(to.first + d * (b0 + (p.XYZ().Dot(d) - a0) / (a1 - a0) * (b1 - b0))); };
+      return carry(from.second, at_share, to.second);
     };
     const bool one = onto(sides[0], sides[1]);
     const bool other = onto(sides[1], sides[0]);
     return one || other;
   };
+  const auto narrow = narrow_faces_sides(impl, intervals.size(), [&](const TopoDS_Shape&) { return tolerance; });
   for (int pass = 0; pass < 4; ++pass) {
     bool placed_any = false;
     for (std::size_t i = 0; i < plans.size(); ++i) {
@@ -2857,20 +2838,16 @@ void place_carried_nodes(const Model::Impl& impl, const std::vector<SweepPlan>& 
         const auto levels = edges_by_level(face, plan.direction, tolerance);
         for (std::size_t from = 0; from < levels.size(); ++from)
           for (std::size_t to = 0; to < levels.size(); ++to)
-            if (to != from) placed_any |= carry(levels[from].second, gp_Vec(d * (levels[to].first - levels[from].first)), levels[to].second);
+            if (to != from) {
+              const gp_Vec move(d * (levels[to].first - levels[from].first));
+              placed_any |= carry(levels[from].second, [&](const gp_Pnt& p) { return p.Translated(move); }, levels[to].second);
+            }
         const auto sides = long_sides(face, tolerance, &d);  // its sides along the sweep
         if (sides.size() == 2) placed_any |= carry_between(sides);
       }
     }
     // Any face narrower than the size, its two long sides' nodes at the same places.
-    std::unordered_set<const TopoDS_TShape*> seen;
-    for (const auto& v : impl.volumes)
-      for (TopExp_Explorer fx(v.solid, TopAbs_FACE); fx.More(); fx.Next()) {
-        if (!seen.insert(fx.Current().TShape().get()).second) continue;
-        const auto sides = long_sides(TopoDS::Face(fx.Current()), tolerance);
-        if (sides.size() != 2 || (sides[1].first - sides[0].first).Modulus() >= intervals.size()) continue;
-        placed_any |= carry_between(sides);
-      }
+    for (const auto& sides : narrow) placed_any |= carry_between(sides);
     if (!placed_any) break;
   }
 }

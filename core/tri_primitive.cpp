@@ -61,44 +61,18 @@ std::vector<int> reversed(std::vector<int> v) { return {v.rbegin(), v.rend()}; }
 }  // namespace
 
 std::optional<QuadMesh> tri_primitive_face_mesh(const TopoDS_Face& face, const Intervals& intervals) {
-  TopTools_IndexedMapOfShape wires;
-  TopExp::MapShapes(face, TopAbs_WIRE, wires);
   const auto normal = planar_outward_normal(face);
-  if (wires.Extent() != 1 || !normal) return std::nullopt;
-  // The outline's nodes in order round it, each segment with its edge, and where the edges meet.
+  const auto outline = normal ? face_outline(face, intervals) : std::nullopt;
+  if (!outline) return std::nullopt;
+  // The outline's nodes in order round it, each segment with its edge.
   QuadMesh m;
-  std::vector<int> joints;  // outline node indices where one edge ends and the next starts
-  std::vector<TopoDS_Edge> segment_edge;
-  for (BRepTools_WireExplorer w(TopoDS::Wire(wires(1)), face); w.More(); w.Next()) {
-    const auto points = edge_nodes(w.Current(), intervals, w.CurrentVertex());
-    if (points.size() < 2) return std::nullopt;
-    joints.push_back(int(m.nodes.size()));
-    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      m.nodes.push_back({points[i].X(), points[i].Y(), points[i].Z()});
-      segment_edge.push_back(w.Current());
-    }
-  }
+  for (const auto& p : outline->points) m.nodes.push_back({p.X(), p.Y(), p.Z()});
+  const auto& segment_edge = outline->segment_edge;
   const int n = int(m.nodes.size());
   if (n < 6) return std::nullopt;
-  // The corners: joints where the outline turns by kFlatTurn or more (a vertex a neighbour
-  // imprinted on a side, where it runs on straight, is no corner).
-  auto direction = [&](int from, int to) {
-    const auto &a = m.nodes[from], &b = m.nodes[to];
-    gp_Vec v(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
-    return v.Magnitude() > 0 ? v.Normalized() : v;
-  };
-  std::vector<int> corners;
-  for (int j : joints)
-    if (direction((j + n - 1) % n, j).Dot(direction(j, (j + 1) % n)) <= std::cos(kFlatTurn)) corners.push_back(j);
+  const auto corners = outline_corners(*outline);
   if (corners.size() != 3) return std::nullopt;
-  std::array<std::vector<int>, 3> side;  // node indices along each side, corner to corner
-  for (int k = 0; k < 3; ++k) {
-    const int from = corners[k], to = corners[(k + 1) % 3];
-    for (int i = from;; i = (i + 1) % n) {
-      side[k].push_back(i);
-      if (i == to) break;
-    }
-  }
+  const auto side = outline_sides(*outline, corners);  // node indices along each side, corner to corner
   for (int i = 0; i < n; ++i) m.boundary.push_back({i, (i + 1) % n, segment_edge[i]});
   // Corners A, B, C at the starts of sides 0 (A to B), 1 (B to C) and 2 (C to A); P, Q, R the
   // nodes the centre O is joined to on each. A's patch A-P-O-R has x intervals along AB and y

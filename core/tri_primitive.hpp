@@ -6,15 +6,12 @@
 // 0.38 at a 45 degree corner.
 #include <TopoDS_Face.hxx>
 
-#include <numbers>
 #include <optional>
 
+#include "core/face_outline.hpp"
 #include "core/quad_mesher.hpp"
 
 namespace hexpen::core {
-
-// An outline turning by less than this at a vertex runs on straight there: no corner.
-constexpr double kFlatTurn = 20 * std::numbers::pi / 180;
 
 // Smoothed (core/quad_smoothing.hpp). A side may be several edges meeting straight on (a
 // neighbour's vertex imprinted on it). Nothing when the face is not planar, has a hole or other
