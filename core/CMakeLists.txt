@@ -39,6 +39,7 @@ hexpen_library(hexpen_core
   quad_smoothing.cpp
   hex_smoothing.cpp
   quad_corners.cpp
+  quad_swaps.cpp
   face_outline.cpp
   submap.cpp
   ring_mesh.cpp

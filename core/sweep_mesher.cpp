@@ -65,6 +65,7 @@
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
 #include "core/quad_corners.hpp"
+#include "core/quad_swaps.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
 #include "core/ring_mesh.hpp"
@@ -840,6 +841,15 @@ QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
   return planar_quad_quality(undivided.nodes, undivided.quads, normal).min > before + 1e-9 ? undivided : m;
 }
 
+// A planar mesh with a quad under 0.5 (the quality the hexes must pass), its edges swapped round its
+// worst quads while that lifts them (core/quad_swaps.hpp): a tip a cut leaves next to a corner of
+// the part, its short side in two intervals, which Gmsh's quads split into a ribbon and a quad of
+// 0.455 (bench/random_cuts, slanted, seed 1 trial 77: 0.663 swapped).
+QuadMesh with_edges_swapped(QuadMesh m, const MeshPoint& normal) {
+  swap_edges_round_worst_quads(m.nodes, m.quads, boundary_nodes(m), normal, 0.5);
+  return m;
+}
+
 // A quad mesh of one planar face, smoothed: a structured grid when the face maps with quarter-turn
 // corners; the grid of a four-sided face with other corners, or a submapped one, when its worst
 // quad is over 0.9 (core/submap.hpp); else the best of that grid (a four-sided face with a 45
@@ -852,7 +862,8 @@ QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
 // poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
 // then whose mean is, is kept; and where its worst quads are at corners the paving split
 // between two, with those corners undivided if that lifts its worst (i02o_m2's strip: 0.706 ->
-// 0.822, its hexes 0.49992 -> 0.547).
+// 0.822, its hexes 0.49992 -> 0.547). Whichever it is, a mesh with a quad under 0.5 then has its
+// edges swapped where that lifts its worst quads.
 // With `ring_first` (a tapered sweep's source), the ring round a single hole is kept whenever its
 // worst quad passes 0.5: its rows stay rows as the sweep moves the hole's wall, where the
 // blended moves of a paved mesh's inner nodes tangle them (a hole widening to twice its radius
@@ -862,7 +873,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
                           const MeshPoint& normal, bool rings, bool ring_first = false) {
   auto smoothed = [&](QuadMesh m) { return smoothed_planar(std::move(m), normal); };
   auto grid = structured_face_mesh(face, intervals);
-  if (grid && submap_sides(face)) return smoothed(std::move(*grid));
+  if (grid && submap_sides(face)) return with_edges_swapped(smoothed(std::move(*grid)), normal);
   using Candidate = std::pair<QuadMesh, QuadQuality>;
   auto rated = [&](QuadMesh m) {
     m = smoothed(std::move(m));
@@ -935,7 +946,7 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
     if (score(candidates[k].second) > score(candidates[best].second)) best = k;
-  return with_corners_undivided(std::move(candidates[best].first), normal);
+  return with_edges_swapped(with_corners_undivided(std::move(candidates[best].first), normal), normal);
 }
 
 // Where lines meet a set of faces: each face's intersector made once, for every line asked of it.

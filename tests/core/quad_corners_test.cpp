@@ -5,28 +5,15 @@
 #include <algorithm>
 
 #include "core/quad_smoothing.hpp"
+#include "tests/core/unit_grid.hpp"
 
 namespace hexpen::core {
 namespace {
 
-// A 3 x 3 grid of unit quads on [0, 3] x [0, 3] (node i + 4 j at (i, j)), its boundary nodes.
-struct Grid {
-  std::vector<MeshPoint> nodes;
-  std::vector<std::array<int, 4>> quads;
-  std::vector<bool> boundary;
-};
+using Grid = UnitGrid;
 
-Grid grid() {
-  Grid g;
-  for (int j = 0; j <= 3; ++j)
-    for (int i = 0; i <= 3; ++i) {
-      g.nodes.push_back({double(i), double(j), 0});
-      g.boundary.push_back(i == 0 || j == 0 || i == 3 || j == 3);
-    }
-  for (int j = 0; j < 3; ++j)
-    for (int i = 0; i < 3; ++i) g.quads.push_back({i + 4 * j, i + 1 + 4 * j, i + 1 + 4 * (j + 1), i + 4 * (j + 1)});
-  return g;
-}
+// A 3 x 3 grid of unit quads on [0, 3] x [0, 3] (node i + 4 j at (i, j)), its boundary nodes.
+Grid grid() { return unit_grid(3, 3); }
 
 // The grid with its corner at (0, 0) split between two quads: the corner quad (0 1 5 4) and the
 // one beside it (1 2 6 5) made into (0 1 2 6) and (0 6 5 4), both with a corner at (0, 0).

@@ -4,26 +4,20 @@
 
 #include <cmath>
 
+#include "tests/core/unit_grid.hpp"
+
 namespace hexpen::core {
 namespace {
 
-// A 4 x 4 grid of unit quads in the xy plane with its inner nodes pushed off their places.
-struct Grid {
-  std::vector<MeshPoint> nodes;
-  std::vector<std::array<int, 4>> quads;
-  std::vector<bool> fixed;
-};
+using Grid = UnitGrid;
 
+// A 4 x 4 grid of unit quads in the xy plane with its inner nodes pushed off their places.
 Grid distorted_grid() {
-  Grid g;
-  for (int j = 0; j <= 4; ++j)
-    for (int i = 0; i <= 4; ++i) {
-      const bool inner = i > 0 && i < 4 && j > 0 && j < 4;
-      g.nodes.push_back({i + (inner ? 0.35 * ((i * 7 + j * 3) % 3 - 1) : 0.0), j + (inner ? 0.3 * ((i + j) % 2) : 0.0), 0});
-      g.fixed.push_back(!inner);
-    }
-  for (int j = 0; j < 4; ++j)
-    for (int i = 0; i < 4; ++i) g.quads.push_back({j * 5 + i, j * 5 + i + 1, (j + 1) * 5 + i + 1, (j + 1) * 5 + i});
+  Grid g = unit_grid(4, 4);
+  for (std::size_t n = 0; n < g.nodes.size(); ++n) {
+    const int i = int(n) % 5, j = int(n) / 5;
+    if (!g.boundary[n]) g.nodes[n][0] += 0.35 * ((i * 7 + j * 3) % 3 - 1), g.nodes[n][1] += 0.3 * ((i + j) % 2);
+  }
   return g;
 }
 
@@ -42,7 +36,7 @@ TEST(SmoothPlanarQuads, RestoresADistortedGridWithoutMovingItsBoundary) {
   Grid g = distorted_grid();
   const double before = worst(g);
   const auto boundary = g.nodes[0];
-  EXPECT_GT(smooth_planar_quads(g.nodes, g.quads, g.fixed, {0, 0, 1}, 50), 0);
+  EXPECT_GT(smooth_planar_quads(g.nodes, g.quads, g.boundary, {0, 0, 1}, 50), 0);
   EXPECT_GT(worst(g), before);
   EXPECT_GT(worst(g), 0.99);  // the regular grid is the optimum
   EXPECT_EQ(g.nodes[0], boundary);

@@ -1685,6 +1685,19 @@ TEST(SweepMesher, AStripAt45DegreesSplitOnOneSideMapsInParallelograms) {
   EXPECT_GT(r.quality.min, 0.7);
 }
 
+TEST(SweepMesher, ATipACutLeavesNextToACornerTakesOneQuadAfterAnEdgeSwap) {
+  // A 4 x 3 x 2 brick cut along z at y = x - 0.51 (which meets x = 2 at y = 1.49, 0.01 below the
+  // corner) and y = x + 1.36; one piece at z = 0.53. The band between the two cuts ends in a
+  // 45-degree tip cut off by a side 0.01 long, in two intervals: Gmsh's quads gave the tip a ribbon
+  // along y = 1.5 and the quad beside it 0.455; an edge swap there gives the tip to two quads.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume all with plane normal -0.707107 0.707107 0 point 0.32 -0.19 0",
+                                              "webcut volume 1 with plane normal -0.707107 0.707107 0 point -1.43 -0.07 0",
+                                              "webcut volume 3 with plane zplane offset 0.53"});
+  const auto r = all_swept(cut, 0.25, 4);
+  std::printf("tip beside a corner: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.6);
+}
+
 TEST(SweepMesher, ASplitSourcesOutlineNodesTakeTheirOwnSidesShares) {
   // A 4 x 3 x 2 brick cut at y = 0.25, x = 0.47 and 0.28 (front and back), z = -0.37 throughout,
   // one back block at z = -0.23 and another at z = -0.42. The lower back block beyond x = 0.28

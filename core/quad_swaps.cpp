@@ -1,0 +1,102 @@
+#include "core/quad_swaps.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <set>
+
+#include "core/quad_smoothing.hpp"
+
+namespace hexpen::core {
+
+namespace {
+
+constexpr int kMostSwaps = 8;           // per mesh: each must lift the worst quad
+constexpr double kWorthIt = 1e-3;       // the least lift of the worst quad a swap must give
+
+using Quads = std::vector<std::array<int, 4>>;
+
+// The hexagon round quads q and r, which share the edge from u to w: w, then q's other two corners,
+// u, then r's, so that it turns as they do; nothing when they share more or less than that edge.
+std::optional<std::array<int, 6>> hexagon(const std::array<int, 4>& q, const std::array<int, 4>& r, int u, int w) {
+  auto at = [](const std::array<int, 4>& c, int node) { return int(std::find(c.begin(), c.end(), node) - c.begin()); };
+  const int i = at(q, u), j = at(r, w);
+  if (i == 4 || j == 4 || q[(i + 1) % 4] != w || r[(j + 1) % 4] != u) return std::nullopt;
+  const std::array<int, 6> h{w, q[(i + 2) % 4], q[(i + 3) % 4], u, r[(j + 2) % 4], r[(j + 3) % 4]};
+  if (std::set<int>(h.begin(), h.end()).size() != 6) return std::nullopt;
+  return h;
+}
+
+// Whether quality `after` beats `before`: their worst quads, worst first, compared one by one up to
+// the first that differs by kWorthIt (so that of two equally bad corners, mending one counts).
+bool lifts(std::vector<double> before, std::vector<double> after, double below) {
+  std::sort(before.begin(), before.end());
+  std::sort(after.begin(), after.end());
+  for (std::size_t k = 0; k < before.size() && k < after.size() && (k == 0 || std::min(before[k], after[k]) < below); ++k) {
+    if (after[k] > before[k] + kWorthIt) return true;
+    if (after[k] < before[k] - kWorthIt) return false;
+  }
+  return false;
+}
+
+}  // namespace
+
+int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, const std::vector<bool>& fixed,
+                                 const MeshPoint& normal, double below) {
+  int swapped = 0;
+  for (int round = 0; round < kMostSwaps; ++round) {
+    const auto quality = planar_quad_qualities(nodes, quads, normal);
+    if (quality.empty()) return swapped;
+    const double worst = *std::min_element(quality.begin(), quality.end());
+    if (worst >= below) return swapped;
+    std::vector<std::vector<int>> at(nodes.size());  // node -> its quads
+    for (std::size_t q = 0; q < quads.size(); ++q)
+      for (int k : quads[q]) at[k].push_back(int(q));
+    auto has_edge = [&](int a, int b) {
+      for (int q : at[a])
+        for (int c = 0; c < 4; ++c)
+          if (quads[q][c] == a && (quads[q][(c + 1) % 4] == b || quads[q][(c + 3) % 4] == b)) return true;
+      return false;
+    };
+    std::vector<double> best = quality;
+    std::optional<std::pair<Quads, std::vector<MeshPoint>>> chosen;
+    std::set<std::pair<int, int>> tried;
+    for (std::size_t q = 0; q < quads.size(); ++q) {
+      if (quality[q] >= below) continue;
+      for (int c = 0; c < 4; ++c) {
+        const int u = quads[q][c], w = quads[q][(c + 1) % 4];
+        if (!tried.insert(std::minmax(u, w)).second) continue;
+        for (int r : at[u]) {
+          if (r == int(q)) continue;
+          const auto h = hexagon(quads[q], quads[r], u, w);
+          if (!h) continue;
+          // u and w each lose a quad: a node inside keeps three at least, one on the boundary one.
+          if ((!fixed[u] && at[u].size() < 4) || (!fixed[w] && at[w].size() < 4)) continue;
+          for (int k : {1, 2}) {
+            const auto& v = *h;
+            if (has_edge(v[k], v[k + 3])) continue;
+            Quads trial = quads;
+            trial[q] = {v[k], v[k + 1], v[k + 2], v[k + 3]};
+            trial[r] = {v[k + 3], v[(k + 4) % 6], v[(k + 5) % 6], v[k]};
+            // Only the nodes of the hexagon and their neighbours move.
+            std::vector<bool> held(nodes.size(), true);
+            const auto neighbours = edge_neighbours(nodes.size(), trial);
+            for (int n : v)
+              for (int m : neighbours[n]) held[m] = fixed[m];
+            for (int n : v) held[n] = fixed[n];
+            auto moved = nodes;
+            smooth_planar_quads(moved, trial, held, normal);
+            auto lifted = planar_quad_qualities(moved, trial, normal);
+            if (lifts(best, lifted, below)) best = std::move(lifted), chosen = std::pair{std::move(trial), std::move(moved)};
+          }
+        }
+      }
+    }
+    if (!chosen) return swapped;
+    quads = std::move(chosen->first);
+    nodes = std::move(chosen->second);
+    ++swapped;
+  }
+  return swapped;
+}
+
+}  // namespace hexpen::core

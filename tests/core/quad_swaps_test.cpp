@@ -1,0 +1,60 @@
+#include "core/quad_swaps.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/quad_smoothing.hpp"
+#include "tests/core/unit_grid.hpp"
+
+namespace hexpen::core {
+namespace {
+
+constexpr MeshPoint kUp{0, 0, 1};
+
+// A 4 x 2 grid of unit quads on [0, 4] x [0, 2] (node i + 5 j at (i, j)), its boundary nodes fixed.
+UnitGrid grid() { return unit_grid(4, 2); }
+
+TEST(SwapEdgesRoundWorstQuads, SplitsTwoQuadsAlongTheirHexagonsBetterDiagonal) {
+  // The 2 x 1 rectangle [0, 2] x [0, 1], its six nodes on its boundary: split from corner to
+  // corner, each quad has a straight angle (0); across the middle, two unit squares (1).
+  std::vector<MeshPoint> nodes{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}};
+  std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {3, 4, 5, 0}};
+  const std::vector<bool> fixed(6, true);
+  ASSERT_LT(planar_quad_quality(nodes, quads, kUp).min, 1e-9);
+  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5), 1);
+  EXPECT_DOUBLE_EQ(planar_quad_quality(nodes, quads, kUp).min, 1);
+}
+
+TEST(SwapEdgesRoundWorstQuads, TurnsAnInnerEdgeBackAndLetsTheSmoothingSquareItsNodes) {
+  // The grid's quads (1 2 7 6) and (2 3 8 7) made into (1 2 3 8) and (8 7 6 1): node 7, inside,
+  // keeps three quads and lands off its place; the worst quad is under 0.5. Turned back and
+  // smoothed, the grid is square again.
+  UnitGrid g = grid();
+  g.quads[1] = {1, 2, 3, 8};
+  g.quads[2] = {8, 7, 6, 1};
+  g.nodes[7] = {2.3, 1.2, 0};
+  ASSERT_LT(planar_quad_quality(g.nodes, g.quads, kUp).min, 0.5);
+  EXPECT_GE(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5), 1);
+  EXPECT_GT(planar_quad_quality(g.nodes, g.quads, kUp).min, 0.99);
+}
+
+TEST(SwapEdgesRoundWorstQuads, MendsEachOfTwoEquallyBadPlaces) {
+  // The rectangle's bad split twice, side by side, [0, 2] and [2, 4] x [0, 1]: mending one leaves
+  // the worst quad as bad as before, and counts even so.
+  std::vector<MeshPoint> nodes{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}, {3, 0, 0}, {4, 0, 0}, {4, 1, 0}, {3, 1, 0}};
+  std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {3, 4, 5, 0}, {2, 6, 7, 8}, {8, 9, 3, 2}};
+  const std::vector<bool> fixed(nodes.size(), true);
+  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5), 2);
+  EXPECT_DOUBLE_EQ(planar_quad_quality(nodes, quads, kUp).min, 1);
+}
+
+TEST(SwapEdgesRoundWorstQuads, LeavesAMeshWithNoQuadUnderTheThresholdAsItIs) {
+  UnitGrid g = grid();
+  g.nodes[7] = {2.2, 1.1, 0};  // every quad still over 0.9
+  const UnitGrid before = g;
+  EXPECT_EQ(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5), 0);
+  EXPECT_EQ(g.quads, before.quads);
+  EXPECT_EQ(g.nodes, before.nodes);
+}
+
+}  // namespace
+}  // namespace hexpen::core
