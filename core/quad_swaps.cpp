@@ -10,7 +10,7 @@ namespace hexpen::core {
 
 namespace {
 
-constexpr int kMostSwaps = 8;           // per mesh: each must lift the worst quad
+constexpr int kMostSwaps = 8;           // per mesh (a pair counts two)
 constexpr double kWorthIt = 1e-3;       // the least lift of the worst quad a swap must give
 
 using Quads = std::vector<std::array<int, 4>>;
@@ -38,63 +38,84 @@ bool lifts(std::vector<double> before, std::vector<double> after, double below) 
   return false;
 }
 
+// Every swap of an edge of a quad under `below`, each with the nodes round it smoothed again.
+struct Swapped {
+  Quads quads;
+  std::vector<MeshPoint> nodes;
+  std::vector<double> quality;
+};
+
+std::vector<Swapped> swaps_round_worst_quads(const std::vector<MeshPoint>& nodes, const Quads& quads, const std::vector<bool>& fixed,
+                                             const MeshPoint& normal, double below) {
+  const auto quality = planar_quad_qualities(nodes, quads, normal);
+  std::vector<std::vector<int>> at(nodes.size());  // node -> its quads
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int k : quads[q]) at[k].push_back(int(q));
+  auto has_edge = [&](int a, int b) {
+    for (int q : at[a])
+      for (int c = 0; c < 4; ++c)
+        if (quads[q][c] == a && (quads[q][(c + 1) % 4] == b || quads[q][(c + 3) % 4] == b)) return true;
+    return false;
+  };
+  std::vector<Swapped> out;
+  std::set<std::pair<int, int>> tried;
+  for (std::size_t q = 0; q < quads.size(); ++q) {
+    if (quality[q] >= below) continue;
+    for (int c = 0; c < 4; ++c) {
+      const int u = quads[q][c], w = quads[q][(c + 1) % 4];
+      if (!tried.insert(std::minmax(u, w)).second) continue;
+      for (int r : at[u]) {
+        if (r == int(q)) continue;
+        const auto h = hexagon(quads[q], quads[r], u, w);
+        if (!h) continue;
+        // u and w each lose a quad: a node inside keeps three at least, one on the boundary one.
+        if ((!fixed[u] && at[u].size() < 4) || (!fixed[w] && at[w].size() < 4)) continue;
+        for (int k : {1, 2}) {
+          const auto& v = *h;
+          if (has_edge(v[k], v[k + 3])) continue;
+          Swapped s{quads, nodes, {}};
+          s.quads[q] = {v[k], v[k + 1], v[k + 2], v[k + 3]};
+          s.quads[r] = {v[k + 3], v[(k + 4) % 6], v[(k + 5) % 6], v[k]};
+          // Only the nodes of the hexagon and their neighbours move.
+          std::vector<bool> held(nodes.size(), true);
+          const auto neighbours = edge_neighbours(nodes.size(), s.quads);
+          for (int n : v)
+            for (int m : neighbours[n]) held[m] = fixed[m];
+          for (int n : v) held[n] = fixed[n];
+          smooth_planar_quads(s.nodes, s.quads, held, normal);
+          s.quality = planar_quad_qualities(s.nodes, s.quads, normal);
+          out.push_back(std::move(s));
+        }
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, const std::vector<bool>& fixed,
                                  const MeshPoint& normal, double below) {
   int swapped = 0;
-  for (int round = 0; round < kMostSwaps; ++round) {
+  while (swapped < kMostSwaps) {
     const auto quality = planar_quad_qualities(nodes, quads, normal);
-    if (quality.empty()) return swapped;
-    const double worst = *std::min_element(quality.begin(), quality.end());
-    if (worst >= below) return swapped;
-    std::vector<std::vector<int>> at(nodes.size());  // node -> its quads
-    for (std::size_t q = 0; q < quads.size(); ++q)
-      for (int k : quads[q]) at[k].push_back(int(q));
-    auto has_edge = [&](int a, int b) {
-      for (int q : at[a])
-        for (int c = 0; c < 4; ++c)
-          if (quads[q][c] == a && (quads[q][(c + 1) % 4] == b || quads[q][(c + 3) % 4] == b)) return true;
-      return false;
-    };
-    std::vector<double> best = quality;
-    std::optional<std::pair<Quads, std::vector<MeshPoint>>> chosen;
-    std::set<std::pair<int, int>> tried;
-    for (std::size_t q = 0; q < quads.size(); ++q) {
-      if (quality[q] >= below) continue;
-      for (int c = 0; c < 4; ++c) {
-        const int u = quads[q][c], w = quads[q][(c + 1) % 4];
-        if (!tried.insert(std::minmax(u, w)).second) continue;
-        for (int r : at[u]) {
-          if (r == int(q)) continue;
-          const auto h = hexagon(quads[q], quads[r], u, w);
-          if (!h) continue;
-          // u and w each lose a quad: a node inside keeps three at least, one on the boundary one.
-          if ((!fixed[u] && at[u].size() < 4) || (!fixed[w] && at[w].size() < 4)) continue;
-          for (int k : {1, 2}) {
-            const auto& v = *h;
-            if (has_edge(v[k], v[k + 3])) continue;
-            Quads trial = quads;
-            trial[q] = {v[k], v[k + 1], v[k + 2], v[k + 3]};
-            trial[r] = {v[k + 3], v[(k + 4) % 6], v[(k + 5) % 6], v[k]};
-            // Only the nodes of the hexagon and their neighbours move.
-            std::vector<bool> held(nodes.size(), true);
-            const auto neighbours = edge_neighbours(nodes.size(), trial);
-            for (int n : v)
-              for (int m : neighbours[n]) held[m] = fixed[m];
-            for (int n : v) held[n] = fixed[n];
-            auto moved = nodes;
-            smooth_planar_quads(moved, trial, held, normal);
-            auto lifted = planar_quad_qualities(moved, trial, normal);
-            if (lifts(best, lifted, below)) best = std::move(lifted), chosen = std::pair{std::move(trial), std::move(moved)};
-          }
-        }
-      }
+    if (quality.empty() || *std::min_element(quality.begin(), quality.end()) >= below) return swapped;
+    const auto first = swaps_round_worst_quads(nodes, quads, fixed, normal, below);
+    const Swapped* chosen = nullptr;
+    for (const auto& s : first)
+      if (lifts(chosen ? chosen->quality : quality, s.quality, below)) chosen = &s;
+    if (chosen) {
+      quads = chosen->quads, nodes = chosen->nodes, ++swapped;
+      continue;
     }
-    if (!chosen) return swapped;
-    quads = std::move(chosen->first);
-    nodes = std::move(chosen->second);
-    ++swapped;
+    // No one swap lifts them: two may, the first making way for the second (a tip whose quads
+    // cross it: slanted seed 5 trial 10).
+    std::optional<Swapped> pair;
+    for (const auto& s : first)
+      for (auto& t : swaps_round_worst_quads(s.nodes, s.quads, fixed, normal, below))
+        if (lifts(pair ? pair->quality : quality, t.quality, below)) pair = std::move(t);
+    if (!pair) return swapped;
+    quads = std::move(pair->quads), nodes = std::move(pair->nodes), swapped += 2;
   }
   return swapped;
 }

@@ -2,10 +2,12 @@
 // Swapping the edge two quads share (Cubit's and Kinney's quad clean-up "edge rotation"): the two
 // make a hexagon, and either of its two other long diagonals splits it into two other quads.
 // Round the worst quads of a planar mesh, each such swap is tried with the nodes near it smoothed
-// again, and the one that lifts the mesh's worst quad most is kept, until none lifts it. Paving
-// leaves quads a swap mends where no node move can: a cut passing 0.01 from a corner of the brick
-// leaves a side 0.01 long in two intervals at a 45-degree tip, which Gmsh's quads split between a
-// ribbon along one side and a quad of 0.45 (bench/random_cuts, slanted, seed 1 trial 77).
+// again, and the one that lifts the mesh's worst quads most is kept; where none does, the best
+// pair of swaps in turn that does (the first making way for the second); until nothing lifts
+// them. Paving leaves quads a swap mends where no node move can: a cut passing 0.01 from a
+// corner of the brick leaves a side 0.01 long in two intervals at a 45-degree tip, which Gmsh's
+// quads split between a ribbon along one side and a quad of 0.45 (bench/random_cuts, slanted,
+// seed 1 trial 77).
 #include <array>
 #include <vector>
 
@@ -13,8 +15,9 @@
 
 namespace hexpen::core {
 
-// Swaps edges round the quads under `below` (scaled Jacobian about `normal`) while one lifts the
-// worst; `fixed[i]`: node i stays (the boundary). Nodes are moved only by smoothing
+// Swaps edges round the quads under `below` (scaled Jacobian about `normal`) while a swap or a
+// pair lifts the worst (their qualities compared worst first, one by one), 8 swaps at most;
+// `fixed[i]`: node i stays (the boundary). Nodes are moved only by smoothing
 // (core/quad_smoothing.hpp). Returns how many edges it swapped.
 int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads,
                                  const std::vector<bool>& fixed, const MeshPoint& normal, double below);

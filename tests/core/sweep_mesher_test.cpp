@@ -1698,6 +1698,22 @@ TEST(SweepMesher, ATipACutLeavesNextToACornerTakesOneQuadAfterAnEdgeSwap) {
   EXPECT_GT(r.quality.min, 0.6);
 }
 
+TEST(SweepMesher, ASmallTriangleBetweenTwoCutsTakesTwoSwapsInTurn) {
+  // A 4 x 3 x 2 brick cut at z = -0.01, then along z at x + y = -0.27 throughout and, in one
+  // piece, at y - x = 2.61, x = -1.21 and x + y = -0.12 (bench/random_cuts, slanted, seed 5 trial
+  // 10). The triangle the first two cuts leave under the brick's side y = 1.5, 0.66 across, is
+  // meshed in 12 quads, the worst 0.382; single swaps lift it to 0.487 and then none does, a pair
+  // (the first lowering it) to 0.602.
+  const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset -0.01",
+                                              "webcut volume all with plane normal 0.707107 0.707107 0 point 0.31 -0.58 0",
+                                              "webcut volume 3 with plane normal -0.707107 0.707107 0 point -1.54 1.07 0",
+                                              "webcut volume 3 with plane normal 1.000000 0.000000 0 point -1.21 0.29 0",
+                                              "webcut volume 3 with plane normal 0.707107 0.707107 0 point 1.05 -1.17 0"});
+  const auto r = all_swept(cut, 0.25, 7);
+  std::printf("small triangle: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.55);
+}
+
 TEST(SweepMesher, ASplitSourcesOutlineNodesTakeTheirOwnSidesShares) {
   // A 4 x 3 x 2 brick cut at y = 0.25, x = 0.47 and 0.28 (front and back), z = -0.37 throughout,
   // one back block at z = -0.23 and another at z = -0.42. The lower back block beyond x = 0.28
