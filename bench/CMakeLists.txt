@@ -56,8 +56,8 @@ add_test(NAME RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally
          COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 65 5 block)
 set_tests_properties(RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally PROPERTIES LABELS "cli")
 # And of the brick cut upright at 45 degree steps and across: of seed 1's 71 journals hexpen
-# accepts, all mesh conformally and 70 with no hex under 0.5 (2026-12-18, after the fixes it
-# found; 68 before the last); fewer than 70 fails.
+# accepts, all mesh conformally and with no hex under 0.5 (2026-12-25, since the quad edge swaps;
+# 70 from 2026-12-18, 68 before that); fewer than 71 fails.
 add_test(NAME RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 70 4 slanted)
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 71 4 slanted)
 set_tests_properties(RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")

@@ -11,7 +11,7 @@ namespace hexpen::core {
 namespace {
 
 constexpr int kMostSwaps = 8;           // per mesh (a pair counts two)
-constexpr double kWorthIt = 1e-3;       // the least lift of the worst quad a swap must give
+constexpr double kWorthIt = 1e-3;       // the least change of a quad's quality that counts
 
 using Quads = std::vector<std::array<int, 4>>;
 
@@ -108,8 +108,8 @@ int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, co
       quads = chosen->quads, nodes = chosen->nodes, ++swapped;
       continue;
     }
-    // No one swap lifts them: two may, the first making way for the second (a tip whose quads
-    // cross it: slanted seed 5 trial 10).
+    // No one swap lifts them: two may, the first making way for the second (a triangle 0.66 across
+    // between two cuts, 0.487 -> 0.602: bench/random_cuts, slanted, 7 cuts, seed 5 trial 10).
     std::optional<Swapped> pair;
     for (const auto& s : first)
       for (auto& t : swaps_round_worst_quads(s.nodes, s.quads, fixed, normal, below))
