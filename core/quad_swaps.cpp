@@ -95,11 +95,13 @@ std::vector<Swapped> swaps_round_worst_quads(const std::vector<MeshPoint>& nodes
 }  // namespace
 
 int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, const std::vector<bool>& fixed,
-                                 const MeshPoint& normal, double below) {
+                                 const MeshPoint& normal, double below, double pairs_below) {
   int swapped = 0;
   while (swapped < kMostSwaps) {
     const auto quality = planar_quad_qualities(nodes, quads, normal);
-    if (quality.empty() || *std::min_element(quality.begin(), quality.end()) >= below) return swapped;
+    if (quality.empty()) return swapped;
+    const double worst = *std::min_element(quality.begin(), quality.end());
+    if (worst >= below) return swapped;
     const auto first = swaps_round_worst_quads(nodes, quads, fixed, normal, below);
     const Swapped* chosen = nullptr;
     for (const auto& s : first)
@@ -110,9 +112,11 @@ int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, co
     }
     // No one swap lifts them: two may, the first making way for the second (a triangle 0.66 across
     // between two cuts, 0.487 -> 0.602: bench/random_cuts, slanted, 7 cuts, seed 5 trial 10).
+    // (Only round the quads under `pairs_below`: the pairs number the square of the swaps.)
+    if (worst >= pairs_below) return swapped;
     std::optional<Swapped> pair;
-    for (const auto& s : first)
-      for (auto& t : swaps_round_worst_quads(s.nodes, s.quads, fixed, normal, below))
+    for (const auto& s : swaps_round_worst_quads(nodes, quads, fixed, normal, pairs_below))
+      for (auto& t : swaps_round_worst_quads(s.nodes, s.quads, fixed, normal, pairs_below))
         if (lifts(pair ? pair->quality : quality, t.quality, below)) pair = std::move(t);
     if (!pair) return swapped;
     quads = std::move(pair->quads), nodes = std::move(pair->nodes), swapped += 2;

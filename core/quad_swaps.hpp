@@ -15,11 +15,12 @@
 
 namespace hexpen::core {
 
-// Swaps edges round the quads under `below` (scaled Jacobian about `normal`) while a swap or a
-// pair lifts the worst (their qualities compared worst first, one by one), 8 swaps at most;
-// `fixed[i]`: node i stays (the boundary). Nodes are moved only by smoothing
-// (core/quad_smoothing.hpp). Returns how many edges it swapped.
+// Swaps edges round the quads under `below` (scaled Jacobian about `normal`) while a swap lifts
+// the worst (their qualities compared worst first, one by one), and while the worst is under
+// `pairs_below`, a pair of swaps round the quads under that; 8 swaps at most. `fixed[i]`: node i
+// stays (the boundary). Nodes are moved only by smoothing (core/quad_smoothing.hpp). Returns how
+// many edges it swapped.
 int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads,
-                                 const std::vector<bool>& fixed, const MeshPoint& normal, double below);
+                                 const std::vector<bool>& fixed, const MeshPoint& normal, double below, double pairs_below);
 
 }  // namespace hexpen::core

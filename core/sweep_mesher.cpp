@@ -841,12 +841,15 @@ QuadMesh with_corners_undivided(QuadMesh m, const MeshPoint& normal) {
   return planar_quad_quality(undivided.nodes, undivided.quads, normal).min > before + 1e-9 ? undivided : m;
 }
 
-// A planar mesh with a quad under 0.5 (the quality the hexes must pass), its edges swapped round its
-// worst quads while that lifts them (core/quad_swaps.hpp): a tip a cut leaves next to a corner of
-// the part, its short side in two intervals, which Gmsh's quads split into a ribbon and a quad of
-// 0.455 (bench/random_cuts, slanted, seed 1 trial 77: 0.663 swapped).
+// A planar mesh with its edges swapped round its quads under 0.7 while one swap lifts them, and
+// under 0.5 (the quality the hexes must pass) while a pair does (core/quad_swaps.hpp): a tip a cut
+// leaves next to a corner of the part, its short side in two intervals, which Gmsh's quads split
+// into a ribbon and a quad of 0.455 (bench/random_cuts, slanted, seed 1 trial 77: 0.663
+// swapped); the sliced plate's worst hex 0.684 -> 0.791, the L-bracket's 0.688 -> 0.706. (With
+// swaps and pairs under 0.8, i02o_m2's worst hex fell 0.543 -> 0.303, its faces rated in their
+// plane where its sweeps slant them, and its meshing took 10.9 s against 0.7.)
 QuadMesh with_edges_swapped(QuadMesh m, const MeshPoint& normal) {
-  swap_edges_round_worst_quads(m.nodes, m.quads, boundary_nodes(m), normal, 0.5);
+  swap_edges_round_worst_quads(m.nodes, m.quads, boundary_nodes(m), normal, 0.7, 0.5);
   return m;
 }
 

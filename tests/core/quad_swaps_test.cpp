@@ -20,8 +20,25 @@ TEST(SwapEdgesRoundWorstQuads, SplitsTwoQuadsAlongTheirHexagonsBetterDiagonal) {
   std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {3, 4, 5, 0}};
   const std::vector<bool> fixed(6, true);
   ASSERT_LT(planar_quad_quality(nodes, quads, kUp).min, 1e-9);
-  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5), 1);
+  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5, 0.5), 1);
   EXPECT_DOUBLE_EQ(planar_quad_quality(nodes, quads, kUp).min, 1);
+}
+
+TEST(SwapEdgesRoundWorstQuads, SwapsOnlyRoundQuadsUnderItsBar) {
+  // The rectangle's corner-to-corner split with its two middle nodes pushed out, 0.35 each way:
+  // its worst quad between 0.5 and 0.7, across the middle over 0.9.
+  const std::vector<MeshPoint> nodes{{0, 0, 0}, {1, -0.35, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1.35, 0}, {0, 1, 0}};
+  const std::vector<std::array<int, 4>> split{{0, 1, 2, 3}, {3, 4, 5, 0}};
+  const std::vector<bool> fixed(6, true);
+  const double worst = planar_quad_quality(nodes, split, kUp).min;
+  ASSERT_GT(worst, 0.5);
+  ASSERT_LT(worst, 0.7);
+  auto kept = split, swapped = split;
+  auto kept_nodes = nodes, swapped_nodes = nodes;
+  EXPECT_EQ(swap_edges_round_worst_quads(kept_nodes, kept, fixed, kUp, 0.5, 0.5), 0);
+  EXPECT_EQ(kept, split);
+  EXPECT_EQ(swap_edges_round_worst_quads(swapped_nodes, swapped, fixed, kUp, 0.7, 0.5), 1);
+  EXPECT_GT(planar_quad_quality(swapped_nodes, swapped, kUp).min, 0.9);
 }
 
 TEST(SwapEdgesRoundWorstQuads, TurnsAnInnerEdgeBackAndLetsTheSmoothingSquareItsNodes) {
@@ -33,7 +50,7 @@ TEST(SwapEdgesRoundWorstQuads, TurnsAnInnerEdgeBackAndLetsTheSmoothingSquareItsN
   g.quads[2] = {8, 7, 6, 1};
   g.nodes[7] = {2.3, 1.2, 0};
   ASSERT_LT(planar_quad_quality(g.nodes, g.quads, kUp).min, 0.5);
-  EXPECT_GE(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5), 1);
+  EXPECT_GE(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5, 0.5), 1);
   EXPECT_GT(planar_quad_quality(g.nodes, g.quads, kUp).min, 0.99);
 }
 
@@ -43,7 +60,7 @@ TEST(SwapEdgesRoundWorstQuads, MendsEachOfTwoEquallyBadPlaces) {
   std::vector<MeshPoint> nodes{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {0, 1, 0}, {3, 0, 0}, {4, 0, 0}, {4, 1, 0}, {3, 1, 0}};
   std::vector<std::array<int, 4>> quads{{0, 1, 2, 3}, {3, 4, 5, 0}, {2, 6, 7, 8}, {8, 9, 3, 2}};
   const std::vector<bool> fixed(nodes.size(), true);
-  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5), 2);
+  EXPECT_EQ(swap_edges_round_worst_quads(nodes, quads, fixed, kUp, 0.5, 0.5), 2);
   EXPECT_DOUBLE_EQ(planar_quad_quality(nodes, quads, kUp).min, 1);
 }
 
@@ -51,7 +68,7 @@ TEST(SwapEdgesRoundWorstQuads, LeavesAMeshWithNoQuadUnderTheThresholdAsItIs) {
   UnitGrid g = grid();
   g.nodes[7] = {2.2, 1.1, 0};  // every quad still over 0.9
   const UnitGrid before = g;
-  EXPECT_EQ(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5), 0);
+  EXPECT_EQ(swap_edges_round_worst_quads(g.nodes, g.quads, g.boundary, kUp, 0.5, 0.5), 0);
   EXPECT_EQ(g.quads, before.quads);
   EXPECT_EQ(g.nodes, before.nodes);
 }
