@@ -65,9 +65,9 @@
 #include "core/model_impl.hpp"
 #include "core/on_threads.hpp"
 #include "core/quad_corners.hpp"
-#include "core/quad_swaps.hpp"
 #include "core/quad_mesher.hpp"
 #include "core/quad_smoothing.hpp"
+#include "core/quad_swaps.hpp"
 #include "core/ring_mesh.hpp"
 #include "core/submap.hpp"
 #include "core/transfinite.hpp"
@@ -865,8 +865,8 @@ QuadMesh with_edges_swapped(QuadMesh m, const MeshPoint& normal) {
 // poor quad where the coarse mesh was poor, so the mesh whose worst quad is better, up to 0.5,
 // then whose mean is, is kept; and where its worst quads are at corners the paving split
 // between two, with those corners undivided if that lifts its worst (i02o_m2's strip: 0.706 ->
-// 0.822, its hexes 0.49992 -> 0.547). Whichever it is, a mesh with a quad under 0.5 then has its
-// edges swapped where that lifts its worst quads.
+// 0.822, its hexes 0.49992 -> 0.547). Whichever it is, a mesh with a quad under 0.7 then has its
+// edges swapped where that lifts its worst quads (with_edges_swapped).
 // With `ring_first` (a tapered sweep's source), the ring round a single hole is kept whenever its
 // worst quad passes 0.5: its rows stay rows as the sweep moves the hole's wall, where the
 // blended moves of a paved mesh's inner nodes tangle them (a hole widening to twice its radius
