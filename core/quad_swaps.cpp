@@ -111,7 +111,7 @@ int swap_edges_round_worst_quads(std::vector<MeshPoint>& nodes, Quads& quads, co
       continue;
     }
     // No one swap lifts them: two may, the first making way for the second (a triangle 0.66 across
-    // between two cuts, 0.487 -> 0.602: bench/random_cuts, slanted, 7 cuts, seed 5 trial 10).
+    // between two cuts, 0.487 -> 0.60: bench/random_cuts, slanted, 7 cuts, seed 5 trial 10).
     // (Only round the quads under `pairs_below`: the pairs number the square of the swaps.)
     if (worst >= pairs_below) return swapped;
     std::optional<Swapped> pair;

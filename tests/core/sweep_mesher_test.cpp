@@ -1703,7 +1703,7 @@ TEST(SweepMesher, ASmallTriangleBetweenTwoCutsTakesTwoSwapsInTurn) {
   // piece, at y - x = 2.61, x = -1.21 and x + y = -0.12 (bench/random_cuts, slanted, seed 5 trial
   // 10). The triangle the first two cuts leave under the brick's side y = 1.5, 0.66 across, is
   // meshed in 12 quads, the worst 0.382; single swaps lift it to 0.487 and then none does, a pair
-  // (the first lowering it) to 0.602.
+  // (the first lowering it) to 0.60.
   const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane zplane offset -0.01",
                                               "webcut volume all with plane normal 0.707107 0.707107 0 point 0.31 -0.58 0",
                                               "webcut volume 3 with plane normal -0.707107 0.707107 0 point -1.54 1.07 0",
