@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/quad_swaps.hpp"
+
 namespace hexpen::core {
 
 namespace {
@@ -53,8 +55,8 @@ int undivide_corners(const std::vector<MeshPoint>& nodes, std::vector<std::array
     // the boundary.)
     if (boundary[x] || at[x].size() < 4 || has(q2, a) || has(q1, d)) continue;
     if (angle_at(nodes[v], nodes[a], nodes[x]) + angle_at(nodes[v], nodes[x], nodes[d]) >= kOneQuadUnder) continue;
-    const std::array<std::array<int, 4>, 2> across_ac{{{a, b, x, c}, {c, d, int(v), a}}};
-    const std::array<std::array<int, 4>, 2> across_bd{{{b, x, c, d}, {d, int(v), a, b}}};
+    const std::array<int, 6> hexagon{int(v), a, b, x, c, d};
+    const auto across_ac = split_hexagon(hexagon, 1), across_bd = split_hexagon(hexagon, 2);
     // The corner's quad is (c, d, v, a) or (d, v, a, b): the one whose far corner lies nearer
     // where a parallelogram on the corner's two sides would have it. The other quad, (a, b, x, c)
     // or (b, x, c, d), may turn the wrong way until x is moved: the smoothing after places it.

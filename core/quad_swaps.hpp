@@ -9,11 +9,21 @@
 // quads split between a ribbon along one side and a quad of 0.45 (bench/random_cuts, slanted,
 // seed 1 trial 77).
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "core/hex_mesh.hpp"
 
 namespace hexpen::core {
+
+// The hexagon round quads q and r, which share the edge from u to w (u before w in q): w, then q's
+// other two corners, u, then r's, so that it turns as they do; nothing when they share more or
+// less than that edge.
+std::optional<std::array<int, 6>> quads_hexagon(const std::array<int, 4>& q, const std::array<int, 4>& r, int u, int w);
+
+// The hexagon `h` split into two quads, turning as it does, along its diagonal from corner k to
+// corner k + 3 (k = 1 or 2: 0 gives back the two it came from).
+std::array<std::array<int, 4>, 2> split_hexagon(const std::array<int, 6>& h, int k);
 
 // Swaps edges round the quads under `below` (scaled Jacobian about `normal`) while a swap lifts
 // the worst (their qualities compared worst first, one by one), and while the worst is under

@@ -13,6 +13,26 @@ constexpr MeshPoint kUp{0, 0, 1};
 // A 4 x 2 grid of unit quads on [0, 4] x [0, 2] (node i + 5 j at (i, j)), its boundary nodes fixed.
 UnitGrid grid() { return unit_grid(4, 2); }
 
+TEST(QuadsHexagon, WalksRoundTwoQuadsFromTheirSharedEdgesEnd) {
+  // Two unit squares side by side sharing the edge from node 1 to node 4 (1 before 4 in the first).
+  const std::array<int, 4> left{0, 1, 4, 5}, right{1, 2, 3, 4};
+  const auto h = quads_hexagon(left, right, 1, 4);
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(*h, (std::array<int, 6>{4, 5, 0, 1, 2, 3}));
+  EXPECT_FALSE(quads_hexagon(left, right, 4, 1).has_value());  // the edge runs 1 to 4 in `left`
+  EXPECT_FALSE(quads_hexagon(left, left, 1, 4).has_value());    // a quad shares all its edges with itself
+}
+
+TEST(SplitHexagon, CutsAlongTheDiagonalFromCornerKAndGivesBackTheTwoQuadsAtZero) {
+  const std::array<int, 6> h{4, 5, 0, 1, 2, 3};
+  const auto back = split_hexagon(h, 0);
+  EXPECT_EQ(back[0], (std::array<int, 4>{4, 5, 0, 1}));
+  EXPECT_EQ(back[1], (std::array<int, 4>{1, 2, 3, 4}));
+  const auto across = split_hexagon(h, 1);
+  EXPECT_EQ(across[0], (std::array<int, 4>{5, 0, 1, 2}));
+  EXPECT_EQ(across[1], (std::array<int, 4>{2, 3, 4, 5}));
+}
+
 TEST(SwapEdgesRoundWorstQuads, SplitsTwoQuadsAlongTheirHexagonsBetterDiagonal) {
   // The 2 x 1 rectangle [0, 2] x [0, 1], its six nodes on its boundary: split from corner to
   // corner, each quad has a straight angle (0); across the middle, two unit squares (1).
