@@ -135,9 +135,16 @@ void cut_flat_cornered_quads(const std::vector<MeshPoint>& nodes, const std::vec
 // block beside it, 2 nonconformal surfaces). A closed curve, or one whose nodes do not run in
 // one line of as many segments, keeps Gmsh's.
 void move_onto_placed_nodes(QuadMesh& mesh, const Intervals& intervals) {
-  std::map<const TopoDS_TShape*, std::vector<const QuadMesh::Segment*>> on_edge;
-  for (const auto& seg : mesh.boundary) on_edge[seg.edge.TShape().get()].push_back(&seg);
-  for (const auto& [shape, segments] : on_edge) {
+  // Curve by curve in the boundary's order, not the edges' addresses': a vertex's node is on two
+  // curves, and the last one moved places it (the same point to the last bit or two).
+  std::map<const TopoDS_TShape*, std::size_t> slot;
+  std::vector<std::vector<const QuadMesh::Segment*>> on_edge;
+  for (const auto& seg : mesh.boundary) {
+    const auto [it, fresh] = slot.try_emplace(seg.edge.TShape().get(), on_edge.size());
+    if (fresh) on_edge.emplace_back();
+    on_edge[it->second].push_back(&seg);
+  }
+  for (const auto& segments : on_edge) {
     const TopoDS_Edge& edge = segments.front()->edge;
     const auto* placed = intervals.nodes(edge);
     if (!placed || segments.size() + 1 != placed->size() || TopExp::FirstVertex(edge).IsSame(TopExp::LastVertex(edge))) continue;
@@ -292,11 +299,14 @@ QuadMesh quad_mesh_face(const TopoDS_Face& face, const Intervals& intervals, con
     std::vector<std::size_t> tags;
     std::vector<double> coords, params;
     gmsh_api::model::mesh::getNodes(tags, coords, params, -1, -1, true, false);
+    // With the boundary included, Gmsh lists a curve's nodes once for the curve and again for
+    // the face, the second time in an order that changes from run to run (it follows addresses:
+    // with ASLR off the runs agree). Each node is taken at its first listing; taken at its last,
+    // as before, the written mesh was numbered differently from one run to the next, and the
+    // first copies were left over, unused.
     std::map<std::size_t, int> index;
-    for (std::size_t i = 0; i < tags.size(); ++i) {
-      index[tags[i]] = int(result.nodes.size());
-      result.nodes.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
-    }
+    for (std::size_t i = 0; i < tags.size(); ++i)
+      if (index.try_emplace(tags[i], int(result.nodes.size())).second) result.nodes.push_back({coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]});
     std::vector<int> types;
     std::vector<std::vector<std::size_t>> elements, nodes;
     gmsh_api::model::mesh::getElements(types, elements, nodes, 2);

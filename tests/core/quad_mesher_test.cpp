@@ -17,7 +17,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "core/model.hpp"
@@ -70,6 +72,38 @@ TEST(QuadMeshFace, GmshGivesQuadsWithEachEdgeSplitIntoItsIntervals) {
   const auto m = quad_mesh_face(face, 2, "plate");
   EXPECT_FALSE(m.subdivided);
   expect_valid(m, face, 2);
+}
+
+TEST(QuadMeshFace, EveryNodeIsACornerOfAQuad) {
+  // Gmsh lists a curve's nodes for the curve and again for the face: each is taken once.
+  for (Halving halving : {Halving::never, Halving::where_two_remain}) {
+    const auto m = quad_mesh_face(plate_with_hole(), 2, "plate", halving);
+    std::vector<bool> used(m.nodes.size(), false);
+    for (const auto& q : m.quads)
+      for (int n : q) used[n] = true;
+    EXPECT_EQ(std::count(used.begin(), used.end(), false), 0);
+  }
+}
+
+TEST(QuadMeshFace, TheSameFaceMeshesTheSameEveryTime) {
+  // Gmsh's own numbering follows its objects' addresses, which change from call to call (and
+  // from run to run); the mesh does not. Each call here meshes a fresh copy of the face, with
+  // other allocations alive in between so that nothing lands where it did.
+  std::vector<std::unique_ptr<std::vector<double>>> clutter;
+  std::vector<QuadMesh> meshes;
+  for (int k = 0; k < 4; ++k) {
+    for (int j = 0; j < 50; ++j) clutter.push_back(std::make_unique<std::vector<double>>(std::size_t(17 * (k + 1) + j)));
+    meshes.push_back(quad_mesh_face(plate_with_hole(), 2, "plate", Halving::where_two_remain));
+  }
+  for (std::size_t k = 1; k < meshes.size(); ++k) {
+    EXPECT_EQ(meshes[k].nodes, meshes[0].nodes);
+    EXPECT_EQ(meshes[k].quads, meshes[0].quads);
+    ASSERT_EQ(meshes[k].boundary.size(), meshes[0].boundary.size());
+    for (std::size_t i = 0; i < meshes[0].boundary.size(); ++i) {
+      EXPECT_EQ(meshes[k].boundary[i].a, meshes[0].boundary[i].a);
+      EXPECT_EQ(meshes[k].boundary[i].b, meshes[0].boundary[i].b);
+    }
+  }
 }
 
 TEST(QuadMeshFace, SubdividedMeshKeepsTheIntervalsAndHasFewerIrregularNodes) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <numeric>
 
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -1683,6 +1684,28 @@ TEST(SweepMesher, AStripAt45DegreesSplitOnOneSideMapsInParallelograms) {
   const auto r = all_swept(s.model(), 0.25, 4);
   std::printf("strip at 45 degrees: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
   EXPECT_GT(r.quality.min, 0.7);
+}
+
+TEST(SweepMesher, AModelMeshesTheSameEveryTime) {
+  // Node for node and hex for hex, though each time the model is built afresh and its shapes,
+  // and Gmsh's, lie at other addresses (bench/random_cuts, slanted, seed 3 trial 22: its .msh
+  // differed from run to run, in node numbers and in the last bits of a vertex's node).
+  auto meshed = [] {
+    const Model cut = brick_cut("x 4 y 3 z 2", {"webcut volume 1 with plane normal 1.000000 0.000000 0 point 1.38 -0.86 0",
+                                                "webcut volume 1 with plane normal 0.707107 0.707107 0 point -0.14 -0.45 0",
+                                                "webcut volume all with plane normal 0.707107 0.707107 0 point 0.81 0.1 0",
+                                                "webcut volume 4 with plane normal 0.000000 1.000000 0 point -0.73 -1.07 0",
+                                                "webcut volume all with plane normal 0.707107 0.707107 0 point 0.63 0.04 0",
+                                                "webcut volume all with plane zplane offset -0.08",
+                                                "webcut volume 4 with plane normal -0.707107 0.707107 0 point 1.11 -0.93 0"});
+    return all_swept(cut, 0.25, 17);
+  };
+  const auto first = meshed();
+  std::vector<std::unique_ptr<std::vector<double>>> clutter;  // other allocations alive in between
+  for (int j = 0; j < 100; ++j) clutter.push_back(std::make_unique<std::vector<double>>(std::size_t(31 + j)));
+  const auto second = meshed();
+  EXPECT_EQ(second.mesh.nodes, first.mesh.nodes);
+  EXPECT_EQ(second.mesh.hexes, first.mesh.hexes);
 }
 
 TEST(SweepMesher, ATipACutLeavesNextToACornerTakesOneQuadAfterAnEdgeSwap) {
