@@ -2071,7 +2071,11 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
   // Each node's share of its way at each layer, from the sides' shares: a node on an edge of the
   // source's outline between two sides' vertices (the edge a linking face rises from) takes
   // theirs in proportion to where it lies between them, so that it meets the nodes up that
-  // face's sides; any other node, the sides' by the inverse square of its distance to each.
+  // face's sides; any other node, the outline nodes' by the inverse square of its distance to
+  // each (so that a node beside a side split at other levels than the rest takes that side's
+  // layers, not the far corners': the ring round the demo's z hole, 0.1 from a side split by
+  // its neighbours at two heights, sheared 0.148 -> 0.706); the sides' corners' where no
+  // outline node has shares.
   std::vector<std::vector<double>> node_share;
   // `out`: the mean of the weighted shares.
   auto blend = [&](std::vector<double>& out, const std::vector<std::pair<double, const std::vector<double>*>>& weighted) {
@@ -2131,11 +2135,16 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
         done[node] = true;
       }
     }
+    std::vector<std::pair<gp_Pnt, const std::vector<double>*>> known;
+    for (std::size_t i = 0; i < n; ++i)
+      if (done[i]) known.emplace_back(gp_Pnt(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]), &node_share[i]);
+    if (known.empty())
+      for (const auto& [v, at] : side_shares) known.emplace_back(v, &at);
     for (std::size_t i = 0; i < n; ++i) {
       if (done[i]) continue;
       const gp_Pnt p(source.nodes[i][0], source.nodes[i][1], source.nodes[i][2]);
       std::vector<std::pair<double, const std::vector<double>*>> weighted;
-      for (const auto& [v, at] : side_shares) weighted.push_back({1 / std::max(p.SquareDistance(v), 1e-300), &at});
+      for (const auto& [v, at] : known) weighted.push_back({1 / std::max(p.SquareDistance(v), 1e-300), at});
       blend(node_share[i], weighted);
     }
   }

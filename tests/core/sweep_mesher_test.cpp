@@ -1341,6 +1341,27 @@ TEST(SweepMesher, ATallBlockBesideALowOneMeetsItsNodesAlongTheStep) {
   expect_conformal_and_closed(r);
 }
 
+TEST(SweepMesher, NodesBesideASideSplitAtOtherLevelsTakeThatSidesLayers) {
+  // The demo's block cut as bench/random_cuts (block, 7 cuts, seed 15) trial 35 cut it. The
+  // middle piece, swept along z round the z hole, has its side x = 10.6 split by its neighbours
+  // at z = 5.9 and 34.4, so the side's nodes stand at those heights; its source's ring puts a
+  // column of nodes 0.05 to 0.4 from that side. Each inner node took its layers from the sides'
+  // corners alone (by the inverse square of its distance to each), those far along the side, so
+  // the hexes between the side and that column sheared (0.148). From the outline's nodes (their
+  // layers already blended between the corners along it), the column takes the side's.
+  const Model cut = imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50",
+                                                             "webcut volume 2 with plane yplane offset 46.0",
+                                                             "webcut volume all with plane xplane offset 10.6",
+                                                             "webcut volume 3 with plane zplane offset 5.9",
+                                                             "webcut volume 3 with plane xplane offset 78.0",
+                                                             "webcut volume 1 with plane zplane offset 34.4",
+                                                             "webcut volume all with plane xplane offset 58.9"});
+  const auto r = all_swept(cut, 0, 10);
+  std::printf("beside a side split at other levels: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(),
+              r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.6);
+}
+
 TEST(SweepMesher, ASlabBetweenTwoOthersCutAtDifferentPlacesMeetsBothAlongItsSides) {
   // A 2 x 1 x 3 brick cut into three slabs; the bottom one cut again at x = 0.3, the top one at
   // x = -0.3. The middle slab, swept along x, has its sides split by both cuts: the sides on the
