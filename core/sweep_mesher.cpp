@@ -926,14 +926,28 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
       // split mesh stands.
     }
   }
+  // A face whose one mesh has a quad under 0.5 gets another candidate. Where a curve was too
+  // short to halve, the mesh halved even so, each such curve's two intervals from one segment
+  // (a ligament 2.2 thick over the demo's y hole at size 4: Gmsh's row of quads over it was
+  // shifted by one node along it, 0.204, which no swap mends; halved, 0.683). Where the
+  // full-size mesh failed, Delaunay's, split (below).
+  const bool alone_poor = candidates.size() == 1 && candidates[0].second.min < 0.5;
+  if (!subdivided && alone_poor) {
+    try {
+      candidates.push_back(rated(quad_mesh_face(face, intervals, name, Halving::even_to_one)));
+    } catch (const ModelError&) {
+      // Gmsh failed on it: the first stands.
+    }
+  }
   // Delaunay's triangles, split the same way, pair otherwise (bench/mesh_quality 0.9579 ->
   // 0.9602: i06o_m6 0.952 -> 0.957, i01o_m1's worst 0.607 -> 0.711); made only between: not
   // where the first split mesh is already as good as any paving here gets (the demo's block
   // halves, 0.97 over 2000 quads each, where it cost a fifth of the meshing time and lost), nor
   // where it has a quad under 0.5 and the full-size one is made (the sliced plate's slabs, 0.45
-  // all three, where it doubled the time).
+  // all three, where it doubled the time); but where that one failed, made (i06o_m6's mean
+  // 0.958 -> 0.959, i09o_m9's 0.961 -> 0.962).
   const bool between = candidates[0].second.min >= 0.5 && candidates[0].second.mean < 0.97;
-  if (subdivided && between) {
+  if (subdivided && (between || alone_poor)) {
     try {
       candidates.push_back(rated(quad_mesh_face(face, intervals, name, Halving::where_two_remain, Triangulation::delaunay)));
     } catch (const ModelError&) {

@@ -1362,6 +1362,22 @@ TEST(SweepMesher, NodesBesideASideSplitAtOtherLevelsTakeThatSidesLayers) {
   EXPECT_GT(r.quality.min, 0.6);
 }
 
+TEST(SweepMesher, ALigamentOverAHoleTooThinToHalveIsMeshedHalvedEvenSo) {
+  // The demo's block cut as bench/random_cuts (block, 7 cuts, seed 3) trial 5 cut it: the piece
+  // from z = 21.1 to 32.2 beside the y hole, swept along y, has a ligament 2.2 thick over the
+  // hole and a side 11.1 long in two intervals at size 4, too few to halve. Gmsh's quads at the
+  // size shift their one row over the ligament by a node (0.204); halved even so, the row is
+  // square to it.
+  const Model cut = imported_and_cut(make_two_hole_block(), {"webcut volume 1 with plane xplane offset 50",
+                                                             "webcut volume 2 with plane xplane offset 59.2",
+                                                             "webcut volume all with plane zplane offset 32.2",
+                                                             "webcut volume 1 with plane zplane offset 5.2",
+                                                             "webcut volume all with plane zplane offset 21.1"});
+  const auto r = all_swept(cut, 4, 10);
+  std::printf("ligament over a hole: %zu hexes, scaled Jacobian min %.3f mean %.3f\n", r.mesh.hexes.size(), r.quality.min, r.quality.mean);
+  EXPECT_GT(r.quality.min, 0.6);
+}
+
 TEST(SweepMesher, ASlabBetweenTwoOthersCutAtDifferentPlacesMeetsBothAlongItsSides) {
   // A 2 x 1 x 3 brick cut into three slabs; the bottom one cut again at x = 0.3, the top one at
   // x = -0.3. The middle slab, swept along x, has its sides split by both cuts: the sides on the
