@@ -50,10 +50,10 @@ add_test(NAME RandomCuts.MostDecompositionsOfABrickMeshConformally
          COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 150 109)
 set_tests_properties(RandomCuts.MostDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")
 # And of the demo's two-hole block, cut between its holes and up to four times more: all 66 of
-# seed 1's 100 that hexpen accepts (2026-12-18, after two fixes to the order volumes are meshed
-# in); fewer than 65 fails.
+# seed 1's 100 that hexpen accepts (since 2026-12-18, after two fixes to the order volumes are
+# meshed in; every session since); fewer than 66 fails.
 add_test(NAME RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 65 5 block)
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 66 5 block)
 set_tests_properties(RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally PROPERTIES LABELS "cli")
 # And of the brick cut upright at 45 degree steps and across: of seed 1's 71 journals hexpen
 # accepts, all mesh conformally and with no hex under 0.5 (2026-12-25, since the quad edge swaps;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/quad_smoothing.hpp"
 #include "core/quad_swaps.hpp"
 
 namespace hexpen::core {
@@ -22,9 +23,7 @@ double angle_at(const MeshPoint& v, const MeshPoint& a, const MeshPoint& b) {
 
 int undivide_corners(const std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads, const std::vector<bool>& boundary,
                      const std::vector<bool>& among) {
-  std::vector<std::vector<int>> at(nodes.size());  // node -> its quads
-  for (std::size_t q = 0; q < quads.size(); ++q)
-    for (int c = 0; c < 4; ++c) at[quads[q][c]].push_back(int(q));
+  auto at = quads_at(nodes.size(), quads);  // kept up to date as quads turn
   auto has = [&](int q, int node) { return std::find(quads[q].begin(), quads[q].end(), node) != quads[q].end(); };
   // Whether some quad has the edge from i to j (i and j adjacent in it).
   auto edge = [&](int i, int j) {

@@ -110,6 +110,13 @@ std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std:
   return neighbours;
 }
 
+std::vector<std::vector<int>> quads_at(std::size_t node_count, const std::vector<std::array<int, 4>>& quads) {
+  std::vector<std::vector<int>> at(node_count);
+  for (std::size_t q = 0; q < quads.size(); ++q)
+    for (int k : quads[q]) at[k].push_back(int(q));
+  return at;
+}
+
 MeshPoint dropped(const DropOntoPlane& drop, const MeshPoint& p) {
   const auto& [a, m, offset] = drop;
   const double s = (offset - (m[0] * p[0] + m[1] * p[1] + m[2] * p[2])) / (m[0] * a[0] + m[1] * a[1] + m[2] * a[2]);

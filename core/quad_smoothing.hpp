@@ -37,6 +37,9 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
 // Each node's neighbours along the quads' edges, each once, in increasing order.
 std::vector<std::vector<int>> edge_neighbours(std::size_t node_count, const std::vector<std::array<int, 4>>& quads);
 
+// Each node's quads (their indices), in increasing order.
+std::vector<std::vector<int>> quads_at(std::size_t node_count, const std::vector<std::array<int, 4>>& quads);
+
 // Where a sweep drops the quads' nodes: along `along` onto the plane of unit `normal` at
 // `offset` (normal . p = offset), slanted to the sweep. The hexes there are as square as the
 // dropped quads' corners times the cosine between the plane's normal and the sweep.

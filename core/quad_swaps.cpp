@@ -37,9 +37,7 @@ struct Swapped {
 // Every swap of an edge of a quad of `mesh` under `below`, each with the nodes round it smoothed again.
 std::vector<Swapped> swaps_round_worst_quads(const Swapped& mesh, const std::vector<bool>& fixed, const MeshPoint& normal, double below) {
   const auto& [quads, nodes, quality] = mesh;
-  std::vector<std::vector<int>> at(nodes.size());  // node -> its quads
-  for (std::size_t q = 0; q < quads.size(); ++q)
-    for (int k : quads[q]) at[k].push_back(int(q));
+  const auto at = quads_at(nodes.size(), quads);
   const auto neighbours = edge_neighbours(nodes.size(), quads);
   auto has_edge = [&](int a, int b) { return std::binary_search(neighbours[a].begin(), neighbours[a].end(), b); };
   std::vector<Swapped> out;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "tests/core/unit_grid.hpp"
 
@@ -77,6 +78,22 @@ TEST(SmoothPlanarQuads, NeverLowersTheWorstCornerOfTheQuadsDroppedOntoASlantedPl
   EXPECT_GT(dropped_worst(both), dropped_worst(start) + 0.05);
   EXPECT_GE(dropped_worst(both), dropped_worst(alone) - 1e-12);
   EXPECT_EQ(both[1], start[1]);  // the boundary stays
+}
+
+TEST(EdgeNeighbours, EachNodeOnceInIncreasingOrder) {
+  // A 2 x 2 grid: the centre (4) meets 1, 3, 5 and 7 along edges, not the diagonal corners.
+  const auto g = unit_grid(2, 2);
+  const auto neighbours = edge_neighbours(g.nodes.size(), g.quads);
+  EXPECT_EQ(neighbours[4], (std::vector<int>{1, 3, 5, 7}));
+  EXPECT_EQ(neighbours[0], (std::vector<int>{1, 3}));
+}
+
+TEST(QuadsAt, EachNodeListsTheQuadsUsingIt) {
+  const auto g = unit_grid(2, 2);
+  const auto at = quads_at(g.nodes.size(), g.quads);
+  EXPECT_EQ(at[4], (std::vector<int>{0, 1, 2, 3}));
+  EXPECT_EQ(at[1], (std::vector<int>{0, 1}));
+  EXPECT_EQ(at[8], (std::vector<int>{3}));
 }
 
 TEST(OrientPlanarQuads, TurnsTheOddQuadRoundLikeTheOthers) {
