@@ -44,11 +44,19 @@ void mesh(const MeshCommandOptions& opt) {
   }
   core::write_mesh(r.mesh, r.scaled_jacobian, opt.out);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Where each volume's worst hex is (its centre), and the mesh's: where to look in the viewer,
+  // or to cut otherwise.
+  auto worst_in = [&](int volume_id) -> nlohmann::json {
+    for (const auto& block : r.mesh.blocks)
+      if (block.volume_id == volume_id) return core::worst_hex(r.mesh, r.scaled_jacobian, &block).centre;
+    return nullptr;
+  };
+  const auto worst = core::worst_hex(r.mesh, r.scaled_jacobian);
   nlohmann::json volumes = nlohmann::json::array(), unmeshed = nlohmann::json::array();
   for (const auto& v : r.volumes) {
     volumes.push_back({{"id", v.verdict.volume_id}, {"scheme", v.verdict.scheme}, {"hexes", v.hexes},
-                       {"sj_min", v.sj_min}, {"sj_mean", v.sj_mean}, {"sj_histogram", v.sj_histogram},
-                       {"source_surface", v.verdict.source_surface},
+                       {"sj_min", v.sj_min}, {"sj_min_at", worst_in(v.verdict.volume_id)}, {"sj_mean", v.sj_mean},
+                       {"sj_histogram", v.sj_histogram}, {"source_surface", v.verdict.source_surface},
                        {"sweep_direction", v.verdict.direction}});
     if (!v.verdict.sweepable) unmeshed.push_back({{"id", v.verdict.volume_id}, {"reason", v.verdict.reason}});
   }
@@ -56,7 +64,8 @@ void mesh(const MeshCommandOptions& opt) {
   const auto edges = core::summarise_edge_ratios(r.mesh);
   if (opt.json) {
     std::cout << nlohmann::json{{"hexes", r.mesh.hexes.size()}, {"nodes", r.mesh.nodes.size()}, {"size", r.size},
-                                {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min}, {"sj_mean", q.mean},
+                                {"volumes", volumes}, {"unmeshed", unmeshed}, {"sj_min", q.min},
+                                {"sj_min_volume", worst.volume_id}, {"sj_min_at", worst.centre}, {"sj_mean", q.mean},
                                 {"sj_below_0_2", q.below_0_2}, {"sj_below_0_5", q.below_0_5},
                                 {"sj_histogram", q.histogram}, {"edge_ratio_min", edges.min}, {"thin_hexes", edges.thin},
                                 {"nonconformal_surfaces", r.nonconformal_surfaces},
@@ -70,7 +79,8 @@ void mesh(const MeshCommandOptions& opt) {
       std::cout << "volume " << v.verdict.volume_id << "\t" << v.verdict.scheme << "\t" << v.hexes << " hexes\tsj min "
                 << v.sj_min << " mean " << v.sj_mean << (v.verdict.sweepable ? "" : "\t" + v.verdict.reason) << "\n";
     std::cout << r.mesh.hexes.size() << " hexes, " << r.mesh.nodes.size() << " nodes, size " << r.size
-              << ", scaled Jacobian min " << q.min << " mean " << q.mean << ", below 0.2: " << q.below_0_2
+              << ", scaled Jacobian min " << q.min << " (volume " << worst.volume_id << ", at " << worst.centre[0] << " "
+              << worst.centre[1] << " " << worst.centre[2] << ") mean " << q.mean << ", below 0.2: " << q.below_0_2
               << ", below 0.5: " << q.below_0_5 << ", least edge ratio " << edges.min << " (" << edges.thin
               << " thin), nonconformal surfaces " << r.nonconformal_surfaces
               << ", open edges " << r.open_edges << ", unmet interval constraints " << r.unmet_interval_constraints << ", "

@@ -91,4 +91,21 @@ EdgeRatioSummary summarise_edge_ratios(const HexMesh& mesh) {
   return s;
 }
 
+WorstHex worst_hex(const HexMesh& mesh, const std::vector<double>& scaled_jacobians, const MeshBlock* block) {
+  WorstHex w;
+  auto consider = [&](const MeshBlock& b) {
+    for (int h : b.hexes)
+      if (w.hex < 0 || scaled_jacobians[h] < w.scaled_jacobian) w.hex = h, w.volume_id = b.volume_id, w.scaled_jacobian = scaled_jacobians[h];
+  };
+  if (block) {
+    consider(*block);
+  } else {
+    for (const auto& b : mesh.blocks) consider(b);
+  }
+  if (w.hex >= 0)
+    for (int n : mesh.hexes[w.hex])
+      for (int c = 0; c < 3; ++c) w.centre[c] += mesh.nodes[n][c] / 8;
+  return w;
+}
+
 }  // namespace hexpen::core

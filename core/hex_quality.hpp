@@ -35,4 +35,15 @@ struct EdgeRatioSummary {
 
 EdgeRatioSummary summarise_edge_ratios(const HexMesh& mesh);
 
+// Where the worst hex is, for the user to find it: the least of `scaled_jacobians` (one per hex
+// of `mesh`) over `block`'s hexes, or over every block's when `block` is null; hex -1 when there
+// are none.
+struct WorstHex {
+  int hex = -1, volume_id = 0;
+  double scaled_jacobian = 1;
+  MeshPoint centre{};  // the mean of its corners
+};
+
+WorstHex worst_hex(const HexMesh& mesh, const std::vector<double>& scaled_jacobians, const MeshBlock* block = nullptr);
+
 }  // namespace hexpen::core

@@ -257,6 +257,19 @@ TEST(Cli, MeshSweepsTheDemoJournalIntoAConformalAllHexMesh) {
     binned += count;
   }
   EXPECT_EQ(binned, j["hexes"].get<int>());
+  // Where the worst hex is: in one of the volumes, inside the 100 x 60 x 40 block, and the worst
+  // of that volume's.
+  ASSERT_EQ(j["sj_min_at"].size(), 3u);
+  EXPECT_GE(j["sj_min_at"][0].get<double>(), 0);
+  EXPECT_LE(j["sj_min_at"][0].get<double>(), 100);
+  bool found = false;
+  for (const auto& v : j["volumes"]) {
+    if (v["id"] != j["sj_min_volume"]) continue;
+    found = true;
+    EXPECT_EQ(v["sj_min_at"], j["sj_min_at"]);
+    EXPECT_EQ(v["sj_min"], j["sj_min"]);
+  }
+  EXPECT_TRUE(found);
   EXPECT_EQ(j["nonconformal_surfaces"], 0);
   EXPECT_TRUE(j["nonconformal_surface_ids"].empty());  // which surfaces, when some are
   EXPECT_TRUE(std::filesystem::exists(out));

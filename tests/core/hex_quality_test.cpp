@@ -68,5 +68,24 @@ TEST(EdgeRatioSummary, GivesTheLeastAndCountsTheThin) {
   EXPECT_DOUBLE_EQ(summarise_edge_ratios(HexMesh{}).min, 1);
 }
 
+TEST(WorstHex, IsTheLeastScaledJacobiansHexWithItsVolumeAndCentre) {
+  // Two unit cubes side by side in two blocks, the second sheared.
+  HexMesh mesh;
+  for (const auto& p : unit_cube()) mesh.nodes.push_back(p);
+  for (const auto& p : unit_cube()) mesh.nodes.push_back({p[0] + 2 + 0.5 * p[2], p[1], p[2]});
+  mesh.hexes = {{0, 1, 2, 3, 4, 5, 6, 7}, {8, 9, 10, 11, 12, 13, 14, 15}};
+  mesh.blocks = {{3, "map", {0}}, {7, "sweep", {1}}};
+  std::vector<double> sj;
+  for (int h = 0; h < 2; ++h) sj.push_back(hex_scaled_jacobian(mesh, h));
+  const auto w = worst_hex(mesh, sj);
+  EXPECT_EQ(w.hex, 1);
+  EXPECT_EQ(w.volume_id, 7);
+  EXPECT_DOUBLE_EQ(w.scaled_jacobian, sj[1]);
+  EXPECT_NEAR(w.centre[0], 2.75, 1e-12);
+  EXPECT_NEAR(w.centre[2], 0.5, 1e-12);
+  EXPECT_EQ(worst_hex(mesh, sj, &mesh.blocks[0]).hex, 0);  // within one block
+  EXPECT_EQ(worst_hex(HexMesh{}, {}).hex, -1);
+}
+
 }  // namespace
 }  // namespace hexpen::core
