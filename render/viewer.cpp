@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "core/cut_suggestions.hpp"
+#include "core/hex_quality.hpp"
 #include "core/sweep_mesher.hpp"
 #include "core/tessellate.hpp"
 #include "input/tablet_mapping.hpp"
@@ -411,9 +412,12 @@ class Viewer {
     state_.snapping = pen_session_.snapping(), state_.regions = regions_, state_.showing_mesh = show_mesh_ && mesh;
     state_.medial = show_medial_;
     if (mesh) {
-      char text[160];
-      std::snprintf(text, sizeof text, "%zu hexes; scaled Jacobian min %.3f, mean %.3f", mesh->mesh.hexes.size(),
-                    mesh->quality.min, mesh->quality.mean);
+      // Where the worst hex is, so that the user knows where to look (or to cut otherwise).
+      const auto worst = core::worst_hex(mesh->mesh, mesh->scaled_jacobian);
+      char text[200];
+      std::snprintf(text, sizeof text, "%zu hexes; scaled Jacobian min %.3f (volume %d, at %.3g %.3g %.3g), mean %.3f",
+                    mesh->mesh.hexes.size(), mesh->quality.min, worst.volume_id, worst.centre[0], worst.centre[1],
+                    worst.centre[2], mesh->quality.mean);
       state_.mesh_summary = text;
       state_.histogram.assign(10, 0);
       for (double q : mesh->scaled_jacobian) state_.histogram[std::size_t(std::clamp(q, 0.0, 0.999) * 10)] += 1;
