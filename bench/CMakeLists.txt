@@ -61,3 +61,13 @@ set_tests_properties(RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformal
 add_test(NAME RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally
          COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 71 4 slanted)
 set_tests_properties(RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")
+# With up to seven cuts: the slanted brick's seed 3, all 59 journals (2026-12-25: trial 70 was
+# 0.420 before a face's one poor mesh got other candidates), and the two-hole block's seed 15 at
+# 80 trials, all 36 (trial 35 was 0.129 before the layers' shares came from the outline's
+# nodes); about 20 s each. Fewer fails.
+add_test(NAME RandomCuts.SlantedDecompositionsWithUpToSevenCutsMeshConformally
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 3 150 59 7 slanted)
+set_tests_properties(RandomCuts.SlantedDecompositionsWithUpToSevenCutsMeshConformally PROPERTIES LABELS "cli")
+add_test(NAME RandomCuts.TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally
+         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 15 80 36 7 block)
+set_tests_properties(RandomCuts.TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally PROPERTIES LABELS "cli")
