@@ -44,30 +44,26 @@ set_tests_properties(MeshQuality.EveryCaseMeshesAndReadsBackTheSame PROPERTIES
   LABELS "cli" SKIP_REGULAR_EXPRESSION "skipped, no shared data"
   ENVIRONMENT "HEXPEN_SHARED_DATA=${HEXPEN_SHARED_DATA}")
 
-# So do the random cuts: of seed 1's 110 journals hexpen accepts, all mesh conformally with no
-# hex under 0.5 (105 on 2026-12-18 before carried nodes); fewer than 109 fails.
-add_test(NAME RandomCuts.MostDecompositionsOfABrickMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 150 109)
-set_tests_properties(RandomCuts.MostDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")
-# And of the demo's two-hole block, cut between its holes and up to four times more: all 66 of
-# seed 1's 100 that hexpen accepts (since 2026-12-18, after two fixes to the order volumes are
-# meshed in; every session since); fewer than 66 fails.
-add_test(NAME RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 66 5 block)
-set_tests_properties(RandomCuts.MostDecompositionsOfTheTwoHoleBlockMeshConformally PROPERTIES LABELS "cli")
-# And of the brick cut upright at 45 degree steps and across: of seed 1's 71 journals hexpen
-# accepts, all mesh conformally and with no hex under 0.5 (2026-12-25, since the quad edge swaps;
-# 70 from 2026-12-18, 68 before that); fewer than 71 fails.
-add_test(NAME RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 1 100 71 4 slanted)
-set_tests_properties(RandomCuts.MostSlantedDecompositionsOfABrickMeshConformally PROPERTIES LABELS "cli")
-# With up to seven cuts: the slanted brick's seed 3, all 59 journals (2026-12-25: trial 70 was
-# 0.420 before a face's one poor mesh got other candidates), and the two-hole block's seed 15 at
-# 80 trials, all 36 (trial 35 was 0.129 before the layers' shares came from the outline's
-# nodes); about 20 s each. Fewer fails.
-add_test(NAME RandomCuts.SlantedDecompositionsWithUpToSevenCutsMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 3 150 59 7 slanted)
-set_tests_properties(RandomCuts.SlantedDecompositionsWithUpToSevenCutsMeshConformally PROPERTIES LABELS "cli")
-add_test(NAME RandomCuts.TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally
-         COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} 15 80 36 7 block)
-set_tests_properties(RandomCuts.TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally PROPERTIES LABELS "cli")
+# So do the random cuts (bench/random_cuts BUILD SEED TRIALS AT_LEAST MOST_CUTS MODEL): each test
+# fails when fewer than AT_LEAST of the journals hexpen accepts mesh conformally with no hex
+# under 0.5.
+function(add_random_cuts_test name seed trials at_least most_cuts model)
+  add_test(NAME RandomCuts.${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} ${seed} ${trials} ${at_least} ${most_cuts} ${model})
+  set_tests_properties(RandomCuts.${name} PROPERTIES LABELS "cli")
+endfunction()
+# The brick: of seed 1's 110 journals hexpen accepts, all pass (105 on 2026-12-18 before carried
+# nodes); 109 required.
+add_random_cuts_test(MostDecompositionsOfABrickMeshConformally 1 150 109 4 brick)
+# The demo's two-hole block, cut between its holes and up to four times more: all 66 of seed 1's
+# 100 that hexpen accepts (since 2026-12-18, after two fixes to the order volumes are meshed in;
+# every session since).
+add_random_cuts_test(MostDecompositionsOfTheTwoHoleBlockMeshConformally 1 100 66 5 block)
+# The brick cut upright at 45 degree steps and across: all 71 of seed 1's (2026-12-25, since the
+# quad edge swaps; 70 from 2026-12-18, 68 before that).
+add_random_cuts_test(MostSlantedDecompositionsOfABrickMeshConformally 1 100 71 4 slanted)
+# With up to seven cuts, about 20 s each: the slanted brick's seed 3, all 59 (2026-12-25: trial 70
+# was 0.420 before a face's one poor mesh got other candidates), and the two-hole block's seed 15
+# at 80 trials, all 36 (trial 35 was 0.129 before the layers' shares came from the outline's nodes).
+add_random_cuts_test(SlantedDecompositionsWithUpToSevenCutsMeshConformally 3 150 59 7 slanted)
+add_random_cuts_test(TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally 15 80 36 7 block)
