@@ -138,6 +138,20 @@ double face_area(const TopoDS_Face& f) {
   return g.Mass();
 }
 
+// How far the faces' summed area may be off with no material lost: each edge may lie anywhere
+// within its tolerance of the curve (a STEP rod's end circle, 5e-5: one end's area 2e-6 of it
+// off the other's).
+double outline_band(const std::vector<TopoDS_Face>& faces) {
+  double band = 0;
+  for (const auto& f : faces)
+    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
+      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
+      if (BRep_Tool::Degenerated(e) || !BRep_Tool::IsGeometric(e)) continue;
+      band += BRep_Tool::Tolerance(e) * GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e));
+    }
+  return band;
+}
+
 // A translational sweep: source faces in one plane facing back along the direction, target
 // faces in another facing along it, every other face containing the direction. Several source
 // or target faces (an end imprinted by a neighbour) make a many-to-one sweep. A tapered sweep
@@ -623,7 +637,8 @@ SweepPlan plan_sweep(const TopoDS_Shape& solid, const EntityIds& ids, int volume
     for (const auto& f : sources) source_area += face_area(f);
     for (const auto& f : targets) target_area += face_area(f);
     if (targets.empty() && broken.empty()) broken = "no planar target opposite";
-    if (broken.empty() && !tapered && !curved && std::abs(source_area - target_area) > 1e-6 * source_area)
+    if (broken.empty() && !tapered && !curved &&
+        std::abs(source_area - target_area) > 1e-6 * source_area + outline_band(sources) + outline_band(targets))
       broken = surface_name(ids, targets[0]) + " (target) differs from the source in area";
     // A tapered sweep goes from its larger end, whose curves' intervals then serve the smaller.
     // A straight sweep beats a tapered one (an extruded trapezoid sweeps either way).

@@ -461,6 +461,24 @@ TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   EXPECT_EQ(m.mesh.hexes.size(), r.mesh.hexes.size());
 }
 
+TEST(SweepMesher, ARodWhoseEndsDifferWithinTheirEdgesToleranceSweepsEndToEnd) {
+  // The STEP rod's top circle lies within 5e-5 of the cylinder: cut in eight, a piece's top is
+  // 2e-6 of its area off its bottom, which is no sweep's fault.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume all with plane xplane offset 1.5", "webcut volume all with plane yplane offset -2",
+                        "webcut volume all with plane zplane offset 100", "imprint volume all", "merge volume all"})
+    s.execute(c);
+  const auto r = mesh_model(s.model(), {});
+  ASSERT_EQ(r.volumes.size(), 8u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  // measured 3900 hexes, min 0.807 (`hexpen mesh --journal` with these commands, default size)
+  EXPECT_GT(r.quality.min, 0.7);
+}
+
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
   const auto path = test::shared_data("cad/occt/CrankArm.brep");
   HEXPEN_REQUIRE_SHARED(path);
