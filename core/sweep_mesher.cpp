@@ -3060,7 +3060,15 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   if (!(r.size > 0) || !std::isfinite(r.size)) throw ModelError("mesh: size must be a positive number");
   const double diagonal = std::hypot(summary.bbox[3] - summary.bbox[0], summary.bbox[4] - summary.bbox[1],
                                      summary.bbox[5] - summary.bbox[2]);
-  NodeMerger merger(std::max(1e-9, 1e-7 * diagonal));
+  // Nodes merge within 1e-7 of the model's diagonal, or within twice its largest vertex or edge
+  // tolerance, where each of two nodes may lie that far off the curve they share (the STEP rod's
+  // end circle, 4.5e-5: a cut's vertex on it, carried along the sweep, missed the same vertex
+  // meshed from the other end, and the two pieces either side cracked apart). At most a
+  // thousandth of the size, so that a sloppy file cannot merge a hex's own nodes.
+  double cad_tolerance = 0;
+  for (const auto& v : impl.volumes)
+    for (const auto kind : {TopAbs_VERTEX, TopAbs_EDGE}) cad_tolerance = std::max(cad_tolerance, BRep_Tool::MaxTolerance(v.solid, kind));
+  NodeMerger merger(std::max({1e-9, 1e-7 * diagonal, std::min(2 * cad_tolerance, 1e-3 * r.size)}));
   // How far a node may lie off the surface it meshes: a hundredth of the size (the pump cover's
   // B-spline fillets, turned as surfaces of revolution, are 0.0004 of it off; a fillet meshed as
   // the sharp edge it rounds, 0.4).

@@ -479,6 +479,25 @@ TEST(SweepMesher, ARodWhoseEndsDifferWithinTheirEdgesToleranceSweepsEndToEnd) {
   EXPECT_GT(r.quality.min, 0.7);
 }
 
+TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
+  // Cut across below the rod's imprecise top (4.5e-5), and the lower part along: the cut's
+  // vertex on the top circle is 4e-5 off the one below. Swept down from the top, then up from
+  // the bottom, the two halves' meshes of their common face met 4e-5 apart, which merged at
+  // 1e-7 of the diagonal (2e-5) did not: cracked, nonconformal.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume 1 with plane zplane offset 117.43", "webcut volume 2 with plane yplane offset -1.21",
+                        "imprint volume all", "merge volume all"})
+    s.execute(c);
+  MeshOptions options;
+  options.size = 1.25;
+  const auto r = mesh_model(s.model(), options);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);  // 1 before
+}
+
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
   const auto path = test::shared_data("cad/occt/CrankArm.brep");
   HEXPEN_REQUIRE_SHARED(path);
