@@ -53,7 +53,7 @@ constexpr double kLiftFirst = 0.85;
 // see a quad's length: smoothing squeezed rows of quads round i06o_m6's bores into ribbons of
 // square corners, their hexes rated 1 with an edge a thousandth of the others (bench/mesh_quality's
 // "thin" column: 945 such hexes, 0 with the floor; the hex-weighted mean 0.9564 -> 0.9562).
-constexpr double kThinFloor = 0.02, kThinShare = 0.5;
+constexpr double kThinFloor = kThinQuadEdgeRatio, kThinShare = 0.5;
 
 // `normal` or its opposite, whichever most of the quads turn about: it decides their quality's sign.
 MeshPoint turning_normal(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
@@ -95,6 +95,11 @@ QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::
   for (const double sj : planar_quad_qualities(nodes, quads, normal)) {
     quality.min = std::min(quality.min, sj);
     quality.mean += sj / quads.size();
+  }
+  for (const auto& q : quads) {
+    double ratio = 1;
+    corner_sines({nodes[q[0]], nodes[q[1]], nodes[q[2]], nodes[q[3]]}, normal, &ratio);
+    quality.edge_ratio_min = std::min(quality.edge_ratio_min, ratio);
   }
   return quality;
 }

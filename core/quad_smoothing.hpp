@@ -22,15 +22,21 @@ double quad_scaled_jacobian(const std::array<MeshPoint, 4>& corners, const MeshP
 void orient_planar_quads(const std::vector<MeshPoint>& nodes, std::vector<std::array<int, 4>>& quads,
                          const MeshPoint& normal);
 
+// A quad whose shortest edge over its longest is under this is thin: smoothing never thins a
+// quad under it (quad_smoothing.cpp), and a face's candidate meshes with one rank below those
+// without (sweep_mesher.cpp, planar_face_mesh).
+constexpr double kThinQuadEdgeRatio = 0.02;
+
 struct QuadQuality {
   double min = 1, mean = 0;
+  double edge_ratio_min = 1;  // the least of each quad's shortest edge over its longest
 };
 
 // Each quad's quad_scaled_jacobian about `normal` or its opposite, whichever most quads turn about.
 std::vector<double> planar_quad_qualities(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                                           const MeshPoint& normal);
 
-// Worst and mean of those.
+// Worst and mean of those, and the least edge ratio.
 QuadQuality planar_quad_quality(const std::vector<MeshPoint>& nodes, const std::vector<std::array<int, 4>>& quads,
                                 const MeshPoint& normal);
 

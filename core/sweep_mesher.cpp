@@ -974,7 +974,11 @@ QuadMesh planar_face_mesh(const TopoDS_Face& face, const Intervals& intervals, c
   if (auto m = tri_primitive_face_mesh(face, intervals)) candidates.push_back(rated(std::move(*m)));
   for (auto* c : {&ring, &disk})
     if (*c) candidates.push_back(std::move(**c));
-  auto score = [](const QuadQuality& q) { return std::pair{std::min(q.min, 0.5), q.mean}; };
+  // Up to 0.5 the worst quad decides; then a mesh with no thin quad (kThinQuadEdgeRatio)
+  // beats one with (a circular segment's disk scheme: strips 0.017 wide across it, their
+  // corners square, rated 1: its hexes' edge ratio 0.009, against 0.105 for the paving's,
+  // rod cut at y = -1.21, size 1.25); then the mean.
+  auto score = [](const QuadQuality& q) { return std::tuple{std::min(q.min, 0.5), q.edge_ratio_min >= kThinQuadEdgeRatio, q.mean}; };
   std::size_t best = 0;
   for (std::size_t k = 1; k < candidates.size(); ++k)
     if (score(candidates[k].second) > score(candidates[best].second)) best = k;

@@ -117,6 +117,17 @@ TEST(PlanarQuadQuality, MeasuresAboutTheNormalTheQuadsTurnAbout) {
   EXPECT_GT(up.mean, up.min);
 }
 
+TEST(PlanarQuadQuality, GivesTheThinnestQuadsShortestEdgeOverItsLongest) {
+  // Two unit squares and a strip 0.01 x 1 beside them: rated 1 all three, the strip thin.
+  const std::vector<MeshPoint> nodes = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2.01, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}, {2.01, 1, 0}};
+  const std::vector<std::array<int, 4>> quads = {{0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}};
+  const auto q = planar_quad_quality(nodes, quads, {0, 0, 1});
+  EXPECT_NEAR(q.min, 1, 1e-12);
+  EXPECT_NEAR(q.edge_ratio_min, 0.01, 1e-9);
+  EXPECT_LT(q.edge_ratio_min, kThinQuadEdgeRatio);
+  EXPECT_DOUBLE_EQ(planar_quad_quality(nodes, {quads[0], quads[1]}, {0, 0, 1}).edge_ratio_min, 1);
+}
+
 TEST(SmoothPlanarQuads, SearchesAroundWhereTheMeansOfItsNeighboursFallShort) {
   // Four quads round a centre node whose outer nodes are skewed: the neighbours' mean and the
   // corners' mean both sit at (1, 1), worst 0.489, mean 0.714; the compass search finds better.

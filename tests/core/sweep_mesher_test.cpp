@@ -479,6 +479,25 @@ TEST(SweepMesher, ARodWhoseEndsDifferWithinTheirEdgesToleranceSweepsEndToEnd) {
   EXPECT_GT(r.quality.min, 0.7);
 }
 
+TEST(SweepMesher, ACircularSegmentIsMeshedWithoutThinQuads) {
+  // The rod cut along at y = -1.21: the disk scheme laid strips 0.017 wide across the larger
+  // piece's end, their corners square (rated 1), their hexes' edge ratio 0.009; chosen for its
+  // mean over the paving's (edge ratio 0.105). A thin mesh now ranks below one that is not.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume 1 with plane yplane offset -1.21", "imprint volume all", "merge volume all"}) s.execute(c);
+  MeshOptions options;
+  options.size = 1.25;
+  const auto r = mesh_model(s.model(), options);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  const auto ratios = summarise_edge_ratios(r.mesh);
+  EXPECT_EQ(ratios.thin, 0u);  // 160 before
+  EXPECT_GT(ratios.min, 0.05);  // measured 0.105
+  EXPECT_GT(r.quality.min, 0.7);  // measured 0.787
+}
+
 TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
   // Cut across below the rod's imprecise top (4.5e-5), and the lower part along: the cut's
   // vertex on the top circle is 4e-5 off the one below. Swept down from the top, then up from
