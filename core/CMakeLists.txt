@@ -8,6 +8,7 @@ hexpen_library(hexpen_core
   solid_volume.cpp
   volume_check.cpp
   cad_io.cpp
+  without_instances.cpp
   two_hole_block.cpp
   tessellate.cpp
   ray_cast.cpp

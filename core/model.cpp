@@ -15,6 +15,7 @@
 #include <set>
 
 #include "core/model_impl.hpp"
+#include "core/without_instances.hpp"
 
 namespace hexpen::core {
 
@@ -39,7 +40,8 @@ const Model::Impl::Volume* Model::Impl::find_volume(int id) const {
 }
 
 void Model::Impl::add_solids(const TopoDS_Shape& shape) {
-  for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next())
+  const TopoDS_Shape solids = without_instances(shape);  // core/ keys faces and curves by their TShape
+  for (TopExp_Explorer ex(solids, TopAbs_SOLID); ex.More(); ex.Next())
     volumes.push_back({next_volume_id++, ex.Current()});
   ids = ids.carried(nullptr, compound());
 }

@@ -498,6 +498,22 @@ TEST(SweepMesher, ACircularSegmentIsMeshedWithoutThinQuads) {
   EXPECT_GT(r.quality.min, 0.7);  // measured 0.787
 }
 
+TEST(SweepMesher, ADiskWhoseTopIsAnInstanceOfItsBottomMeshesCutInSlabs) {
+  // mal_ecrou.brep's top is its bottom face placed again 20 higher: cut in four slabs, the
+  // lowest took the mesh laid on the top for its bottom (one face to the mesher), 20 off it.
+  const auto path = test::shared_data("cad/occt/mal_ecrou.brep");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume 1 with plane zplane offset 37.03", "webcut volume all with plane zplane offset 43.83",
+                        "webcut volume all with plane zplane offset 39.53", "imprint volume all", "merge volume all"})
+    s.execute(c);
+  const auto r = mesh_model(s.model(), {});
+  ASSERT_EQ(r.volumes.size(), 4u);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+}
+
 TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
   // Cut across below the rod's imprecise top (4.5e-5), and the lower part along: the cut's
   // vertex on the top circle is 4e-5 off the one below. Swept down from the top, then up from
