@@ -779,11 +779,15 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
   return m;
 }
 
-// Merges nodes closer than `tolerance` (a spatial hash over cells of that size).
+// Merges nodes closer than `merging` along each axis (a spatial hash over cells of that size).
+// `tolerance`, at most that: how near a point must be to a face, curve or level to lie on it.
+// (Merging as widely misplaced points: a sliver of a face 2e-5 wide, left by the shared nut's
+// rims 2e-5 apart, lay on the curve beside it, and its pieces' nodes were carried onto it.)
 class NodeMerger {
  public:
-  explicit NodeMerger(double tolerance) : tol_(tolerance) {}
-  double tolerance() const { return tol_; }
+  NodeMerger(double merging, double tolerance) : tol_(merging), geometric_(std::min(tolerance, merging)) {}
+  double merging() const { return tol_; }
+  double tolerance() const { return geometric_; }
   int add(const MeshPoint& p, std::vector<MeshPoint>& nodes) {
     const auto key = cell(p);
     for (int dx = -1; dx <= 1; ++dx)
@@ -808,7 +812,7 @@ class NodeMerger {
   static std::size_t hash(const std::array<long long, 3>& k) {
     return std::size_t(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
   }
-  double tol_;
+  double tol_, geometric_;
   std::unordered_map<std::size_t, std::vector<int>> cells_;
 };
 
@@ -1205,7 +1209,7 @@ std::vector<gp_Pnt> points_along(const TopoDS_Edge& e, const std::vector<gp_Pnt>
 }
 
 SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const EntityIds& ids, const Intervals& intervals,
-                       double tolerance, EndMeshes& meshed, bool rings) {
+                       double merging, double tolerance, EndMeshes& meshed, bool rings) {
   const MeshPoint normal{plan.direction.X(), plan.direction.Y(), plan.direction.Z()};
   const std::string name = surface_name(ids, plan.sources[0]);
   const gp_Vec up = gp_Vec(plan.direction) * plan.verdict.height;
@@ -1287,6 +1291,10 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     BRepAlgoAPI_Splitter splitter;
     splitter.SetArguments(objects);
     splitter.SetTools(tools);
+    // A target's curve moved onto the source within the nodes' merging distance of the source's
+    // own is that curve (the shared nut's hole: its rim at the top 2e-5 off the rim below, within
+    // the edges' tolerance; split exactly, a sliver 2e-5 wide along it, whose nodes merged).
+    splitter.SetFuzzyValue(merging);
     splitter.Build();
     if (!splitter.IsDone()) throw ModelError(name + ": cannot split the source faces along the targets' outlines");
     for (const auto& f : plan.sources)
@@ -1338,7 +1346,7 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
           keep_nodes(moved[t].ModifiedShape(ex.Current()), below);
         }
   }
-  NodeMerger merger(tolerance);
+  NodeMerger merger(merging, tolerance);
   auto surface_at = [&](const std::vector<TopoDS_Face>& faces, const gp_Pnt& p) {
     for (const auto& f : faces)
       if (BRepClass_FaceClassifier(f, p, tolerance).State() != TopAbs_OUT) return ids.id(EntityKind::Surface, f);
@@ -1870,7 +1878,7 @@ VolumeMesh sweep_volume(const SweepPlan& plan, const TopoDS_Shape& solid, const 
     return std::none_of(faces.begin(), faces.end(), [&](const TopoDS_Face& f) { return meshed.count(f.TShape().get()); });
   };
   const bool ends_fresh = none_meshed(plan.sources) && none_meshed(plan.targets);
-  SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.tolerance(), meshed, rings);
+  SourceMesh end = source_mesh(plan, solid, ids, intervals, merger.merging(), merger.tolerance(), meshed, rings);
   const QuadMesh& source = end.mesh;
   const auto fixed = boundary_nodes(source);
   // Onto a slanted plane, the hexes' corners at that end are the dropped quads' times the slant's
@@ -3072,7 +3080,8 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
   double cad_tolerance = 0;
   for (const auto& v : impl.volumes)
     for (const auto kind : {TopAbs_VERTEX, TopAbs_EDGE}) cad_tolerance = std::max(cad_tolerance, BRep_Tool::MaxTolerance(v.solid, kind));
-  NodeMerger merger(std::max({1e-9, 1e-7 * diagonal, std::min(2 * cad_tolerance, 1e-3 * r.size)}));
+  const double level = std::max(1e-9, 1e-7 * diagonal);
+  NodeMerger merger(std::max(level, std::min(2 * cad_tolerance, 1e-3 * r.size)), level);
   // How far a node may lie off the surface it meshes: a hundredth of the size (the pump cover's
   // B-spline fillets, turned as surfaces of revolution, are 0.0004 of it off; a fillet meshed as
   // the sharp edge it rounds, 0.4).

@@ -533,6 +533,28 @@ TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);  // 1 before
 }
 
+TEST(SweepMesher, NodesMergeWithinTheCadsToleranceButLieOnCurvesOnlyWithinTheLevels) {
+  // The shared nut's hole: its top rim is 2e-5 off its bottom one, within its edges'
+  // tolerance. Cut so that a cut's vertex below the rim is carried up beside the rim's own,
+  // the nodes of a curve 2e-5 long there took other nodes as lying on it, when whatever lay
+  // within the merging distance did: three volumes not meshed (8 flat hexes, nodes 0.38 off
+  // their faces).
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_nut.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume 1 with plane yplane offset 4.0", "webcut volume 1 with plane zplane offset 1.24",
+                        "webcut volume 2 with plane yplane offset 4.79", "webcut volume 3 with plane xplane offset 15.8",
+                        "imprint volume all", "merge volume all"})
+    s.execute(c);
+  MeshOptions options;
+  options.size = 0.375;
+  const auto r = mesh_model(s.model(), options);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_GT(r.quality.min, 0.6);  // measured 0.683
+}
+
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
   const auto path = test::shared_data("cad/occt/CrankArm.brep");
   HEXPEN_REQUIRE_SHARED(path);
