@@ -1198,8 +1198,11 @@ std::vector<gp_Pnt> points_along(const TopoDS_Edge& e, const std::vector<gp_Pnt>
     double u = 0;
     if (ShapeAnalysis_Curve().Project(curve, q, tolerance, foot, u, false) <= tolerance) on.emplace_back(u, q);
   }
-  if (on.size() < 2) return {};
   std::sort(on.begin(), on.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  // Points within the tolerance of one another are one (the shared nut's hole: a vertex carried
+  // up beside the rim's own, 2e-5 from it).
+  on.erase(std::unique(on.begin(), on.end(), [&](const auto& x, const auto& y) { return x.second.Distance(y.second) <= tolerance; }), on.end());
+  if (on.size() < 2) return {};
   const gp_Pnt first = BRep_Tool::Pnt(TopExp::FirstVertex(e)), last = BRep_Tool::Pnt(TopExp::LastVertex(e));
   if (on.front().second.Distance(first) > tolerance) std::reverse(on.begin(), on.end());
   if (on.front().second.Distance(first) > tolerance || on.back().second.Distance(last) > tolerance) return {};
@@ -1319,14 +1322,19 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     // moved down, has those on it. Where the nodes split at the parts' ends, each part takes as
     // many intervals as it has of them, not its share by length (a source edge whose nodes were
     // carried from a target's split edge, uneven: cracked along the linking face above it).
+    // (An edge the split leaves whole has them all, as they are; the parts of one, those within
+    // the merging distance: nodes carried up to the STEP rod's imprecise top circle stop 4.4e-5
+    // short of its vertex, within its tolerance, and taken as off the curve, the sweep beside
+    // laid its own even nodes on it: 4 nonconformal surfaces, 320 open edges.)
     auto keep_nodes = [&](const TopoDS_Shape& edge, const std::vector<gp_Pnt>& placed) {
       std::vector<TopoDS_Edge> parts;
       for (const auto& part : splitter.Modified(edge)) parts.push_back(TopoDS::Edge(part));
-      if (parts.empty()) parts.push_back(TopoDS::Edge(edge));
+      const bool whole = parts.empty();
+      if (whole) parts.push_back(TopoDS::Edge(edge));
       std::vector<std::vector<gp_Pnt>> on;
       std::size_t segments = 0;
       for (const auto& part : parts) {
-        on.push_back(points_along(part, placed, tolerance));
+        on.push_back(whole ? placed : points_along(part, placed, merging));
         segments += on.back().empty() ? placed.size() : on.back().size() - 1;
       }
       const bool split_at_parts = segments + 1 == placed.size();

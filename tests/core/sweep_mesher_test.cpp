@@ -533,6 +533,27 @@ TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
   EXPECT_EQ(r.nonconformal_surfaces, 0);  // 1 before
 }
 
+TEST(SweepMesher, NodesCarriedOntoACurveLieOnItWithinItsVerticesTolerance) {
+  // The rod cut along, then its one half across twice and along: the cut's nodes, carried up the
+  // halves' common face to the top, stopped 4.4e-5 short of the top circle's vertex (its
+  // tolerance 4.5e-5); taken as not on the curve there, the other half laid its own even nodes
+  // on it: 4 nonconformal surfaces, 320 open edges.
+  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
+  HEXPEN_REQUIRE_SHARED(path);
+  Session s;
+  s.execute("import \"" + path + "\"");
+  for (const char* c : {"webcut volume 1 with plane yplane offset 0.92", "webcut volume 1 with plane zplane offset 46.81",
+                        "webcut volume 3 with plane xplane offset -2.42", "webcut volume all with plane zplane offset 152.1",
+                        "imprint volume all", "merge volume all"})
+    s.execute(c);
+  MeshOptions options;
+  options.size = 1.25;
+  const auto r = mesh_model(s.model(), options);
+  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  EXPECT_EQ(r.open_edges, 0);
+}
+
 TEST(SweepMesher, NodesMergeWithinTheCadsToleranceButLieOnCurvesOnlyWithinTheLevels) {
   // The shared nut's hole: its top rim is 2e-5 off its bottom one, within its edges'
   // tolerance. Cut so that a cut's vertex below the rim is carried up beside the rim's own,
