@@ -50,7 +50,7 @@ set_tests_properties(MeshQuality.EveryCaseMeshesAndReadsBackTheSame PROPERTIES
 function(add_random_cuts_test name seed trials at_least most_cuts model)
   add_test(NAME RandomCuts.${name}
            COMMAND ${PROJECT_SOURCE_DIR}/bench/random_cuts ${CMAKE_BINARY_DIR} ${seed} ${trials} ${at_least} ${most_cuts} ${model})
-  set_tests_properties(RandomCuts.${name} PROPERTIES LABELS "cli")
+  set_tests_properties(RandomCuts.${name} PROPERTIES LABELS "cli" SKIP_REGULAR_EXPRESSION "skipped, no shared data")
 endfunction()
 # The brick: of seed 1's 110 journals hexpen accepts, all pass (105 on 2026-12-18 before carried
 # nodes); 109 required.
@@ -67,3 +67,9 @@ add_random_cuts_test(MostSlantedDecompositionsOfABrickMeshConformally 1 100 71 4
 # at 80 trials, all 36 (trial 35 was 0.129 before the layers' shares came from the outline's nodes).
 add_random_cuts_test(SlantedDecompositionsWithUpToSevenCutsMeshConformally 3 150 59 7 slanted)
 add_random_cuts_test(TwoHoleBlockDecompositionsWithUpToSevenCutsMeshConformally 15 80 36 7 block)
+# ../shared's STEP rod, its tolerances a real CAD file's (skipped without ../shared): of seed 1's
+# 25 journals and seed 2's 28, all pass; seed 1 held three failures before nodes merged within
+# the CAD's tolerance (two nonconformal, one with a volume not meshed), seed 2 one (320 open edges)
+# before a source edge kept the nodes placed on it within its vertices' tolerance.
+add_random_cuts_test(DecompositionsOfTheSharedStepRodMeshConformally 1 40 25 4 ${HEXPEN_SHARED_DATA}/cad/occt/bug3883_xr2-ct-214_rod.stp)
+add_random_cuts_test(MoreDecompositionsOfTheSharedStepRodMeshConformally 2 40 28 4 ${HEXPEN_SHARED_DATA}/cad/occt/bug3883_xr2-ct-214_rod.stp)

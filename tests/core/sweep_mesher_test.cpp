@@ -461,40 +461,28 @@ TEST(SweepMesher, MeshesTheSharedLBracketCutIntoItsLegsAndCorner) {
   EXPECT_EQ(m.mesh.hexes.size(), r.mesh.hexes.size());
 }
 
+// ../shared's STEP rod: a real CAD file's tolerances (its top circle within 4.5e-5 of the cylinder).
+std::string shared_rod() { return test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp"); }
+
 TEST(SweepMesher, ARodWhoseEndsDifferWithinTheirEdgesToleranceSweepsEndToEnd) {
-  // The STEP rod's top circle lies within 5e-5 of the cylinder: cut in eight, a piece's top is
-  // 2e-6 of its area off its bottom, which is no sweep's fault.
-  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
-  HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume all with plane xplane offset 1.5", "webcut volume all with plane yplane offset -2",
-                        "webcut volume all with plane zplane offset 100", "imprint volume all", "merge volume all"})
-    s.execute(c);
-  const auto r = mesh_model(s.model(), {});
-  ASSERT_EQ(r.volumes.size(), 8u);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  // measured 3900 hexes, min 0.807 (`hexpen mesh --journal` with these commands, default size)
-  EXPECT_GT(r.quality.min, 0.7);
+  // Cut in eight, a piece's top is 2e-6 of its area off its bottom: no sweep's fault.
+  HEXPEN_REQUIRE_SHARED(shared_rod());
+  const auto r = all_swept(shared_imported_and_cut(shared_rod(), {"webcut volume all with plane xplane offset 1.5",
+                                                                  "webcut volume all with plane yplane offset -2",
+                                                                  "webcut volume all with plane zplane offset 100"}),
+                           0, 8);
+  EXPECT_GT(r.quality.min, 0.7);  // measured 0.807 at the default size, 3900 hexes
 }
 
 TEST(SweepMesher, ACircularSegmentIsMeshedWithoutThinQuads) {
   // The rod cut along at y = -1.21: the disk scheme laid strips 0.017 wide across the larger
   // piece's end, their corners square (rated 1), their hexes' edge ratio 0.009; chosen for its
   // mean over the paving's (edge ratio 0.105). A thin mesh now ranks below one that is not.
-  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
-  HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume 1 with plane yplane offset -1.21", "imprint volume all", "merge volume all"}) s.execute(c);
-  MeshOptions options;
-  options.size = 1.25;
-  const auto r = mesh_model(s.model(), options);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
+  HEXPEN_REQUIRE_SHARED(shared_rod());
+  const auto r = all_swept(shared_imported_and_cut(shared_rod(), {"webcut volume 1 with plane yplane offset -1.21"}), 1.25, 2);
   const auto ratios = summarise_edge_ratios(r.mesh);
-  EXPECT_EQ(ratios.thin, 0u);  // 160 before
-  EXPECT_GT(ratios.min, 0.05);  // measured 0.105
+  EXPECT_EQ(ratios.thin, 0u);     // 160 before
+  EXPECT_GT(ratios.min, 0.05);    // measured 0.105
   EXPECT_GT(r.quality.min, 0.7);  // measured 0.787
 }
 
@@ -503,34 +491,19 @@ TEST(SweepMesher, ADiskWhoseTopIsAnInstanceOfItsBottomMeshesCutInSlabs) {
   // lowest took the mesh laid on the top for its bottom (one face to the mesher), 20 off it.
   const auto path = test::shared_data("cad/occt/mal_ecrou.brep");
   HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume 1 with plane zplane offset 37.03", "webcut volume all with plane zplane offset 43.83",
-                        "webcut volume all with plane zplane offset 39.53", "imprint volume all", "merge volume all"})
-    s.execute(c);
-  const auto r = mesh_model(s.model(), {});
-  ASSERT_EQ(r.volumes.size(), 4u);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  all_swept(shared_imported_and_cut(path, {"webcut volume 1 with plane zplane offset 37.03", "webcut volume all with plane zplane offset 43.83",
+                                           "webcut volume all with plane zplane offset 39.53"}),
+            0, 4);
 }
 
 TEST(SweepMesher, NodesWithinTheCadsToleranceOfEachOtherAreOne) {
-  // Cut across below the rod's imprecise top (4.5e-5), and the lower part along: the cut's
-  // vertex on the top circle is 4e-5 off the one below. Swept down from the top, then up from
-  // the bottom, the two halves' meshes of their common face met 4e-5 apart, which merged at
-  // 1e-7 of the diagonal (2e-5) did not: cracked, nonconformal.
-  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
-  HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume 1 with plane zplane offset 117.43", "webcut volume 2 with plane yplane offset -1.21",
-                        "imprint volume all", "merge volume all"})
-    s.execute(c);
-  MeshOptions options;
-  options.size = 1.25;
-  const auto r = mesh_model(s.model(), options);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);  // 1 before
+  // Cut across below the rod's imprecise top, and the lower part along: the cut's vertex on the
+  // top circle is 4e-5 off the one below. Swept down from the top, then up from the bottom, the
+  // two halves' meshes of their common face met 4e-5 apart, which merged at 1e-7 of the
+  // diagonal (2e-5) did not: cracked, nonconformal.
+  HEXPEN_REQUIRE_SHARED(shared_rod());
+  all_swept(shared_imported_and_cut(shared_rod(), {"webcut volume 1 with plane zplane offset 117.43", "webcut volume 2 with plane yplane offset -1.21"}),
+            1.25, 3);
 }
 
 TEST(SweepMesher, NodesCarriedOntoACurveLieOnItWithinItsVerticesTolerance) {
@@ -538,20 +511,10 @@ TEST(SweepMesher, NodesCarriedOntoACurveLieOnItWithinItsVerticesTolerance) {
   // halves' common face to the top, stopped 4.4e-5 short of the top circle's vertex (its
   // tolerance 4.5e-5); taken as not on the curve there, the other half laid its own even nodes
   // on it: 4 nonconformal surfaces, 320 open edges.
-  const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_rod.stp");
-  HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume 1 with plane yplane offset 0.92", "webcut volume 1 with plane zplane offset 46.81",
-                        "webcut volume 3 with plane xplane offset -2.42", "webcut volume all with plane zplane offset 152.1",
-                        "imprint volume all", "merge volume all"})
-    s.execute(c);
-  MeshOptions options;
-  options.size = 1.25;
-  const auto r = mesh_model(s.model(), options);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
-  EXPECT_EQ(r.open_edges, 0);
+  HEXPEN_REQUIRE_SHARED(shared_rod());
+  all_swept(shared_imported_and_cut(shared_rod(), {"webcut volume 1 with plane yplane offset 0.92", "webcut volume 1 with plane zplane offset 46.81",
+                                                   "webcut volume 3 with plane xplane offset -2.42", "webcut volume all with plane zplane offset 152.1"}),
+            1.25, 6);
 }
 
 TEST(SweepMesher, NodesMergeWithinTheCadsToleranceButLieOnCurvesOnlyWithinTheLevels) {
@@ -562,17 +525,9 @@ TEST(SweepMesher, NodesMergeWithinTheCadsToleranceButLieOnCurvesOnlyWithinTheLev
   // their faces).
   const auto path = test::shared_data("cad/occt/bug3883_xr2-ct-214_nut.stp");
   HEXPEN_REQUIRE_SHARED(path);
-  Session s;
-  s.execute("import \"" + path + "\"");
-  for (const char* c : {"webcut volume 1 with plane yplane offset 4.0", "webcut volume 1 with plane zplane offset 1.24",
-                        "webcut volume 2 with plane yplane offset 4.79", "webcut volume 3 with plane xplane offset 15.8",
-                        "imprint volume all", "merge volume all"})
-    s.execute(c);
-  MeshOptions options;
-  options.size = 0.375;
-  const auto r = mesh_model(s.model(), options);
-  for (const auto& v : r.volumes) EXPECT_TRUE(v.verdict.sweepable) << v.verdict.reason;
-  EXPECT_EQ(r.nonconformal_surfaces, 0);
+  const auto r = all_swept(shared_imported_and_cut(path, {"webcut volume 1 with plane yplane offset 4.0", "webcut volume 1 with plane zplane offset 1.24",
+                                                          "webcut volume 2 with plane yplane offset 4.79", "webcut volume 3 with plane xplane offset 15.8"}),
+                           0.375, 6);
   EXPECT_GT(r.quality.min, 0.6);  // measured 0.683
 }
 
