@@ -781,8 +781,8 @@ std::optional<QuadMesh> structured_face_mesh(const TopoDS_Face& face, const Inte
 
 // Merges nodes closer than `merging` along each axis (a spatial hash over cells of that size).
 // `tolerance`, at most that: how near a point must be to a face, curve or level to lie on it.
-// (Merging as widely misplaced points: a sliver of a face 2e-5 wide, left by the shared nut's
-// rims 2e-5 apart, lay on the curve beside it, and its pieces' nodes were carried onto it.)
+// (Points within the merging distance taken as on a curve were misplaced: the shared nut's rims
+// 2e-5 apart, a curve 2e-5 long between them took the nodes beside it, and its quads went flat.)
 class NodeMerger {
  public:
   NodeMerger(double merging, double tolerance) : tol_(merging), geometric_(std::min(tolerance, merging)) {}
@@ -1294,10 +1294,6 @@ SourceMesh source_mesh(const SweepPlan& plan, const TopoDS_Shape& solid, const E
     BRepAlgoAPI_Splitter splitter;
     splitter.SetArguments(objects);
     splitter.SetTools(tools);
-    // A target's curve moved onto the source within the nodes' merging distance of the source's
-    // own is that curve (the shared nut's hole: its rim at the top 2e-5 off the rim below, within
-    // the edges' tolerance; split exactly, a sliver 2e-5 wide along it, whose nodes merged).
-    splitter.SetFuzzyValue(merging);
     splitter.Build();
     if (!splitter.IsDone()) throw ModelError(name + ": cannot split the source faces along the targets' outlines");
     for (const auto& f : plan.sources)
