@@ -3119,6 +3119,47 @@ MeshResult mesh_model(const Model& model, const MeshOptions& options) {
         }
     }
   }
+  // A volume whose ends are all sides of other volumes' sweeps, those all along one direction
+  // across its own, sweeps along theirs where it can (a slab 3.1 thick cut from mal_vis's head
+  // beside its decomposition's x = 30: swept along x between two z-sweeps' sides, whose layered
+  // meshes its ends could not both meet: 2 nonconformal surfaces, 20 open edges).
+  {
+    std::unordered_map<const TopoDS_TShape*, std::vector<std::pair<std::size_t, gp_Dir>>> side_of;  // face -> (volume, its sweep)
+    for (std::size_t j = 0; j < plans.size(); ++j) {
+      if (!plans[j].verdict.sweepable || plans[j].axis) continue;
+      const auto ends = end_shapes(plans[j]);
+      for (TopExp_Explorer ex(impl.volumes[j].solid, TopAbs_FACE); ex.More(); ex.Next())
+        if (!ends.count(ex.Current().TShape().get())) side_of[ex.Current().TShape().get()].push_back({j, plans[j].direction});
+    }
+    for (std::size_t i = 0; i < plans.size(); ++i) {
+      if (!plans[i].verdict.sweepable || plans[i].axis) continue;
+      std::optional<gp_Dir> theirs;
+      bool all_sides = true;
+      for (const auto* list : {&plans[i].sources, &plans[i].targets})
+        for (const auto& f : *list) {
+          bool side = false;
+          if (const auto it = side_of.find(f.TShape().get()); it != side_of.end())
+            for (const auto& [j, d] : it->second) {
+              if (j == i) continue;
+              if (!theirs) theirs = d;
+              all_sides &= d.IsParallel(*theirs, 1e-6);
+              side = true;
+            }
+          all_sides &= side;
+        }
+      if (!all_sides || !theirs || theirs->IsParallel(plans[i].direction, 1e-6)) continue;
+      for (TopExp_Explorer ex(impl.volumes[i].solid, TopAbs_FACE); ex.More(); ex.Next()) {
+        const TopoDS_Face face = TopoDS::Face(ex.Current());
+        const auto n = planar_outward_normal(face);
+        if (!n || !n->IsParallel(*theirs, 1e-6)) continue;
+        auto along = plan_sweep(impl.volumes[i].solid, impl.ids, impl.volumes[i].id, &face);
+        if (along.verdict.sweepable && along.direction.IsParallel(*theirs, 1e-6)) {
+          plans[i] = std::move(along);
+          break;
+        }
+      }
+    }
+  }
   Intervals intervals = model_intervals(impl, plans, r.size, r.unmet_interval_constraints);
   place_carried_nodes(impl, plans, intervals, 10 * merger.tolerance());
   // Curves of more than one volume: where a neighbour's mesh meets this one's.

@@ -531,6 +531,22 @@ TEST(SweepMesher, NodesMergeWithinTheCadsToleranceButLieOnCurvesOnlyWithinTheLev
   EXPECT_GT(r.quality.min, 0.6);  // measured 0.683
 }
 
+TEST(SweepMesher, AVolumeWhoseEndsAreItsNeighboursSidesSweepsAlongThem) {
+  // mal_vis's decomposition (data/decompositions) cut three times more: a slab of the head 3.1
+  // thick between x = 30 and 33.1, both its x faces sides of z-sweeps beside it, was swept along
+  // x; meshed from its own end, it met neither side's layered quads: 2 nonconformal surfaces,
+  // 20 open edges. Now it sweeps along z onto the torus under the head, as they do.
+  const auto path = test::shared_data("cad/occt/mal_vis.brep");
+  HEXPEN_REQUIRE_SHARED(path);
+  const auto model = shared_imported_and_cut(
+      path, {"webcut volume all with plane zplane offset 0",
+             "webcut volume 1 with sheet swept from circle centre 30 30 -20 axis 0 0 1 radius 10 along 0 0 20",
+             "webcut volume 1 with plane xplane offset 30", "imprint volume all", "merge volume all",
+             "webcut volume 1 with plane yplane offset 40.24", "webcut volume all with plane xplane offset 33.1",
+             "webcut volume 9 with plane yplane offset 20.9"});
+  all_swept(model, 0, 11);
+}
+
 TEST(SweepMesher, AVolumeThatCannotBeSweptIsReportedAndTheOthersAreStillMeshed) {
   const auto path = test::shared_data("cad/occt/CrankArm.brep");
   HEXPEN_REQUIRE_SHARED(path);
