@@ -6,6 +6,7 @@ hexpen_library(hexpen_core
   entity_ids.cpp
   unmerged_overlaps.cpp
   solid_volume.cpp
+  edge_tolerance_band.cpp
   volume_check.cpp
   cad_io.cpp
   without_instances.cpp

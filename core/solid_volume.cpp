@@ -18,6 +18,8 @@
 
 #include <cmath>
 
+#include "core/edge_tolerance_band.hpp"
+
 namespace hexpen::core {
 namespace {
 
@@ -67,18 +69,7 @@ MeshVolume triangulated_volume(const TopoDS_Shape& solid, double deflection) {
 // wide on either side. The integrand of the divergence theorem (x . n / 3) is at most a third of
 // the solid's extent `reach`, so the integral may move by 2/3 x reach x tolerance x length for
 // each edge with no material lost.
-double edge_gap_volume(const TopoDS_Shape& solid, double reach) {
-  TopTools_IndexedMapOfShape edges;
-  TopExp::MapShapes(solid, TopAbs_EDGE, edges);
-  double band = 0;
-  for (int i = 1; i <= edges.Extent(); ++i) {
-    const TopoDS_Edge& edge = TopoDS::Edge(edges(i));
-    if (BRep_Tool::Degenerated(edge) || !BRep_Tool::IsGeometric(edge)) continue;
-    BRepAdaptor_Curve curve(edge);
-    band += BRep_Tool::Tolerance(edge) * GCPnts_AbscissaPoint::Length(curve);
-  }
-  return 2.0 / 3.0 * reach * band;
-}
+double edge_gap_volume(const TopoDS_Shape& solid, double reach) { return 2.0 / 3.0 * reach * edge_tolerance_band(solid); }
 
 }  // namespace
 

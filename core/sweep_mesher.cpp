@@ -58,6 +58,7 @@
 #include "core/affine_fit.hpp"
 #include "core/disk_mesh.hpp"
 #include "core/distance_to_surface.hpp"
+#include "core/edge_tolerance_band.hpp"
 #include "core/face_normal.hpp"
 #include "core/face_outline.hpp"
 #include "core/hex_smoothing.hpp"
@@ -143,12 +144,7 @@ double face_area(const TopoDS_Face& f) {
 // off the other's).
 double outline_band(const std::vector<TopoDS_Face>& faces) {
   double band = 0;
-  for (const auto& f : faces)
-    for (TopExp_Explorer ex(f, TopAbs_EDGE); ex.More(); ex.Next()) {
-      const TopoDS_Edge& e = TopoDS::Edge(ex.Current());
-      if (BRep_Tool::Degenerated(e) || !BRep_Tool::IsGeometric(e)) continue;
-      band += BRep_Tool::Tolerance(e) * GCPnts_AbscissaPoint::Length(BRepAdaptor_Curve(e));
-    }
+  for (const auto& f : faces) band += edge_tolerance_band(f);
   return band;
 }
 

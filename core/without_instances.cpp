@@ -61,8 +61,13 @@ TopoDS_Shape without_instances(const TopoDS_Shape& shape) {
   for (TopExp_Explorer ex(shape, TopAbs_SOLID); ex.More(); ex.Next()) {
     TopoDS_Shape solid = ex.Current();
     Placements own;
-    if (places_again(solid, own)) solid = resewn(solid);
-    else if (Placements before = seen; places_again(solid, before)) solid = BRepBuilderAPI_Copy(solid).Shape();
+    const bool within = places_again(solid, own);
+    const bool beside = std::any_of(own.begin(), own.end(), [&](const auto& placed) {
+      const auto at = seen.find(placed.first);
+      return at != seen.end() && !at->second.IsEqual(placed.second);
+    });
+    if (within) solid = resewn(solid);
+    else if (beside) solid = BRepBuilderAPI_Copy(solid).Shape();
     places_again(solid, seen);
     builder.Add(out, solid);
   }
